@@ -1,0 +1,13 @@
+# Benchmarks are programs, never tests: each bench/<name>_bench.cpp is one executable that
+# times viscomp against its peer (OpenCV, Mesa) in the same run and prints the ratio.
+find_package(benchmark REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
+file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(b ${benches})
+  get_filename_component(n ${b} NAME_WE)
+  add_executable(${n} ${b})
+  target_include_directories(${n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${n} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(${n} PRIVATE vc::vc ${OpenCV_LIBS} benchmark::benchmark PkgConfig::OSMESA)
+endforeach()

@@ -1,0 +1,1 @@
+# One small program per course topic.

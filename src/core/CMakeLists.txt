@@ -1,0 +1,1 @@
+vc_module(core PUBLIC TBB::tbb PRIVATE hwy::hwy)

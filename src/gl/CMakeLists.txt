@@ -1,0 +1,1 @@
+vc_module(gl PUBLIC vc::pipeline)

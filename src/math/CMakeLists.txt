@@ -1,0 +1,1 @@
+vc_module(math PUBLIC vc::core)

@@ -1,0 +1,1 @@
+vc_module(mesh PUBLIC vc::core vc::math)

@@ -1,0 +1,1 @@
+vc_module(raster PUBLIC vc::core vc::math)

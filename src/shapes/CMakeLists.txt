@@ -1,0 +1,1 @@
+vc_module(shapes PUBLIC vc::mesh vc::math)

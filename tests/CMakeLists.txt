@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(glm REQUIRED)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
+
+# One test executable per module: tests/<module>/*.cpp. Oracle tests link the peer they
+# compare against (OpenCV, GLM, OSMesa).
+vc_test(core vc::core ${OpenCV_LIBS})
+vc_test(math vc::math glm::glm)
+vc_test(raster vc::raster)
+vc_test(mesh vc::mesh)
+vc_test(io vc::io ${OpenCV_LIBS})
+vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS})
+vc_test(pipeline vc::pipeline vc::io PkgConfig::OSMESA)
+vc_test(gl vc::gl vc::io PkgConfig::OSMESA)
+vc_test(glu vc::glu vc::io PkgConfig::OSMESA)
+vc_test(shapes vc::shapes)
+vc_test(scene vc::scene)
+foreach(t core imgproc io)
+  if(TARGET test_${t})
+    target_include_directories(test_${t} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  endif()
+endforeach()
+
+# The CLI: shell tests in tests/cli/*.sh run against the built viscomp.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(t ${cli_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:viscomp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(cli.${n} PROPERTIES TIMEOUT 300)
+endforeach()

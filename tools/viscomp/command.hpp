@@ -1,0 +1,98 @@
+#pragma once
+// The subcommand registry of viscomp and the pieces every subcommand shares: input and
+// output paths ("-" for stdin/stdout), --threads, --bench, and error conventions.
+//
+// A subcommand lives in its own file and registers itself at start-up:
+//
+//   static const bool registered = vc::cli::register_command({
+//       "negate", "Invert every pixel: I' = max - I", "viscomp negate in.png out.png",
+//       [](CLI::App& app) {
+//         auto o = std::make_shared<Options>();
+//         app.add_option("IN", o->in)->required(); ...
+//         return [o] { ... };   // runs after parsing
+//       }});
+//
+// Exit codes: 0 success; 1 runtime failure (vc::Error, one line on stderr); 2 bad usage
+// (CLI11 parse errors and UsageError).
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vc/core/any_image.hpp"
+#include "vc/io/image_io.hpp"
+
+namespace vc::cli {
+
+using Runner = std::function<void()>;
+
+struct CommandSpec {
+  std::string name;
+  std::string summary;
+  std::string example;  // shown at the end of the subcommand's --help
+  std::function<Runner(CLI::App&)> setup;
+};
+
+bool register_command(CommandSpec spec);
+const std::vector<CommandSpec>& registered_commands();
+
+// Bad usage found after parsing (exit 2), e.g. two options that exclude each other.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// --threads N and --bench N, shared by every processing subcommand.
+struct CommonOptions {
+  int threads = 0;  // 0: VC_THREADS or all hardware threads
+  int bench = 0;    // 0: run once; N: one warm-up, then N timed runs
+};
+void add_common_options(CLI::App& app, CommonOptions& options);
+// Sets the thread count from the options (call first in a runner).
+void apply_common_options(const CommonOptions& options);
+
+// Runs fn once, or with --bench N once to warm up and N times timed, printing
+//   bench: <name> median_ms=… min_ms=… max_ms=… runs=N[ <extra>]
+// on stderr. Returns the result of the last run.
+template <class F>
+auto run_timed(const std::string& name, const CommonOptions& options, F&& fn,
+               const std::string& extra = {}) -> decltype(fn());
+void report_bench(const std::string& name, std::vector<double> ms, const std::string& extra);
+
+// Image input and output; "-" is stdin/stdout. Output is written atomically.
+AnyImage read_input(const std::string& path);
+void write_output(const std::string& path, const AnyImage& image,
+                  const io::WriteOptions& options = {});
+// Where a subcommand prints its report: stdout, or stderr when stdout carries image data.
+std::ostream& report_stream(const std::string& out_path);
+
+template <class F>
+auto run_timed(const std::string& name, const CommonOptions& options, F&& fn,
+               const std::string& extra) -> decltype(fn()) {
+  if (options.bench <= 0) return fn();
+  using Clock = std::chrono::steady_clock;
+  (void)fn();  // warm-up
+  std::vector<double> ms;
+  for (int i = 0; i + 1 < options.bench; ++i) {
+    const auto t0 = Clock::now();
+    (void)fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  const auto t0 = Clock::now();
+  if constexpr (std::is_void_v<decltype(fn())>) {
+    fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    report_bench(name, ms, extra);
+  } else {
+    auto result = fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    report_bench(name, ms, extra);
+    return result;
+  }
+}
+
+}  // namespace vc::cli

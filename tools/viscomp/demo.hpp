@@ -1,0 +1,37 @@
+#pragma once
+// The gallery of `viscomp demo`: every capability adds its pictures by registering a
+// section from its own file (tools/viscomp/demo_<topic>.cpp):
+//
+//   static const bool registered = vc::cli::register_demo_section(
+//       {"Image processing: thresholds", 40, [](vc::cli::DemoGallery& g) {
+//          g.add("Otsu threshold of the test card", "otsu.png", image, "T = 117");
+//        }});
+//
+// `order` sorts the sections in the page; add() writes the image as PNG into the output
+// folder and records it for out/index.html.
+
+#include <functional>
+#include <string>
+
+#include "vc/core/any_image.hpp"
+
+namespace vc::cli {
+
+class DemoGallery {
+ public:
+  virtual ~DemoGallery() = default;
+  // Writes image to <out>/<file> (PNG unless the extension says otherwise) and lists it.
+  virtual void add(const std::string& title, const std::string& file, const AnyImage& image,
+                   const std::string& caption = {}) = 0;
+  virtual const std::string& out_dir() const = 0;
+};
+
+struct DemoSection {
+  std::string title;
+  int order = 100;
+  std::function<void(DemoGallery&)> make;
+};
+
+bool register_demo_section(DemoSection section);
+
+}  // namespace vc::cli
