@@ -39,6 +39,8 @@ struct WriteOptions {
   int quality = 95;                   // JPEG quality 1..100
   int png_compression = 6;            // zlib level 0..9
   bool pnm_ascii = false;             // P1/P2/P3 instead of P4/P5/P6
+  bool pnm_bitmap = false;            // grey u8 as a PBM bitmap (P4/P1): pixel < 128 is black;
+                                      // write_image sets it for a ".pbm" extension
 };
 
 // Properties of a file as its decoder sees them.

@@ -1,0 +1,101 @@
+#pragma once
+// Helpers for the codec tests: deterministic test pictures, exact comparison, and conversion
+// to and from OpenCV's BGR(A) cv::Mat (channel order is swapped, never copied as is).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "vc/core/any_image.hpp"
+#include "vc/io/image_io.hpp"
+
+namespace vc::io::test {
+
+// A picture with gradients and a pseudo-random texture (fixed seed, so every run is equal).
+template <PixelType T>
+Image<T> make_pattern(Index w, Index h, int channels, std::uint32_t seed = 1) {
+  Image<T> img(w, h, channels);
+  std::uint32_t s = seed * 2654435761u + 12345u;
+  const double maxv = full_scale<T>();
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x)
+      for (int c = 0; c < channels; ++c) {
+        s = s * 1664525u + 1013904223u;
+        const double smooth = double((x * (c + 1) + y * (3 - c)) % (w + h)) / double(w + h);
+        const double noise = double(s >> 8) / double(1u << 24);
+        img.at(x, y, c) = T(std::uint32_t((0.75 * smooth + 0.25 * noise) * maxv) &
+                            std::uint32_t(maxv));
+      }
+  return img;
+}
+
+// Number of elements that differ (sizes and channels must agree, else a failure).
+template <PixelType T>
+std::int64_t count_differences(ImageView<const T> a, ImageView<const T> b) {
+  EXPECT_EQ(a.width(), b.width());
+  EXPECT_EQ(a.height(), b.height());
+  EXPECT_EQ(a.channels(), b.channels());
+  if (a.size() != b.size() || a.channels() != b.channels()) return -1;
+  std::int64_t n = 0;
+  for (Index y = 0; y < a.height(); ++y)
+    for (Index i = 0; i < a.row_elements(); ++i) n += a.row(y)[i] != b.row(y)[i];
+  return n;
+}
+
+// cv::Mat (BGR/BGRA order for 3/4 channels) from a vc image (RGB/RGBA order).
+template <PixelType T>
+cv::Mat to_mat(ImageView<const T> img) {
+  const int depth = std::is_same_v<std::remove_const_t<T>, u8> ? CV_8U : CV_16U;
+  cv::Mat m(int(img.height()), int(img.width()), CV_MAKETYPE(depth, img.channels()));
+  for (Index y = 0; y < img.height(); ++y) {
+    auto* dst = m.ptr<std::remove_const_t<T>>(int(y));
+    for (Index x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channels(); ++c) {
+        const int sc = (img.channels() >= 3 && c < 3) ? 2 - c : c;
+        dst[x * img.channels() + c] = img.at(x, y, sc);
+      }
+  }
+  return m;
+}
+
+// A vc image (RGB order) from a cv::Mat (BGR order).
+template <PixelType T>
+Image<T> from_mat(const cv::Mat& m) {
+  const int ch = m.channels();
+  Image<T> img(m.cols, m.rows, ch);
+  for (int y = 0; y < m.rows; ++y) {
+    const auto* src = m.ptr<T>(y);
+    for (int x = 0; x < m.cols; ++x)
+      for (int c = 0; c < ch; ++c) {
+        const int sc = (ch >= 3 && c < 3) ? 2 - c : c;
+        img.at(x, y, c) = src[x * ch + sc];
+      }
+  }
+  return img;
+}
+
+inline std::vector<std::byte> to_bytes(const std::vector<unsigned char>& v) {
+  std::vector<std::byte> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = std::byte(v[i]);
+  return out;
+}
+inline std::vector<unsigned char> to_uchars(const std::vector<std::byte>& v) {
+  std::vector<unsigned char> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<unsigned char>(v[i]);
+  return out;
+}
+
+// A fresh empty folder for one test, under the build tree.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto dir = std::filesystem::path(VC_BINARY_DIR) / "io_test_tmp" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace vc::io::test
