@@ -1,0 +1,66 @@
+// SIMD fixed-point Gaussian passes for u8 (Highway dynamic dispatch): 16-bit multiply-adds in
+// the row pass, 32-bit in the column pass; exact integers, same bytes as the references.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "gaussian_hwy.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "gaussian_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace vc::imgproc::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void Q8Row(const u16* HWY_RESTRICT pad, u16* HWY_RESTRICT out, Index n, Index step, const u16* q,
+           Index taps) {
+  const hn::ScalableTag<uint16_t> d;
+  const Index L = Index(hn::Lanes(d));
+  Index i = 0;
+  for (; i + L <= n; i += L) {
+    auto acc = hn::Mul(hn::Set(d, q[0]), hn::LoadU(d, pad + i));
+    for (Index t = 1; t < taps; ++t)
+      acc = hn::Add(acc, hn::Mul(hn::Set(d, q[t]), hn::LoadU(d, pad + i + t * step)));
+    hn::StoreU(acc, d, out + i);
+  }
+  q8_row_reference(pad + i, out + i, n - i, step, q, taps);
+}
+
+void Q8Col(const u16* const* rows, u8* HWY_RESTRICT out, Index n, const u16* q, Index taps) {
+  const hn::ScalableTag<uint32_t> d32;
+  const hn::Rebind<uint16_t, decltype(d32)> d16;
+  const hn::Rebind<int32_t, decltype(d32)> di32;
+  const hn::Rebind<uint8_t, decltype(d32)> d8;
+  const Index L = Index(hn::Lanes(d32));
+  const auto half = hn::Set(d32, 1u << 15);
+  Index i = 0;
+  for (; i + L <= n; i += L) {
+    auto acc = hn::Mul(hn::Set(d32, q[0]), hn::PromoteTo(d32, hn::LoadU(d16, rows[0] + i)));
+    for (Index t = 1; t < taps; ++t)
+      acc = hn::Add(acc,
+                    hn::Mul(hn::Set(d32, q[t]), hn::PromoteTo(d32, hn::LoadU(d16, rows[t] + i))));
+    const auto r = hn::ShiftRight<16>(hn::Add(acc, half));
+    hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di32, r)), d8, out + i);
+  }
+  if (i < n) {
+    const u16* tail[4096];
+    // Taps beyond 4096 are not reached here: the Gaussian u8 path limits ksize (see gaussian.cpp).
+    for (Index t = 0; t < taps; ++t) tail[t] = rows[t] + i;
+    q8_col_reference(tail, out + i, n - i, q, taps);
+  }
+}
+
+}  // namespace vc::imgproc::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vc::imgproc::detail {
+HWY_EXPORT(Q8Row);
+HWY_EXPORT(Q8Col);
+void q8_row_simd(const u16* pad, u16* out, Index n, Index step, const u16* q, Index taps) {
+  HWY_DYNAMIC_DISPATCH(Q8Row)(pad, out, n, step, q, taps);
+}
+void q8_col_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps) {
+  HWY_DYNAMIC_DISPATCH(Q8Col)(rows, out, n, q, taps);
+}
+}  // namespace vc::imgproc::detail
+#endif
