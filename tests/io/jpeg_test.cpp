@@ -2,12 +2,13 @@
 // system libjpeg-turbo (libjpeg.so.62) with default decoding settings (islow IDCT, fancy
 // upsampling), so decoding the same bytes must give the same pixels exactly.
 
-// jpeglib.h needs size_t and FILE declared first.
-#include <jpeglib.h>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
+
+// jpeglib.h needs size_t and FILE declared first.
+#include <jpeglib.h>
 
 #include "io_test_util.hpp"
 
