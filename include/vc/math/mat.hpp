@@ -236,19 +236,22 @@ constexpr Mat<N, T> cofactor_matrix(const Mat<N, T>& m) {
   return cm;
 }
 
-// True when M is numerically singular: some entry is not finite, or |det M| is at most
-// 64 ε times Hadamard's bound ∏ |column c| (≥ |det M|), i.e. the columns are nearly
-// dependent whatever the overall scale. ε is the machine epsilon of T.
+// True when M is numerically singular: some entry is not finite, a column is zero, or
+// |det M| ≤ 64 ε ∏ |column c|. By Hadamard's inequality |det M| ≤ ∏ |column c|, so the test
+// is |det| of M with unit columns ≤ 64 ε: the columns are nearly dependent whatever the
+// overall scale. (The columns are normalised before the determinant so that it cannot
+// underflow for small entries.) ε is the machine epsilon of T.
 template <int N, std::floating_point T>
 constexpr bool is_singular(const Mat<N, T>& m) {
-  T bound = T(1);
+  Mat<N, T> unit;
   for (int c = 0; c < N; ++c) {
     if (!all_finite(m.cols[c])) return true;
-    bound *= length(m.cols[c]);
+    T len = length(m.cols[c]);
+    if (!(len > T(0)) || !(len - len == T(0))) return true;
+    unit.cols[c] = m.cols[c] / len;
   }
-  T d = determinant(m);
-  T ad = d < T(0) ? -d : d;
-  return !(ad > T(64) * std::numeric_limits<T>::epsilon() * bound);
+  T d = determinant(unit);
+  return !((d < T(0) ? -d : d) > T(64) * std::numeric_limits<T>::epsilon());
 }
 
 // M^-1 = adj(M) / det(M) (Cramer's rule via cofactors). Throws vc::Error (InvalidArgument,

@@ -13,12 +13,20 @@
 #include <limits>
 #include <type_traits>
 
+#include "vc/core/error.hpp"
+
 namespace vc::math {
 
 template <int N, class T>
 struct Vec;
 
 namespace detail {
+
+// check_arg usable in constant expressions: throws vc::Error (InvalidArgument) naming the
+// operation and argument when ok is false; a constant evaluation that fails is a compile error.
+constexpr void require(bool ok, const char* op, const char* arg, const char* reason) {
+  if (!ok) vc::throw_invalid(op, arg, reason);
+}
 
 // sqrt usable in constant expressions: Newton's iteration from a power-of-two start until it
 // stops moving. At run time std::sqrt (correctly rounded, IEEE 754) is used instead.
