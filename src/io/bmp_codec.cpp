@@ -16,7 +16,8 @@
 namespace vc::io::detail {
 namespace {
 
-constexpr std::uint32_t kBiRgb = 0, kBiRle8 = 1, kBiRle4 = 2, kBiBitfields = 3, kBiAlphaBitfields = 6;
+constexpr std::uint32_t kBiRgb = 0, kBiRle8 = 1, kBiRle4 = 2, kBiBitfields = 3,
+                        kBiAlphaBitfields = 6;
 
 // One colour channel packed into a pixel word by a bit mask.
 struct Field {
@@ -61,7 +62,8 @@ Header read_header(ByteReader& r) {
   const Source& src = r.source();
   Header h;
   const auto magic = r.take(2, "BMP file header");
-  if (char(magic[0]) != 'B' || char(magic[1]) != 'M') bad_format(src, "not a BMP file (magic must be BM)");
+  if (char(magic[0]) != 'B' || char(magic[1]) != 'M')
+    bad_format(src, "not a BMP file (magic must be BM)");
   r.u32le("BMP file header");  // file size: often wrong in the wild, not trusted
   r.u32le("BMP file header");  // reserved
   h.data_offset = r.u32le("BMP file header");
@@ -103,8 +105,10 @@ Header read_header(ByteReader& r) {
   if (planes != 1) bad_format(src, "BMP plane count must be 1");
   if (h.compression == kBiRle8 || h.compression == kBiRle4)
     fail(ErrorCode::Unsupported, src, "RLE-compressed BMP is not supported");
-  if (h.compression != kBiRgb && h.compression != kBiBitfields && h.compression != kBiAlphaBitfields)
-    fail(ErrorCode::Unsupported, src, "BMP compression " + std::to_string(h.compression) + " is not supported");
+  if (h.compression != kBiRgb && h.compression != kBiBitfields &&
+      h.compression != kBiAlphaBitfields)
+    fail(ErrorCode::Unsupported, src,
+         "BMP compression " + std::to_string(h.compression) + " is not supported");
   if (w <= 0) bad_format(src, "BMP width " + std::to_string(w) + " must be positive");
   if (hh < 0) {
     h.top_down = true;
@@ -114,7 +118,9 @@ Header read_header(ByteReader& r) {
   h.height = Index(hh);
 
   switch (h.bpp) {
-    case 1: case 4: case 8: {
+    case 1:
+    case 4:
+    case 8: {
       if (h.compression != kBiRgb) bad_format(src, "BMP palette image with bit fields");
       const std::uint32_t max_colours = 1u << h.bpp;
       if (colours_used == 0) colours_used = max_colours;
@@ -134,7 +140,9 @@ Header read_header(ByteReader& r) {
       h.channels = grey ? 1 : 3;
       break;
     }
-    case 16: case 24: case 32: {
+    case 16:
+    case 24:
+    case 32: {
       const bool bitfields = h.compression != kBiRgb;
       if (bitfields && h.bpp == 24) bad_format(src, "24-bit BMP with bit fields");
       if (!bitfields) {
@@ -145,11 +153,14 @@ Header read_header(ByteReader& r) {
         }
         h.masks[3] = 0;
       }
-      if (!h.masks[0] && !h.masks[1] && !h.masks[2]) bad_format(src, "BMP colour masks are all zero");
+      if (!h.masks[0] && !h.masks[1] && !h.masks[2])
+        bad_format(src, "BMP colour masks are all zero");
       h.channels = h.masks[3] ? 4 : 3;
       break;
     }
-    default: bad_format(src, "BMP bits per pixel " + std::to_string(h.bpp) + " is not 1, 4, 8, 16, 24 or 32");
+    default:
+      bad_format(src,
+                 "BMP bits per pixel " + std::to_string(h.bpp) + " is not 1, 4, 8, 16, 24 or 32");
   }
   return h;
 }
@@ -193,8 +204,9 @@ AnyImage decode_bmp(std::span<const std::byte> data, const Source& src) {
         const unsigned shift = unsigned(8 - h.bpp * (1 + x % per_byte));
         const std::size_t index = (row[x / per_byte] >> shift) & mask;
         if (index >= n_colours)
-          bad_format(src, "BMP palette index " + std::to_string(index) + " out of range (palette has " +
-                              std::to_string(n_colours) + " colours)");
+          bad_format(src, "BMP palette index " + std::to_string(index) +
+                              " out of range (palette has " + std::to_string(n_colours) +
+                              " colours)");
         if (h.channels == 1) {
           out[x] = h.palette[3 * index];
         } else {
@@ -249,7 +261,7 @@ std::vector<std::byte> encode_bmp(const AnyImage& image, const WriteOptions&, co
     put_u32le(out, 0x0000ff00);
     put_u32le(out, 0x000000ff);
     put_u32le(out, 0xff000000);
-    put_u32le(out, 0x73524742);  // LCS_sRGB
+    put_u32le(out, 0x73524742);                      // LCS_sRGB
     for (int i = 0; i < 12; ++i) put_u32le(out, 0);  // endpoints and gamma: unused for sRGB
   }
   if (ch == 1)

@@ -17,16 +17,19 @@ namespace {
 ImageFormat detect_or_throw(std::span<const std::byte> data, const detail::Source& src) {
   if (data.empty()) detail::bad_format(src, "the file is empty");
   if (auto f = detect_format(data)) return *f;
-  detail::fail(ErrorCode::BadFormat, src,
-               "not a PNG, JPEG, PNM or BMP file (unknown magic bytes)");
+  detail::fail(ErrorCode::BadFormat, src, "not a PNG, JPEG, PNM or BMP file (unknown magic bytes)");
 }
 
 AnyImage decode_as(ImageFormat f, std::span<const std::byte> data, const detail::Source& src) {
   switch (f) {
-    case ImageFormat::Png: return detail::decode_png(data, src);
-    case ImageFormat::Jpeg: return detail::decode_jpeg(data, src);
-    case ImageFormat::Pnm: return detail::decode_pnm(data, src);
-    case ImageFormat::Bmp: return detail::decode_bmp(data, src);
+    case ImageFormat::Png:
+      return detail::decode_png(data, src);
+    case ImageFormat::Jpeg:
+      return detail::decode_jpeg(data, src);
+    case ImageFormat::Pnm:
+      return detail::decode_pnm(data, src);
+    case ImageFormat::Bmp:
+      return detail::decode_bmp(data, src);
   }
   detail::bad_format(src, "unknown format");
 }
@@ -34,10 +37,14 @@ AnyImage decode_as(ImageFormat f, std::span<const std::byte> data, const detail:
 std::vector<std::byte> encode_as(const AnyImage& image, ImageFormat f, const WriteOptions& o,
                                  const detail::Target& dst) {
   switch (f) {
-    case ImageFormat::Png: return detail::encode_png(image, o, dst);
-    case ImageFormat::Jpeg: return detail::encode_jpeg(image, o, dst);
-    case ImageFormat::Pnm: return detail::encode_pnm(image, o, dst);
-    case ImageFormat::Bmp: return detail::encode_bmp(image, o, dst);
+    case ImageFormat::Png:
+      return detail::encode_png(image, o, dst);
+    case ImageFormat::Jpeg:
+      return detail::encode_jpeg(image, o, dst);
+    case ImageFormat::Pnm:
+      return detail::encode_pnm(image, o, dst);
+    case ImageFormat::Bmp:
+      return detail::encode_bmp(image, o, dst);
   }
   detail::fail(ErrorCode::InvalidArgument, dst, "unknown format");
 }
@@ -72,10 +79,14 @@ AnyImage decode_image(std::span<const std::byte> data, std::string_view name,
 ImageInfo decode_info(std::span<const std::byte> data, std::string_view name) {
   const detail::Source src{"decode_info", name, kDefaultImageLimitBytes};
   switch (detect_or_throw(data, src)) {
-    case ImageFormat::Png: return detail::png_info(data, src);
-    case ImageFormat::Jpeg: return detail::jpeg_info(data, src);
-    case ImageFormat::Pnm: return detail::pnm_info(data, src);
-    case ImageFormat::Bmp: return detail::bmp_info(data, src);
+    case ImageFormat::Png:
+      return detail::png_info(data, src);
+    case ImageFormat::Jpeg:
+      return detail::jpeg_info(data, src);
+    case ImageFormat::Pnm:
+      return detail::pnm_info(data, src);
+    case ImageFormat::Bmp:
+      return detail::bmp_info(data, src);
   }
   detail::bad_format(src, "unknown format");
 }

@@ -35,11 +35,16 @@ struct Layout {
 
 int file_channels(const spng_ihdr& h) {
   switch (h.color_type) {
-    case SPNG_COLOR_TYPE_GRAYSCALE: return 1;
-    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: return 2;
-    case SPNG_COLOR_TYPE_TRUECOLOR: return 3;
-    case SPNG_COLOR_TYPE_INDEXED: return 3;
-    default: return 4;
+    case SPNG_COLOR_TYPE_GRAYSCALE:
+      return 1;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      return 2;
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      return 3;
+    case SPNG_COLOR_TYPE_INDEXED:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -154,8 +159,9 @@ std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& opt
   h.bit_depth = image.depth() == Depth::U16 ? 16 : 8;
   h.color_type = color_types[image.channels()];
   auto check = [&](int e, std::string_view stage) {
-    if (e) fail(ErrorCode::Io, dst, std::string("PNG encoder: ") + std::string(stage) + ": " +
-                                        spng_strerror(e));
+    if (e)
+      fail(ErrorCode::Io, dst,
+           std::string("PNG encoder: ") + std::string(stage) + ": " + spng_strerror(e));
   };
   check(spng_set_ihdr(ctx.get(), &h), "header");
   check(spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,

@@ -14,7 +14,9 @@
 namespace vc::io::detail {
 namespace {
 
-bool is_space(int c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(int c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
 
 // Skips whitespace and comments ('#' to the end of the line).
 void skip_space(ByteReader& r) {
@@ -88,7 +90,8 @@ void read_ascii(ByteReader& r, const Header& h, Image<T>& img) {
         skip_space(r);
         if (r.at_end()) bad_format(r.source(), "truncated PNM raster");
         const int c = r.u8("PNM raster");
-        if (c != '0' && c != '1') bad_format(r.source(), "PBM raster holds a character other than 0 or 1");
+        if (c != '0' && c != '1')
+          bad_format(r.source(), "PBM raster holds a character other than 0 or 1");
         row[i] = c == '1' ? T(0) : T(255);
       } else {
         const std::uint32_t v = read_number(r, "sample", 65535);
@@ -126,7 +129,8 @@ void read_binary(ByteReader& r, const Header& h, Image<T>& img) {
 
 // The bytes the raster needs at least: exact for binary, one per sample for ASCII (a digit).
 std::uint64_t min_raster_bytes(const Header& h) {
-  const auto w = std::uint64_t(h.width), hh = std::uint64_t(h.height), c = std::uint64_t(h.channels);
+  const auto w = std::uint64_t(h.width), hh = std::uint64_t(h.height),
+             c = std::uint64_t(h.channels);
   if (h.kind == 4) return (w + 7) / 8 * hh;
   if (h.ascii()) return w * hh * c;
   return w * hh * c * (h.wide() ? 2 : 1);
@@ -139,14 +143,18 @@ AnyImage read_one(ByteReader& r) {
   if (min_raster_bytes(h) > r.remaining()) bad_format(r.source(), "truncated PNM raster");
   auto decode = [&]<class T>() {
     Image<T> img(h.width, h.height, h.channels);
-    if (h.ascii()) read_ascii(r, h, img);
-    else read_binary(r, h, img);
+    if (h.ascii())
+      read_ascii(r, h, img);
+    else
+      read_binary(r, h, img);
     return AnyImage(std::move(img));
   };
   return h.wide() ? decode.template operator()<u16>() : decode.template operator()<u8>();
 }
 
-void put_number(std::vector<std::byte>& out, std::uint32_t v) { put_text(out, std::to_string(v)); }
+void put_number(std::vector<std::byte>& out, std::uint32_t v) {
+  put_text(out, std::to_string(v));
+}
 
 }  // namespace
 
@@ -174,12 +182,13 @@ std::vector<AnyImage> decode_pnm_all(std::span<const std::byte> data, const Sour
   do {
     out.push_back(read_one(r));
     // The images of one stream share the limit, so a stream of many cannot exhaust memory.
-    total += checked_image_bytes(src.op, file_subject(src.name), out.back().width(),
-                                 out.back().height(), out.back().channels(),
-                                 depth_bytes(out.back().depth()));
+    total +=
+        checked_image_bytes(src.op, file_subject(src.name), out.back().width(), out.back().height(),
+                            out.back().channels(), depth_bytes(out.back().depth()));
     if (total > src.limit_bytes)
-      fail(ErrorCode::LimitExceeded, src, "the images of the stream exceed the limit of " +
-                                              std::to_string(src.limit_bytes) + " bytes");
+      fail(ErrorCode::LimitExceeded, src,
+           "the images of the stream exceed the limit of " + std::to_string(src.limit_bytes) +
+               " bytes");
     skip_space(r);
   } while (!r.at_end());
   return out;

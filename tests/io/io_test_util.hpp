@@ -28,8 +28,8 @@ Image<T> make_pattern(Index w, Index h, int channels, std::uint32_t seed = 1) {
         s = s * 1664525u + 1013904223u;
         const double smooth = double((x * (c + 1) + y * (3 - c)) % (w + h)) / double(w + h);
         const double noise = double(s >> 8) / double(1u << 24);
-        img.at(x, y, c) = T(std::uint32_t((0.75 * smooth + 0.25 * noise) * maxv) &
-                            std::uint32_t(maxv));
+        img.at(x, y, c) =
+            T(std::uint32_t((0.75 * smooth + 0.25 * noise) * maxv) & std::uint32_t(maxv));
       }
   return img;
 }

@@ -26,8 +26,10 @@ TEST_P(PngRoundTrip, DecodesToTheSamePixels) {
     EXPECT_EQ(info.channels, channels);
     EXPECT_EQ(info.bit_depth, int(sizeof(T) * 8));
   };
-  if (depth == Depth::U8) check(make_pattern<u8>(37, 23, channels));
-  else check(make_pattern<u16>(37, 23, channels));
+  if (depth == Depth::U8)
+    check(make_pattern<u8>(37, 23, channels));
+  else
+    check(make_pattern<u16>(37, 23, channels));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllLayouts, PngRoundTrip,
@@ -100,8 +102,8 @@ std::vector<unsigned char> encode_raw(const RawPng& p) {
     for (std::size_t i = 0; i < p.alpha.size(); ++i) trns.type3_alpha[i] = p.alpha[i];
     spng_set_trns(ctx, &trns);
   }
-  const int e = spng_encode_image(ctx, p.rows.data(), p.rows.size(), SPNG_FMT_PNG,
-                                  SPNG_ENCODE_FINALIZE);
+  const int e =
+      spng_encode_image(ctx, p.rows.data(), p.rows.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
   EXPECT_EQ(e, 0) << spng_strerror(e);
   std::size_t len = 0;
   int err = 0;
