@@ -1,0 +1,81 @@
+#pragma once
+// The data that flows between the stages of one draw (internal; shared by the non-template
+// front end in src/pipeline and the rasteriser templates).
+
+#include <cstdint>
+#include <vector>
+
+#include "vc/core/pixel.hpp"
+
+namespace vc::pipeline::detail {
+
+// Shaded vertices: each is [x, y, z, w (clip space), varyings...], `stride` floats.
+struct VertexBuffer {
+  int varyings = 0;
+  int stride = 4;
+  std::vector<float> data;
+  const float* at(std::size_t i) const { return data.data() + i * std::size_t(stride); }
+  float* at(std::size_t i) { return data.data() + i * std::size_t(stride); }
+};
+
+// Sub-pixel precision of window coordinates: 8 bits, as GPUs (and D3D10+) use.
+inline constexpr int kSubPixelBits = 8;
+inline constexpr std::int64_t kSubPixel = std::int64_t(1) << kSubPixelBits;
+
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
+// A triangle ready to rasterise. Edge i (opposite vertex i) is
+//   E_i(X, Y) = a[i] X + b[i] Y + c[i]
+// in fixed-point window coordinates (X = x · 256); E_i > 0 inside (vertices are ordered
+// counter-clockwise in window space after setup). A sample is covered when
+// E_i - bias[i] >= 0 for all i: bias 0 on edges the top-left (here: left or bottom, y up)
+// rule gives to this triangle, 1 elsewhere.
+struct TriangleSetup {
+  std::int64_t a[3], b[3], c[3], bias[3];
+  PixelRect box;
+  float inv_area;      // 1 / (E_0 + E_1 + E_2)
+  float z0, dz1, dz2;  // window depth at vertex 0 (offset applied), z1 - z0, z2 - z0
+  float iw[3];         // 1 / w_clip per vertex
+  bool front;
+  std::uint32_t varyings;  // offset into Frame::varyings: v0[n], v1 - v0[n], v2 - v0[n]
+};
+
+struct LineSetup {
+  float x0, y0, z0, iw0, x1, y1, z1, iw1;  // window coordinates of the ends
+  int width;
+  bool bresenham;
+  PixelRect box;
+  std::uint32_t varyings;  // v0[n], v1 - v0[n]
+};
+
+struct PointSetup {
+  PixelRect box;  // the covered square, clamped
+  float z, iw;
+  std::uint32_t varyings;  // v[n]
+};
+
+enum class PrimKind : std::uint8_t { Triangle, Line, Point };
+struct PrimRef {
+  PrimKind kind;
+  std::uint32_t index;
+};
+
+inline constexpr int kTileSize = 64;
+
+// Everything the rasteriser needs for one draw; bins hold primitive ids in submission order.
+struct Frame {
+  int varying_count = 0;
+  std::vector<TriangleSetup> triangles;
+  std::vector<LineSetup> lines;
+  std::vector<PointSetup> points;
+  std::vector<PrimRef> prims;
+  std::vector<float> varyings;
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<std::vector<std::uint32_t>> bins;
+  PixelRect clip;  // framebuffer ∩ scissor
+};
+
+}  // namespace vc::pipeline::detail

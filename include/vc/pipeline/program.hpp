@@ -1,0 +1,70 @@
+#pragma once
+// Programs: shaders are C++. A program is a type P with
+//
+//   struct P {
+//     struct Uniforms { ... };                // anything; passed by const reference
+//     struct Varyings { float ...; };         // trivially copyable, floats only (Vec2/3/4 ok)
+//     static constexpr bool may_discard = false;   // fragment() may return false
+//     static constexpr bool writes_depth = false;  // fragment() sets ctx.frag_depth
+//     static constexpr std::uint64_t flat_mask = 0; // optional: bit i = float i of Varyings
+//                                                   // is flat (provoking vertex's value)
+//     Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const;  // clip position
+//     bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
+//                   Vec4& colour) const;    // false = discard
+//   };
+//
+// The pipeline is a template over P (draw<P>), so both shaders are inlined into the vertex
+// loop and the rasteriser's inner loop. Fragments are shaded in 2×2 quads; ctx.dx/ctx.dy give
+// the quad's (coarse) derivatives of any varying, as GLSL dFdx/dFdy, for texture LOD.
+
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "vc/math/vec.hpp"
+
+namespace vc::pipeline {
+
+// The most floats a Varyings struct may hold (as GL_MAX_VARYING_COMPONENTS = 64).
+inline constexpr int kMaxVaryingFloats = 64;
+
+template <class V>
+struct FragmentContext {
+  // The four fragments of this 2×2 quad: 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1),
+  // 3 = (x+1, y+1); some may be helpers outside the primitive (their varyings extrapolated).
+  const V* quad = nullptr;
+  int lane = 0;
+  math::Vec4 frag_coord{};  // window x + 0.5, y + 0.5, z in [0, 1], 1/w_clip (gl_FragCoord)
+  bool front_facing = true;
+  float frag_depth = 0.f;  // initialised to frag_coord.z; written by writes_depth programs
+
+  // ∂m/∂x and ∂m/∂y over the quad (GLSL dFdxCoarse/dFdyCoarse).
+  template <class T>
+  T dx(T V::*m) const {
+    return quad[1].*m - quad[0].*m;
+  }
+  template <class T>
+  T dy(T V::*m) const {
+    return quad[2].*m - quad[0].*m;
+  }
+};
+
+namespace detail {
+template <class P>
+constexpr std::uint64_t flat_mask_of() {
+  if constexpr (requires { P::flat_mask; })
+    return P::flat_mask;
+  else
+    return 0;
+}
+template <class P>
+constexpr int varying_floats() {
+  using V = typename P::Varyings;
+  static_assert(std::is_trivially_copyable_v<V>, "Varyings must be trivially copyable");
+  if constexpr (std::is_empty_v<V>) return 0;
+  static_assert(sizeof(V) % sizeof(float) == 0, "Varyings must hold floats only");
+  return int(sizeof(V) / sizeof(float));
+}
+}  // namespace detail
+
+}  // namespace vc::pipeline

@@ -1,0 +1,49 @@
+#pragma once
+// Sampler: how a texture is read, as GL's sampler object (OpenGL 4.5 spec §8.14): wrap modes,
+// magnification and minification filters with the four mipmap modes, level of detail from
+// the screen-space derivatives of the texture coordinates, LOD bias and clamp.
+
+#include "vc/math/vec.hpp"
+#include "vc/pipeline/texture.hpp"
+
+namespace vc::pipeline {
+
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat, ClampToBorder };
+enum class Filter { Nearest, Linear };
+enum class MipmapMode { None, Nearest, Linear };  // none: level 0 (base) only
+
+struct Sampler {
+  Wrap wrap_s = Wrap::Repeat;
+  Wrap wrap_t = Wrap::Repeat;
+  Filter mag_filter = Filter::Linear;
+  Filter min_filter = Filter::Nearest;     // GL_NEAREST_MIPMAP_LINEAR is GL's default:
+  MipmapMode mipmap = MipmapMode::Linear;  // min_filter Nearest + mipmap Linear
+  math::Vec4 border_colour{0.f, 0.f, 0.f, 0.f};
+  float lod_bias = 0.f;
+  float min_lod = -1000.f;
+  float max_lod = 1000.f;
+};
+
+// The texel index along one axis for an integer texel coordinate i of a side of n texels
+// under a wrap mode; -1 means "outside: use the border colour" (ClampToBorder only).
+int wrap_index(int i, int n, Wrap mode);
+
+// λ = log2(ρ) with ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texels of level 0 (GL §8.14.1, the
+// scale factor ρ from the length of each derivative vector). du_dx etc. are derivatives of the
+// normalised coordinates (s, t) per pixel. Returns -inf for zero derivatives.
+float texture_lod(const Texture2D& texture, math::Vec2 d_dx, math::Vec2 d_dy);
+
+// Samples `texture` at normalised coordinates st with level of detail λ (before bias and
+// clamp, which this function applies: λ' = clamp(λ + lod_bias, min_lod, max_lod)). GL's
+// magnification/minification switch: magnify when λ' <= c, with c = 0.5 for a linear
+// magnification filter with nearest-filtered mipmaps, else 0. Throws nothing; an empty texture
+// samples as (0, 0, 0, 1).
+math::Vec4 sample_lod(const Texture2D& texture, const Sampler& sampler, math::Vec2 st, float lod);
+
+// sample_lod with λ from the derivatives (texture() in GLSL, given dFdx/dFdy of st).
+inline math::Vec4 sample(const Texture2D& texture, const Sampler& sampler, math::Vec2 st,
+                         math::Vec2 d_dx, math::Vec2 d_dy) {
+  return sample_lod(texture, sampler, st, texture_lod(texture, d_dx, d_dy));
+}
+
+}  // namespace vc::pipeline

@@ -1,0 +1,98 @@
+#include "vc/pipeline/sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vc::pipeline {
+
+using math::Vec2;
+using math::Vec4;
+
+int wrap_index(int i, int n, Wrap mode) {
+  switch (mode) {
+    case Wrap::Repeat: {
+      const int r = i % n;
+      return r < 0 ? r + n : r;
+    }
+    case Wrap::ClampToEdge:
+      return std::clamp(i, 0, n - 1);
+    case Wrap::ClampToBorder:
+      return i < 0 || i >= n ? -1 : i;
+    case Wrap::MirroredRepeat: {
+      // GL: mirror(a) = a >= 0 ? a : -(1 + a); i' = (n - 1) - mirror((i mod 2n) - n).
+      int m = i % (2 * n);
+      if (m < 0) m += 2 * n;
+      const int a = m - n;
+      return (n - 1) - (a >= 0 ? a : -(1 + a));
+    }
+  }
+  return 0;
+}
+
+float texture_lod(const Texture2D& texture, Vec2 d_dx, Vec2 d_dy) {
+  if (texture.empty()) return 0.f;
+  const float w = float(texture.width()), h = float(texture.height());
+  const float ax = d_dx.x * w, ay = d_dx.y * h, bx = d_dy.x * w, by = d_dy.y * h;
+  const float rho2 = std::max(ax * ax + ay * ay, bx * bx + by * by);
+  // log2(sqrt(r)) = 0.5 log2(r); log2(0) = -inf selects magnification.
+  return 0.5f * std::log2(rho2);
+}
+
+namespace {
+
+// Clamp a float texel coordinate into int range before flooring (huge or NaN coordinates
+// must not overflow); the wrap then brings it into the texture.
+int floor_to_int(float v) {
+  if (!(v == v)) return 0;
+  v = std::clamp(v, -1.0e9f, 1.0e9f);
+  return int(std::floor(v));
+}
+
+Vec4 texel(const Texture2D& t, const Sampler& s, int level, int i, int j) {
+  const int w = int(t.width(level)), h = int(t.height(level));
+  const int x = wrap_index(i, w, s.wrap_s), y = wrap_index(j, h, s.wrap_t);
+  if (x < 0 || y < 0) return s.border_colour;
+  return t.fetch(level, x, y);
+}
+
+Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filter f) {
+  const float u = st.x * float(t.width(level)), v = st.y * float(t.height(level));
+  if (f == Filter::Nearest) return texel(t, s, level, floor_to_int(u), floor_to_int(v));
+  const float uu = u - 0.5f, vv = v - 0.5f;
+  const int i0 = floor_to_int(uu), j0 = floor_to_int(vv);
+  const float a = uu - std::floor(uu), b = vv - std::floor(vv);
+  const Vec4 t00 = texel(t, s, level, i0, j0), t10 = texel(t, s, level, i0 + 1, j0);
+  const Vec4 t01 = texel(t, s, level, i0, j0 + 1), t11 = texel(t, s, level, i0 + 1, j0 + 1);
+  return (t00 * (1.f - a) + t10 * a) * (1.f - b) + (t01 * (1.f - a) + t11 * a) * b;
+}
+
+}  // namespace
+
+Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
+  if (t.empty()) return {0.f, 0.f, 0.f, 1.f};
+  float lambda = lod + s.lod_bias;
+  if (!(lambda == lambda)) lambda = 0.f;
+  lambda = std::clamp(lambda, s.min_lod, s.max_lod);
+  const bool linear_mag_nearest_mip = s.mag_filter == Filter::Linear &&
+                                      s.min_filter == Filter::Nearest &&
+                                      s.mipmap != MipmapMode::None;
+  const float c = linear_mag_nearest_mip ? 0.5f : 0.f;
+  if (lambda <= c) return filter_level(t, s, 0, st, s.mag_filter);
+  if (s.mipmap == MipmapMode::None) return filter_level(t, s, 0, st, s.min_filter);
+  const int q = t.levels() - 1;  // the last level (level_base = 0, level_max = levels - 1)
+  if (s.mipmap == MipmapMode::Nearest) {
+    // GL: d = ceil(λ + 1/2) - 1 for λ > 1/2, else 0; clamped to q.
+    int d = lambda > 0.5f ? int(std::ceil(lambda + 0.5f)) - 1 : 0;
+    d = std::min(d, q);
+    return filter_level(t, s, d, st, s.min_filter);
+  }
+  if (lambda >= float(q)) return filter_level(t, s, q, st, s.min_filter);
+  const int d1 = int(std::floor(lambda));
+  const float frac = lambda - float(d1);
+  const Vec4 a = filter_level(t, s, d1, st, s.min_filter);
+  const Vec4 b = filter_level(t, s, d1 + 1, st, s.min_filter);
+  return a * (1.f - frac) + b * frac;
+}
+
+}  // namespace vc::pipeline
