@@ -14,6 +14,7 @@
 
 #include "vc/core/error.hpp"
 #include "vc/math/mat.hpp"
+#include "vc/math/print.hpp"
 #include "vc/math/quaternion.hpp"
 #include "vc/math/vec.hpp"
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -134,6 +135,12 @@ TEST(Mat, ColumnMajorLayoutMatchesOpenGLOrder) {
   // The same 16 floats mean the same matrix to GLM (glm::make_mat4 reads column-major).
   glm::mat4 g = glm::make_mat4(m.data());
   EXPECT_EQ(from_glm(g), m);
+}
+
+TEST(Mat, PrintsRowByRow) {
+  std::ostringstream os;
+  os << Mat2::from_rows(Vec2(1, 2), Vec2(3, 4)) << ' ' << Vec3i(1, -2, 3);
+  EXPECT_EQ(os.str(), "[(1, 2); (3, 4)] (1, -2, 3)");
 }
 
 TEST(Mat, UpperLeftAndEmbedding) {

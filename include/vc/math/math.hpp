@@ -6,6 +6,7 @@
 #include "vc/math/camera.hpp"
 #include "vc/math/geometry.hpp"
 #include "vc/math/mat.hpp"
+#include "vc/math/print.hpp"
 #include "vc/math/projection.hpp"
 #include "vc/math/quaternion.hpp"
 #include "vc/math/transform.hpp"
