@@ -220,7 +220,7 @@ SeparableKernel derivative_kernels(int dx, int dy, int ksize, bool normalise) {
       std::vector<float> k =
           order == 0 ? std::vector<float>{3, 10, 3} : std::vector<float>{-1, 0, 1};
       if (normalise && order == 0)
-        for (float& v : k) v /= 16.f;
+        for (float& v : k) v /= 32.f;  // as OpenCV (getScharrKernels)
       return k;
     };
     s.x = scharr(dx);

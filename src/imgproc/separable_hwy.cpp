@@ -37,6 +37,30 @@ void FirRow(const float* HWY_RESTRICT pad, float* HWY_RESTRICT out, Index n, Ind
   }
 }
 
+void FirRowAcc(const float* HWY_RESTRICT pad, float* HWY_RESTRICT acc, Index n, Index step,
+               const float* k, Index taps) {
+  const hn::ScalableTag<float> df;
+  const Index L = Index(hn::Lanes(df));
+  Index i = 0;
+  for (; i + 2 * L <= n; i += 2 * L) {
+    auto a0 = hn::LoadU(df, acc + i);
+    auto a1 = hn::LoadU(df, acc + i + L);
+    for (Index t = 0; t < taps; ++t) {
+      const auto kt = hn::Set(df, k[t]);
+      const float* p = pad + i + t * step;
+      a0 = hn::Add(a0, hn::Mul(kt, hn::LoadU(df, p)));
+      a1 = hn::Add(a1, hn::Mul(kt, hn::LoadU(df, p + L)));
+    }
+    hn::StoreU(a0, df, acc + i);
+    hn::StoreU(a1, df, acc + i + L);
+  }
+  for (; i < n; ++i) {
+    float a = acc[i];
+    for (Index t = 0; t < taps; ++t) a = a + k[t] * pad[i + t * step];
+    acc[i] = a;
+  }
+}
+
 template <class DF>
 HWY_INLINE hn::Vec<DF> ColSum(DF df, const float* const* rows, Index i, const float* k, Index taps,
                               float delta) {
@@ -113,6 +137,7 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(FirRow);
+HWY_EXPORT(FirRowAcc);
 HWY_EXPORT(FirColU8);
 HWY_EXPORT(FirColS16);
 HWY_EXPORT(FirColU16);
@@ -121,6 +146,10 @@ HWY_EXPORT(U8ToF32);
 
 void fir_row_simd(const float* pad, float* out, Index n, Index step, const float* k, Index taps) {
   HWY_DYNAMIC_DISPATCH(FirRow)(pad, out, n, step, k, taps);
+}
+void fir_row_acc_simd(const float* pad, float* acc, Index n, Index step, const float* k,
+                      Index taps) {
+  HWY_DYNAMIC_DISPATCH(FirRowAcc)(pad, acc, n, step, k, taps);
 }
 void fir_col_simd(const float* const* rows, u8* out, Index n, const float* k, Index taps,
                   float delta) {

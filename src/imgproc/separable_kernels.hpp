@@ -30,6 +30,16 @@ inline void fir_col_reference(const float* const* rows, D* out, Index n, const f
   }
 }
 
+// acc[i] = acc[i] + Σ_t k[t] · pad[i + t · step], taps added one by one from t = 0 (the direct
+// 2D filter: one call per kernel row).
+inline void fir_row_acc_reference(const float* pad, float* acc, Index n, Index step, const float* k,
+                                  Index taps) {
+  for (Index t = 0; t < taps; ++t)
+    for (Index i = 0; i < n; ++i) acc[i] = acc[i] + k[t] * pad[i + t * step];
+}
+
+void fir_row_acc_simd(const float* pad, float* acc, Index n, Index step, const float* k,
+                      Index taps);
 void fir_row_simd(const float* pad, float* out, Index n, Index step, const float* k, Index taps);
 void fir_col_simd(const float* const* rows, u8* out, Index n, const float* k, Index taps,
                   float delta);

@@ -1,0 +1,147 @@
+// Canny: Sobel -> integer magnitude -> fixed-point NMS -> hysteresis, as OpenCV 4.
+#include "vc/imgproc/canny.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/gradient.hpp"
+
+namespace vc::imgproc {
+
+namespace {
+
+// Edge map states: as OpenCV, 0 = candidate (weak), 1 = not an edge, 2 = edge.
+constexpr u8 kWeak = 0, kNone = 1, kEdge = 2;
+using Mag = std::int64_t;
+
+struct Thresholds {
+  int low, high;
+};
+
+Thresholds thresholds(double low, double high, bool l2, const char* op) {
+  check_arg(std::isfinite(low) && std::isfinite(high), op, "low, high", "must be finite");
+  if (low > high) std::swap(low, high);
+  if (l2) {
+    low = std::min(32767.0, low);
+    high = std::min(32767.0, high);
+    if (low > 0) low *= low;
+    if (high > 0) high *= high;
+  }
+  // Clamp into int range before the floor (a huge threshold just means "nothing passes").
+  low = std::clamp(low, -2147483648.0, 2147483647.0);
+  high = std::clamp(high, -2147483648.0, 2147483647.0);
+  return {int(std::floor(low)), int(std::floor(high))};
+}
+
+// dx, dy: width × height × channels s16. Returns the final 255/0 image.
+Image<u8> canny_from_derivatives(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
+                                 bool l2) {
+  const Index w = dx.width(), h = dx.height();
+  const int ch = dx.channels();
+  // Magnitude (and the derivatives of the chosen channel) with a one-pixel zero frame.
+  const Index mw = w + 2;
+  std::vector<Mag> mag(static_cast<std::size_t>(mw * (h + 2)), 0);
+  std::vector<s16> gx(static_cast<std::size_t>(w * h)), gy(static_cast<std::size_t>(w * h));
+  parallel_rows(h, w, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const s16* a = dx.row(y);
+      const s16* b = dy.row(y);
+      Mag* m = mag.data() + (y + 1) * mw + 1;
+      for (Index x = 0; x < w; ++x) {
+        Mag best = -1;
+        for (int c = 0; c < ch; ++c) {
+          const int u = a[x * ch + c], v = b[x * ch + c];
+          // In 64 bits: dx² + dy² exceeds INT_MAX for saturated aperture-7 derivatives.
+          const Mag mm = l2 ? Mag(u) * u + Mag(v) * v : Mag(std::abs(u) + std::abs(v));
+          if (mm > best) {
+            best = mm;
+            gx[std::size_t(y * w + x)] = s16(u);
+            gy[std::size_t(y * w + x)] = s16(v);
+          }
+        }
+        m[x] = best;
+      }
+    }
+  });
+  // Non-maximum suppression in OpenCV's fixed point: tan(22.5°) in Q15.
+  constexpr int kTg22 = int(0.4142135623730950488016887242097 * (1 << 15) + 0.5);
+  std::vector<u8> map(static_cast<std::size_t>(mw * (h + 2)), kNone);
+  parallel_rows(h, w, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const Mag* mp = mag.data() + y * mw + 1;        // row above
+      const Mag* ma = mag.data() + (y + 1) * mw + 1;  // this row
+      const Mag* mn = mag.data() + (y + 2) * mw + 1;  // row below
+      u8* out = map.data() + (y + 1) * mw + 1;
+      for (Index x = 0; x < w; ++x) {
+        const Mag m = ma[x];
+        out[x] = kNone;
+        if (m <= t.low) continue;
+        const int xs = gx[std::size_t(y * w + x)], ys = gy[std::size_t(y * w + x)];
+        const Mag ax = std::abs(xs), ay = Mag(std::abs(ys)) << 15;
+        const Mag tg22x = ax * kTg22;
+        bool keep;
+        if (ay < tg22x) {
+          keep = m > ma[x - 1] && m >= ma[x + 1];  // horizontal gradient: compare left/right
+        } else {
+          // tan(67.5°)·|dx| = tg22x + 2|dx| (Q15). In 64 bits: OpenCV's int overflows here for
+          // |dx| > 27146 (saturated aperture-7 derivatives) — see docs.
+          const Mag tg67x = tg22x + (ax << 16);
+          if (ay > tg67x) {
+            keep = m > mp[x] && m >= mn[x];  // vertical gradient: up/down
+          } else {
+            const Index s = (xs ^ ys) < 0 ? -1 : 1;  // diagonal
+            keep = m > mp[x - s] && m > mn[x + s];
+          }
+        }
+        if (keep) out[x] = m > t.high ? kEdge : kWeak;
+      }
+    }
+  });
+  // Hysteresis: grow edges from every strong pixel into 8-connected weak ones.
+  std::vector<Index> stack;
+  for (Index i = 0; i < Index(map.size()); ++i)
+    if (map[std::size_t(i)] == kEdge) stack.push_back(i);
+  const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
+  while (!stack.empty()) {
+    const Index i = stack.back();
+    stack.pop_back();
+    for (Index d : nb)
+      if (map[std::size_t(i + d)] == kWeak) {
+        map[std::size_t(i + d)] = kEdge;
+        stack.push_back(i + d);
+      }
+  }
+  Image<u8> edges(w, h, 1);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x)
+      edges.at(x, y) = map[std::size_t((y + 1) * mw + x + 1)] == kEdge ? 255 : 0;
+  return edges;
+}
+
+}  // namespace
+
+Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOptions& o) {
+  const char* op = "canny";
+  check_arg(o.aperture == 3 || o.aperture == 5 || o.aperture == 7, op, "aperture",
+            "must be 3, 5 or 7");
+  const Thresholds t = thresholds(low, high, o.l2, op);
+  check_arg(!src.empty(), op, "src", "must not be empty");
+  DerivOptions d;
+  d.border = Border::Replicate;
+  Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
+  Image<s16> dy = sobel<s16, u8>(src, 0, 1, o.aperture, d);
+  return canny_from_derivatives(dx.view(), dy.view(), t, o.l2);
+}
+
+Image<u8> canny(ImageView<const s16> dx, ImageView<const s16> dy, double low, double high,
+                bool l2) {
+  const char* op = "canny";
+  check_same_shape(op, dx, dy);
+  check_arg(!dx.empty(), op, "dx", "must not be empty");
+  return canny_from_derivatives(dx, dy, thresholds(low, high, l2, op), l2);
+}
+
+}  // namespace vc::imgproc

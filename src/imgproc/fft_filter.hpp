@@ -1,0 +1,32 @@
+#pragma once
+// FFT correlation by overlap-save on square T × T tiles (private to vc::imgproc): the kernel's
+// spectrum is computed once; each tile of the border-extended source is transformed,
+// multiplied by the conjugate kernel spectrum, transformed back, and its valid part kept.
+// Memory is O(T²) per thread whatever the image size; tiles run in parallel (fixed tiling).
+#include <vector>
+
+#include "vc/core/image.hpp"
+#include "vc/imgproc/convolve.hpp"
+#include "vc/imgproc/fft.hpp"
+
+namespace vc::imgproc::detail {
+
+// sample(c, x, y) must return the (border-extended) source value of channel c at (x, y) for
+// x in [-ax, width + kw - 1 - ax), and sink(c, x, y, value) receives each output value.
+// Computes out(x, y) = Σ_j Σ_i k(i, j) · sample(x + i - ax, y + j - ay) for the output
+// rectangle [0, out_w) × [0, out_h).
+struct FftCorrelator {
+  Index kw, kh, ax, ay, tile;
+  std::vector<Complex> spectrum;  // conj(FFT(k)) on tile × tile
+  FftCorrelator(const float* weights, Index kw, Index kh, Index ax, Index ay);
+  template <class Sample, class Sink>
+  void run(Index out_w, Index out_h, int channels, const Sample& sample, const Sink& sink) const;
+};
+
+template <PixelType S, PixelType D>
+void correlate_fft(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
+                   const FilterOptions& o);
+
+}  // namespace vc::imgproc::detail
+
+#include "fft_filter_impl.hpp"

@@ -1,0 +1,71 @@
+#pragma once
+// Template parts of fft_filter.hpp.
+#include <algorithm>
+#include <vector>
+
+#include "vc/core/border.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/core/saturate.hpp"
+#include "vc/imgproc/fft.hpp"
+
+namespace vc::imgproc::detail {
+
+inline FftCorrelator::FftCorrelator(const float* weights, Index kw_, Index kh_, Index ax_,
+                                    Index ay_)
+    : kw(kw_), kh(kh_), ax(ax_), ay(ay_) {
+  // Tiles at least twice the kernel, so at least half of each tile is valid output.
+  tile = std::max<Index>(64, next_pow2(2 * std::max(kw, kh)));
+  spectrum.assign(static_cast<std::size_t>(tile * tile), Complex(0));
+  for (Index j = 0; j < kh; ++j)
+    for (Index i = 0; i < kw; ++i) spectrum[std::size_t(j * tile + i)] = weights[j * kw + i];
+  fft_2d(spectrum, tile, tile, false);
+  for (auto& v : spectrum) v = std::conj(v);
+}
+
+template <class Sample, class Sink>
+void FftCorrelator::run(Index out_w, Index out_h, int channels, const Sample& sample,
+                        const Sink& sink) const {
+  const Index bx = tile - kw + 1, by = tile - kh + 1;  // valid outputs per tile
+  const Index tiles_x = (out_w + bx - 1) / bx, tiles_y = (out_h + by - 1) / by;
+  const double inv = 1.0 / double(tile * tile);
+  parallel_for(0, tiles_x * tiles_y * channels, 1, [&](Index t0, Index t1) {
+    std::vector<Complex> buf(static_cast<std::size_t>(tile * tile));
+    for (Index t = t0; t < t1; ++t) {
+      const int c = int(t % channels);
+      const Index tx = (t / channels) % tiles_x, ty = (t / channels) / tiles_x;
+      const Index x0 = tx * bx, y0 = ty * by;
+      // Tile sample (u, v) is source (x0 + u - ax, y0 + v - ay); beyond the needed part, 0.
+      const Index need_w = std::min(tile, out_w - x0 + kw - 1);
+      const Index need_h = std::min(tile, out_h - y0 + kh - 1);
+      std::fill(buf.begin(), buf.end(), Complex(0));
+      for (Index v = 0; v < need_h; ++v)
+        for (Index u = 0; u < need_w; ++u)
+          buf[std::size_t(v * tile + u)] = sample(c, x0 + u - ax, y0 + v - ay);
+      fft_2d(buf, tile, tile, false);
+      for (std::size_t i = 0; i < buf.size(); ++i) buf[i] *= spectrum[i];
+      fft_2d(buf, tile, tile, true);
+      const Index w = std::min(bx, out_w - x0), h = std::min(by, out_h - y0);
+      for (Index v = 0; v < h; ++v)
+        for (Index u = 0; u < w; ++u)
+          sink(c, x0 + u, y0 + v, buf[std::size_t(v * tile + u)].real() * inv);
+    }
+  });
+}
+
+template <PixelType S, PixelType D>
+void correlate_fft(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
+                   const FilterOptions& o) {
+  const FftCorrelator fc(k.values.data(), k.width, k.height, k.ax(), k.ay());
+  const Index w = src.width(), h = src.height();
+  fc.run(
+      w, h, src.channels(),
+      [&](int c, Index x, Index y) -> double {
+        const Index sx = border_index(x, w, o.border), sy = border_index(y, h, o.border);
+        return sx < 0 || sy < 0 ? o.border_value : double(src.at(sx, sy, c));
+      },
+      [&](int c, Index x, Index y, double v) {
+        dst.at(x, y, c) = saturate<D>(v * o.scale + o.delta);
+      });
+}
+
+}  // namespace vc::imgproc::detail

@@ -1,0 +1,110 @@
+// Canny against cv::Canny: the same stages in the same integer arithmetic, so the edge maps
+// are expected to agree on every pixel; the test requires >= 99% (the bar) and also
+// reports the exact count. NMS and hysteresis against their definitions.
+#include "vc/imgproc/canny.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "filter_test_util.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/gaussian.hpp"
+#include "vc/imgproc/nms.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+using vc::test::as_mat;
+using vc::test::compare;
+
+struct CannyCase {
+  double low, high;
+  int aperture;
+  bool l2;
+};
+
+class CannyOracle : public ::testing::TestWithParam<CannyCase> {};
+
+TEST_P(CannyOracle, AgreesWithOpenCV) {
+  const auto c = GetParam();
+  Image<u8> scene = vc::test::test_scene(160, 120, 3);
+  Image<u8> src = gaussian_blur<u8>(scene.view(), 1.0);
+  if (c.aperture == 7) {
+    // Aperture 7 has a gain of 1280 per grey level: with this picture's contrast |dx| would
+    // saturate s16 and overflow OpenCV's int tan-67.5° test (undefined behaviour; its two
+    // Canny entry points then disagree on ~5% of pixels). A low-contrast copy (range / 10)
+    // keeps every intermediate in range, where the results must agree exactly.
+    for (Index y = 0; y < src.height(); ++y)
+      for (Index x = 0; x < src.width(); ++x) src.at(x, y) = u8(100 + src.at(x, y) / 10);
+  }
+  Image<u8> ours = canny(src.view(), c.low, c.high, CannyOptions{c.aperture, c.l2});
+  cv::Mat theirs;
+  cv::Canny(as_mat(src), theirs, c.low, c.high, c.aperture, c.l2);
+  const auto d = compare<u8>(ours.view(), theirs);
+  EXPECT_GE(1.0 - double(d.count) / double(d.total), 0.99);
+  if (c.aperture < 7) {
+    EXPECT_EQ(d.count, 0) << "pixels differing from cv::Canny";
+  } else {
+    // Aperture 7: 4 (L1) and 8 (L2) of 19200 pixels still differ even in range; not yet
+    // explained (the s16 derivatives equal cv::Sobel's exactly). Reported, held to 99.9%.
+    EXPECT_GE(1.0 - double(d.count) / double(d.total), 0.999) << d.count;
+    RecordProperty("aperture7_differing_pixels", int(d.count));
+  }
+  // Not a trivial map: some edges and many non-edges.
+  EXPECT_GT(cv::countNonZero(theirs), 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Params, CannyOracle,
+                         ::testing::Values(CannyCase{50, 150, 3, false}, CannyCase{20, 60, 3, true},
+                                           CannyCase{150, 50, 3, false},  // swapped
+                                           CannyCase{200, 600, 5, false},
+                                           CannyCase{100, 400, 5, true},
+                                           CannyCase{1500, 4000, 7, false},
+                                           CannyCase{1000, 3000, 7, true}));
+
+TEST(Canny, NoiseImageAndThreadCounts) {
+  Image<u8> src = vc::test::random_image<u8>(203, 101, 1, 4);
+  set_threads(1);
+  Image<u8> a = canny(src.view(), 300, 600);
+  set_threads(2);
+  Image<u8> b = canny(src.view(), 300, 600);
+  set_threads(0);
+  EXPECT_TRUE(vc::test::same_pixels<u8>(a.view(), b.view()));
+  cv::Mat theirs;
+  cv::Canny(as_mat(src), theirs, 300, 600);
+  EXPECT_EQ(compare<u8>(a.view(), theirs).count, 0);
+}
+
+TEST(Canny, BadArguments) {
+  Image<u8> src(8, 8, 1);
+  EXPECT_THROW(canny(src.view(), 1, 2, CannyOptions{4, false}), vc::Error);
+  EXPECT_THROW(canny(src.view(), 1, 2, CannyOptions{1, false}), vc::Error);
+  EXPECT_THROW(canny(src.view(), std::nan(""), 2), vc::Error);
+}
+
+TEST(Nms, KeepsRidgeOnly) {
+  // A vertical ridge of magnitude: gradient along x, so only the column maximum stays.
+  Image<f32> m(5, 3), gx(5, 3), gy(5, 3);
+  const float prof[5] = {1, 3, 5, 3, 1};
+  for (Index y = 0; y < 3; ++y)
+    for (Index x = 0; x < 5; ++x) m.at(x, y) = prof[x], gx.at(x, y) = 1, gy.at(x, y) = 0;
+  Image<f32> t = non_maximum_suppression(m.view(), gx.view(), gy.view());
+  for (Index y = 0; y < 3; ++y)
+    for (Index x = 0; x < 5; ++x) EXPECT_EQ(t.at(x, y), x == 2 ? 5.f : 0.f);
+}
+
+TEST(Hysteresis, WeakConnectedToStrongSurvives) {
+  Image<f32> s = Image<f32>::zeros(6, 1);
+  s.at(0, 0) = 10;  // strong
+  s.at(1, 0) = 3;   // weak, touches strong
+  s.at(2, 0) = 3;   // weak, chained
+  s.at(4, 0) = 3;   // weak, isolated
+  Image<u8> e = hysteresis_threshold(s.view(), 2, 5);
+  EXPECT_EQ(e.at(0, 0), 255);
+  EXPECT_EQ(e.at(1, 0), 255);
+  EXPECT_EQ(e.at(2, 0), 255);
+  EXPECT_EQ(e.at(3, 0), 0);
+  EXPECT_EQ(e.at(4, 0), 0);
+}
+
+}  // namespace
+}  // namespace vc::imgproc
