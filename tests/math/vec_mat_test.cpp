@@ -159,7 +159,11 @@ TEST(Mat, ProductsMatchGlm) {
   for (int i = 0; i < 300; ++i) {
     Mat4 a = rng.mat<4>(), b = rng.mat<4>();
     Vec4 v = rng.vec4();
-    EXPECT_LE(rel_error(a * b, from_glm(to_glm(a) * to_glm(b))), 1e-6);
+    // GLM's mat4 * mat4 sums column 0 first, as we do, and FMA contraction is off
+    // (-ffp-contract=off is global): the products agree bit for bit.
+    EXPECT_EQ(a * b, from_glm(to_glm(a) * to_glm(b)));
+    // GLM's mat4 * vec4 sums pairwise, (c0 v0 + c1 v1) + (c2 v2 + c3 v3), we sum in column
+    // order: the results differ by rounding only (a few ulps of the largest term).
     EXPECT_LE(rel_error(a * v, from_glm(to_glm(a) * to_glm(v))), 1e-6);
     EXPECT_LE(rel_error(v * a, from_glm(to_glm(v) * to_glm(a))), 1e-6);
     EXPECT_EQ(transpose(a), from_glm(glm::transpose(to_glm(a))));

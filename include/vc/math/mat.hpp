@@ -10,6 +10,7 @@
 #include <concepts>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "vc/core/error.hpp"
 #include "vc/math/vec.hpp"
@@ -131,12 +132,16 @@ constexpr Mat<N, T> operator/(const Mat<N, T>& a, std::type_identity_t<T> s) {
   return m;
 }
 
-// M v = sum over columns c of v_c * column c (summed in column order).
+// M v = sum over columns c of v_c * column c, summed in column order (as GLM, so results
+// agree bit for bit). Written as a pack expansion so it compiles to straight-line code.
 template <int N, class T>
-constexpr Vec<N, T> operator*(const Mat<N, T>& m, const Vec<N, T>& v) {
-  Vec<N, T> r = m.cols[0] * v[0];
-  for (int c = 1; c < N; ++c) r += m.cols[c] * v[c];
-  return r;
+VC_MATH_INLINE Vec<N, T> operator*(const Mat<N, T>& m, const Vec<N, T>& v) {
+  if constexpr (N == 2)
+    return m.cols[0] * v.x + m.cols[1] * v.y;
+  else if constexpr (N == 3)
+    return m.cols[0] * v.x + m.cols[1] * v.y + m.cols[2] * v.z;
+  else
+    return m.cols[0] * v.x + m.cols[1] * v.y + m.cols[2] * v.z + m.cols[3] * v.w;
 }
 
 // Row vector times matrix: v^T M (used for normals transformed by an inverse).
@@ -149,10 +154,11 @@ constexpr Vec<N, T> operator*(const Vec<N, T>& v, const Mat<N, T>& m) {
 
 // (A B) column c = A * (column c of B).
 template <int N, class T>
-constexpr Mat<N, T> operator*(const Mat<N, T>& a, const Mat<N, T>& b) {
-  Mat<N, T> m;
-  for (int c = 0; c < N; ++c) m.cols[c] = a * b.cols[c];
-  return m;
+VC_MATH_INLINE Mat<N, T> operator*(const Mat<N, T>& a, const Mat<N, T>& b) {
+  return [&]<int... C>(std::integer_sequence<int, C...>) {
+    return Mat<N, T>((a * b.cols[C])...);
+  }
+  (std::make_integer_sequence<int, N>{});
 }
 
 template <int N, class T>

@@ -12,8 +12,17 @@
 #include <cstddef>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "vc/core/error.hpp"
+
+// Small hot functions (component-wise operators, dot, M * v) are forced inline: GCC's -O2
+// heuristics otherwise leave Mat4 * Mat4 as four out-of-line calls, 2-3× slower than GLM.
+#if defined(__GNUC__) || defined(__clang__)
+#define VC_MATH_INLINE [[gnu::always_inline]] constexpr
+#else
+#define VC_MATH_INLINE constexpr
+#endif
 
 namespace vc::math {
 
@@ -122,80 +131,93 @@ static_assert(sizeof(Vec3) == 3 * sizeof(float) && std::is_trivially_copyable_v<
 static_assert(sizeof(Vec4d) == 4 * sizeof(double) && std::is_trivially_copyable_v<Vec4d>);
 
 namespace detail {
-// Applies f to each component index; the result is a new vector of f(i).
+// Component-wise maps, written out per N (no loop, no index arithmetic) so that they stay
+// small enough for the inliner and compile to straight-line SIMD-friendly code.
 template <int N, class T, class F>
-constexpr Vec<N, T> generate(F&& f) {
-  Vec<N, T> r;
-  for (int i = 0; i < N; ++i) r[i] = f(i);
-  return r;
+VC_MATH_INLINE Vec<N, T> map(const Vec<N, T>& a, F f) {
+  if constexpr (N == 2)
+    return {T(f(a.x)), T(f(a.y))};
+  else if constexpr (N == 3)
+    return {T(f(a.x)), T(f(a.y)), T(f(a.z))};
+  else
+    return {T(f(a.x)), T(f(a.y)), T(f(a.z)), T(f(a.w))};
+}
+template <int N, class T, class F>
+VC_MATH_INLINE Vec<N, T> zip(const Vec<N, T>& a, const Vec<N, T>& b, F f) {
+  if constexpr (N == 2)
+    return {T(f(a.x, b.x)), T(f(a.y, b.y))};
+  else if constexpr (N == 3)
+    return {T(f(a.x, b.x)), T(f(a.y, b.y)), T(f(a.z, b.z))};
+  else
+    return {T(f(a.x, b.x)), T(f(a.y, b.y)), T(f(a.z, b.z)), T(f(a.w, b.w))};
 }
 }  // namespace detail
 
 // ---- Component-wise arithmetic (as GLSL: vector op vector, vector op scalar, scalar op vector).
 
 template <int N, class T>
-constexpr Vec<N, T> operator+(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return a[i] + b[i]; });
+VC_MATH_INLINE Vec<N, T> operator+(const Vec<N, T>& a, const Vec<N, T>& b) {
+  return detail::zip(a, b, [](T p, T q) { return p + q; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator-(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return a[i] - b[i]; });
+VC_MATH_INLINE Vec<N, T> operator-(const Vec<N, T>& a, const Vec<N, T>& b) {
+  return detail::zip(a, b, [](T p, T q) { return p - q; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator*(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return a[i] * b[i]; });
+VC_MATH_INLINE Vec<N, T> operator*(const Vec<N, T>& a, const Vec<N, T>& b) {
+  return detail::zip(a, b, [](T p, T q) { return p * q; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator/(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return a[i] / b[i]; });
+VC_MATH_INLINE Vec<N, T> operator/(const Vec<N, T>& a, const Vec<N, T>& b) {
+  return detail::zip(a, b, [](T p, T q) { return p / q; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator*(const Vec<N, T>& a, std::type_identity_t<T> s) {
-  return detail::generate<N, T>([&](int i) { return a[i] * s; });
+VC_MATH_INLINE Vec<N, T> operator*(const Vec<N, T>& a, std::type_identity_t<T> s) {
+  return detail::map(a, [s](T p) { return p * s; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator*(std::type_identity_t<T> s, const Vec<N, T>& a) {
-  return detail::generate<N, T>([&](int i) { return s * a[i]; });
+VC_MATH_INLINE Vec<N, T> operator*(std::type_identity_t<T> s, const Vec<N, T>& a) {
+  return detail::map(a, [s](T p) { return s * p; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator/(const Vec<N, T>& a, std::type_identity_t<T> s) {
-  return detail::generate<N, T>([&](int i) { return a[i] / s; });
+VC_MATH_INLINE Vec<N, T> operator/(const Vec<N, T>& a, std::type_identity_t<T> s) {
+  return detail::map(a, [s](T p) { return p / s; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator+(const Vec<N, T>& a, std::type_identity_t<T> s) {
-  return detail::generate<N, T>([&](int i) { return a[i] + s; });
+VC_MATH_INLINE Vec<N, T> operator+(const Vec<N, T>& a, std::type_identity_t<T> s) {
+  return detail::map(a, [s](T p) { return p + s; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator-(const Vec<N, T>& a, std::type_identity_t<T> s) {
-  return detail::generate<N, T>([&](int i) { return a[i] - s; });
+VC_MATH_INLINE Vec<N, T> operator-(const Vec<N, T>& a, std::type_identity_t<T> s) {
+  return detail::map(a, [s](T p) { return p - s; });
 }
 template <int N, class T>
-constexpr Vec<N, T> operator-(const Vec<N, T>& a) {
-  return detail::generate<N, T>([&](int i) { return -a[i]; });
+VC_MATH_INLINE Vec<N, T> operator-(const Vec<N, T>& a) {
+  return detail::map(a, [](T p) { return T(-p); });
 }
 
 template <int N, class T>
-constexpr Vec<N, T>& operator+=(Vec<N, T>& a, const Vec<N, T>& b) {
+VC_MATH_INLINE Vec<N, T>& operator+=(Vec<N, T>& a, const Vec<N, T>& b) {
   return a = a + b;
 }
 template <int N, class T>
-constexpr Vec<N, T>& operator-=(Vec<N, T>& a, const Vec<N, T>& b) {
+VC_MATH_INLINE Vec<N, T>& operator-=(Vec<N, T>& a, const Vec<N, T>& b) {
   return a = a - b;
 }
 template <int N, class T>
-constexpr Vec<N, T>& operator*=(Vec<N, T>& a, const Vec<N, T>& b) {
+VC_MATH_INLINE Vec<N, T>& operator*=(Vec<N, T>& a, const Vec<N, T>& b) {
   return a = a * b;
 }
 template <int N, class T>
-constexpr Vec<N, T>& operator/=(Vec<N, T>& a, const Vec<N, T>& b) {
+VC_MATH_INLINE Vec<N, T>& operator/=(Vec<N, T>& a, const Vec<N, T>& b) {
   return a = a / b;
 }
 template <int N, class T>
-constexpr Vec<N, T>& operator*=(Vec<N, T>& a, std::type_identity_t<T> s) {
+VC_MATH_INLINE Vec<N, T>& operator*=(Vec<N, T>& a, std::type_identity_t<T> s) {
   return a = a * s;
 }
 template <int N, class T>
-constexpr Vec<N, T>& operator/=(Vec<N, T>& a, std::type_identity_t<T> s) {
+VC_MATH_INLINE Vec<N, T>& operator/=(Vec<N, T>& a, std::type_identity_t<T> s) {
   return a = a / s;
 }
 
@@ -203,15 +225,18 @@ constexpr Vec<N, T>& operator/=(Vec<N, T>& a, std::type_identity_t<T> s) {
 
 // a · b = sum of a_i b_i, summed in index order (so results are reproducible).
 template <int N, class T>
-constexpr T dot(const Vec<N, T>& a, const Vec<N, T>& b) {
-  T s = a[0] * b[0];
-  for (int i = 1; i < N; ++i) s += a[i] * b[i];
-  return s;
+VC_MATH_INLINE T dot(const Vec<N, T>& a, const Vec<N, T>& b) {
+  if constexpr (N == 2)
+    return a.x * b.x + a.y * b.y;
+  else if constexpr (N == 3)
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+  else
+    return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
 }
 
 // a × b, right-handed: cross(x, y) = z.
 template <class T>
-constexpr Vec<3, T> cross(const Vec<3, T>& a, const Vec<3, T>& b) {
+VC_MATH_INLINE Vec<3, T> cross(const Vec<3, T>& a, const Vec<3, T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
@@ -259,11 +284,11 @@ constexpr T mix(T a, T b, std::type_identity_t<T> t) {
 
 template <int N, class T>
 constexpr Vec<N, T> min(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return b[i] < a[i] ? b[i] : a[i]; });
+  return detail::zip(a, b, [](T p, T q) { return q < p ? q : p; });
 }
 template <int N, class T>
 constexpr Vec<N, T> max(const Vec<N, T>& a, const Vec<N, T>& b) {
-  return detail::generate<N, T>([&](int i) { return a[i] < b[i] ? b[i] : a[i]; });
+  return detail::zip(a, b, [](T p, T q) { return p < q ? q : p; });
 }
 // min(max(v, lo), hi) per component (GLSL clamp).
 template <int N, class T>
@@ -277,15 +302,15 @@ constexpr Vec<N, T> clamp(const Vec<N, T>& v, std::type_identity_t<T> lo,
 }
 template <int N, class T>
 constexpr Vec<N, T> abs(const Vec<N, T>& v) {
-  return detail::generate<N, T>([&](int i) { return v[i] < T(0) ? -v[i] : v[i]; });
+  return detail::map(v, [](T p) { return p < T(0) ? T(-p) : p; });
 }
 template <int N, std::floating_point T>
 constexpr Vec<N, T> floor(const Vec<N, T>& v) {
-  return detail::generate<N, T>([&](int i) { return std::floor(v[i]); });
+  return detail::map(v, [](T p) { return std::floor(p); });
 }
 template <int N, std::floating_point T>
 constexpr Vec<N, T> ceil(const Vec<N, T>& v) {
-  return detail::generate<N, T>([&](int i) { return std::ceil(v[i]); });
+  return detail::map(v, [](T p) { return std::ceil(p); });
 }
 // v - floor(v) per component (GLSL fract).
 template <int N, std::floating_point T>
