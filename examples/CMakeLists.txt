@@ -1,1 +1,3 @@
 # One small program per course topic.
+add_executable(math_viewing math_viewing.cpp)
+target_link_libraries(math_viewing PRIVATE vc::math)
