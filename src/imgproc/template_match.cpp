@@ -1,0 +1,221 @@
+// match_template: Σ T·I (direct SIMD or FFT) per channel plane, then OpenCV's normalisations
+// with window sums from integral images (double).
+#include "vc/imgproc/template_match.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "fft_filter.hpp"
+#include "template_match_kernels.hpp"
+#include "vc/core/convert.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/integral.hpp"
+
+namespace vc::imgproc {
+
+namespace {
+
+// One channel of an image as a contiguous plane.
+template <PixelType T>
+std::vector<T> plane(ImageView<const T> v, int c) {
+  std::vector<T> p(static_cast<std::size_t>(v.width() * v.height()));
+  for (Index y = 0; y < v.height(); ++y)
+    for (Index x = 0; x < v.width(); ++x) p[std::size_t(y * v.width() + x)] = v.at(x, y, c);
+  return p;
+}
+
+// acc(x, y) += Σ_j Σ_i t(i, j) · img(x + i, y + j)  (or Σ |t - img| when sad).
+template <PixelType T>
+void accumulate_direct(const std::vector<T>& img, Index w, const std::vector<T>& t, Index tw,
+                       Index th, Index ow, Index oh, bool sad, std::vector<double>& acc) {
+  using A = std::conditional_t<std::is_same_v<T, u8>, std::int32_t, f32>;
+  parallel_rows(oh, ow * tw * th / 8 + 1, [&](Index y0, Index y1) {
+    std::vector<A> row(static_cast<std::size_t>(ow));
+    std::vector<const T*> rows(static_cast<std::size_t>(th));
+    for (Index y = y0; y < y1; ++y) {
+      for (Index j = 0; j < th; ++j) rows[std::size_t(j)] = img.data() + (y + j) * w;
+      if (sad)
+        detail::sad_rows_simd(rows.data(), t.data(), tw, th, ow, row.data());
+      else
+        detail::ccorr_rows_simd(rows.data(), t.data(), tw, th, ow, row.data());
+      double* a = acc.data() + y * ow;
+      for (Index x = 0; x < ow; ++x) a[x] += double(row[std::size_t(x)]);
+    }
+  });
+}
+
+template <PixelType T>
+void accumulate_fft(const std::vector<T>& img, Index w, const std::vector<T>& t, Index tw, Index th,
+                    Index ow, Index oh, std::vector<double>& acc) {
+  std::vector<float> weights(t.begin(), t.end());
+  const detail::FftCorrelator fc(weights.data(), tw, th, 0, 0);
+  fc.run(
+      ow, oh, 1,
+      [&](int, Index x, Index y) -> double { return double(img[std::size_t(y * w + x)]); },
+      [&](int, Index x, Index y, double v) { acc[std::size_t(y * ow + x)] += v; });
+}
+
+// OpenCV's rule for a normalised score num / t when t (the denominator) is tiny or num
+// overshoots it through rounding.
+double normalise_score(double num, double t, MatchMethod m) {
+  if (std::abs(num) < t) return num / t;
+  if (std::abs(num) < t * 1.125) return num > 0 ? 1 : -1;
+  return m != MatchMethod::SqDiffNormed ? 0 : 1;
+}
+
+}  // namespace
+
+template <PixelType T>
+Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
+                          MatchPath path) {
+  const char* op = "match_template";
+  static_assert(std::is_same_v<T, u8> || std::is_same_v<T, f32>, "u8 or f32 images");
+  check_arg(!image.empty(), op, "image", "must not be empty");
+  check_arg(!templ.empty(), op, "template", "must not be empty");
+  check_arg(templ.channels() == image.channels(), op, "template",
+            "must have the image's channel count");
+  check_arg(templ.width() <= image.width() && templ.height() <= image.height(), op, "template",
+            "is larger than the image");
+  const Index w = image.width(), tw = templ.width(), th = templ.height();
+  const Index ow = w - tw + 1, oh = image.height() - th + 1;
+  const int ch = image.channels();
+  const double n = double(tw * th);
+  const bool sad = m == MatchMethod::Sad;
+  // Direct u8 sums must stay below 2^31; the direct kernels handle at most 4096 template rows.
+  const bool direct_ok = th <= 4096 && (!std::is_same_v<T, u8> || tw * th <= 33025);
+  check_arg(!(sad && !direct_ok), op, "template", "too large for the sum of absolute differences");
+  check_arg(!(path == MatchPath::Direct && !direct_ok), op, "path",
+            "direct path cannot take a template this large");
+  check_arg(!(path == MatchPath::Fft && sad), op, "path", "SAD has no FFT path");
+  const bool use_fft =
+      !sad && (path == MatchPath::Fft ||
+               (path == MatchPath::Auto && (!direct_ok || tw * th >= kMatchFftMinArea)));
+
+  std::vector<double> acc(static_cast<std::size_t>(ow * oh), 0.0);
+  double tsum[4] = {}, tsq[4] = {};
+  for (int c = 0; c < ch; ++c) {
+    const std::vector<T> ip = plane(image, c), tp = plane(templ, c);
+    for (T v : tp) tsum[c] += double(v), tsq[c] += double(v) * double(v);
+    if (use_fft)
+      accumulate_fft(ip, w, tp, tw, th, ow, oh, acc);
+    else
+      accumulate_direct(ip, w, tp, tw, th, ow, oh, sad, acc);
+  }
+
+  Image<f32> out(ow, oh, 1);
+  if (m == MatchMethod::CCorr || m == MatchMethod::Sad) {
+    for (Index y = 0; y < oh; ++y)
+      for (Index x = 0; x < ow; ++x) out.at(x, y) = float(acc[std::size_t(y * ow + x)]);
+    return out;
+  }
+  // Template statistics as OpenCV's meanStdDev: per-channel mean and variance (clamped ≥ 0).
+  double tmean[4] = {}, tvar = 0, tmean2 = 0;
+  for (int c = 0; c < ch; ++c) {
+    tmean[c] = tsum[c] / n;
+    tvar += std::max(tsq[c] / n - tmean[c] * tmean[c], 0.0);
+    tmean2 += tmean[c] * tmean[c];
+  }
+  const bool coeff = m == MatchMethod::CCoeff || m == MatchMethod::CCoeffNormed;
+  const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+                      m == MatchMethod::CCoeffNormed;
+  if (m == MatchMethod::CCoeffNormed && tvar < DBL_EPSILON) {
+    fill(out.view(), 1.0);
+    return out;
+  }
+  const double tsum2 = (tvar + tmean2) * n;                            // Σ T²
+  const double tnorm = std::sqrt((coeff ? tvar : tvar + tmean2) * n);  // |T'| or |T|
+  const SumTable<double> s = integral<double, T>(image);
+  const SumTable<double> sq = integral_squared<T>(image);
+  parallel_rows(oh, ow, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y)
+      for (Index x = 0; x < ow; ++x) {
+        double num = acc[std::size_t(y * ow + x)];
+        double wmean2 = 0, wsum2 = 0;
+        if (coeff) {
+          for (int c = 0; c < ch; ++c) {
+            const double t = s.window_sum(x, y, tw, th, c);
+            wmean2 += t * t;
+            num -= t * tmean[c];
+          }
+          wmean2 /= n;
+        }
+        if (normed || m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed) {
+          for (int c = 0; c < ch; ++c) wsum2 += sq.window_sum(x, y, tw, th, c);
+          if (m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed)
+            num = std::max(wsum2 - 2 * num + tsum2, 0.0);
+        }
+        if (normed) {
+          const double diff2 = std::max(wsum2 - wmean2, 0.0);
+          const double t =
+              diff2 <= std::min(0.5, 10 * FLT_EPSILON * wsum2) ? 0 : std::sqrt(diff2) * tnorm;
+          num = normalise_score(num, t, m);
+        }
+        out.at(x, y) = float(num);
+      }
+  });
+  return out;
+}
+
+MinMaxLoc min_max_loc(ImageView<const f32> s) {
+  check_arg(!s.empty() && s.channels() == 1, "min_max_loc", "scores",
+            "must be a non-empty one-channel image");
+  MinMaxLoc r;
+  r.min = r.max = {0, 0, s.at(0, 0)};
+  for (Index y = 0; y < s.height(); ++y)
+    for (Index x = 0; x < s.width(); ++x) {
+      const float v = s.at(x, y);
+      if (v < r.min.score) r.min = {x, y, v};
+      if (v > r.max.score) r.max = {x, y, v};
+    }
+  return r;
+}
+
+std::vector<Match> best_matches(ImageView<const f32> s, MatchMethod m, int count, Index sw,
+                                Index sh) {
+  const char* op = "best_matches";
+  check_arg(!s.empty() && s.channels() == 1, op, "scores", "must be a non-empty one-channel image");
+  check_arg(count >= 1 && count <= 100000, op, "count", "must be in [1, 100000]");
+  check_arg(sw >= 1 && sh >= 1, op, "suppress", "must be >= 1");
+  std::vector<Match> all;
+  all.reserve(std::size_t(s.width() * s.height()));
+  for (Index y = 0; y < s.height(); ++y)
+    for (Index x = 0; x < s.width(); ++x)
+      if (!std::isnan(s.at(x, y))) all.push_back({x, y, s.at(x, y)});
+  const bool low = lower_is_better(m);
+  std::stable_sort(all.begin(), all.end(), [&](const Match& a, const Match& b) {
+    return low ? a.score < b.score : a.score > b.score;
+  });
+  std::vector<Match> kept;
+  for (const Match& c : all) {
+    bool free = true;
+    for (const Match& k : kept)
+      if (std::abs(c.x - k.x) < sw && std::abs(c.y - k.y) < sh) {
+        free = false;
+        break;
+      }
+    if (free) kept.push_back(c);
+    if (int(kept.size()) == count) break;
+  }
+  return kept;
+}
+
+std::optional<MatchMethod> parse_match_method(std::string_view name) {
+  if (name == "sqdiff") return MatchMethod::SqDiff;
+  if (name == "sqdiff-normed") return MatchMethod::SqDiffNormed;
+  if (name == "ccorr") return MatchMethod::CCorr;
+  if (name == "ccorr-normed") return MatchMethod::CCorrNormed;
+  if (name == "ccoeff") return MatchMethod::CCoeff;
+  if (name == "ccoeff-normed") return MatchMethod::CCoeffNormed;
+  if (name == "sad") return MatchMethod::Sad;
+  return std::nullopt;
+}
+
+template Image<f32> match_template<u8>(ImageView<const u8>, ImageView<const u8>, MatchMethod,
+                                       MatchPath);
+template Image<f32> match_template<f32>(ImageView<const f32>, ImageView<const f32>, MatchMethod,
+                                        MatchPath);
+
+}  // namespace vc::imgproc

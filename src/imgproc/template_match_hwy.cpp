@@ -1,0 +1,121 @@
+// SIMD row kernels of match_template (Highway dynamic dispatch): vectors over output positions,
+// one broadcast template weight at a time; same operations in the same order as the references.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "template_match_hwy.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "template_match_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace vc::imgproc::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <bool kSad>
+void RowsU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
+            std::int32_t* HWY_RESTRICT out) {
+  const hn::ScalableTag<int32_t> di;
+  const hn::Rebind<uint8_t, decltype(di)> d8;
+  const Index L = Index(hn::Lanes(di));
+  Index x = 0;
+  for (; x + 2 * L <= n; x += 2 * L) {
+    auto a0 = hn::Zero(di), a1 = hn::Zero(di);
+    for (Index j = 0; j < th; ++j)
+      for (Index i = 0; i < tw; ++i) {
+        const auto w = hn::Set(di, int32_t(t[j * tw + i]));
+        const u8* r = rows[j] + i + x;
+        const auto v0 = hn::PromoteTo(di, hn::LoadU(d8, r));
+        const auto v1 = hn::PromoteTo(di, hn::LoadU(d8, r + L));
+        if constexpr (kSad) {
+          a0 = hn::Add(a0, hn::Abs(hn::Sub(v0, w)));
+          a1 = hn::Add(a1, hn::Abs(hn::Sub(v1, w)));
+        } else {
+          a0 = hn::Add(a0, hn::Mul(w, v0));
+          a1 = hn::Add(a1, hn::Mul(w, v1));
+        }
+      }
+    hn::StoreU(a0, di, out + x);
+    hn::StoreU(a1, di, out + x + L);
+  }
+  if (x < n) {
+    const u8* tail[4096];
+    for (Index j = 0; j < th; ++j) tail[j] = rows[j] + x;
+    if constexpr (kSad)
+      sad_rows_reference(tail, t, tw, th, n - x, out + x);
+    else
+      ccorr_rows_reference(tail, t, tw, th, n - x, out + x);
+  }
+}
+
+template <bool kSad>
+void RowsF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n,
+             f32* HWY_RESTRICT out) {
+  const hn::ScalableTag<float> df;
+  const Index L = Index(hn::Lanes(df));
+  Index x = 0;
+  for (; x + 2 * L <= n; x += 2 * L) {
+    auto a0 = hn::Zero(df), a1 = hn::Zero(df);
+    for (Index j = 0; j < th; ++j)
+      for (Index i = 0; i < tw; ++i) {
+        const auto w = hn::Set(df, t[j * tw + i]);
+        const f32* r = rows[j] + i + x;
+        const auto v0 = hn::LoadU(df, r), v1 = hn::LoadU(df, r + L);
+        if constexpr (kSad) {
+          a0 = hn::Add(a0, hn::Abs(hn::Sub(v0, w)));
+          a1 = hn::Add(a1, hn::Abs(hn::Sub(v1, w)));
+        } else {
+          a0 = hn::Add(a0, hn::Mul(w, v0));
+          a1 = hn::Add(a1, hn::Mul(w, v1));
+        }
+      }
+    hn::StoreU(a0, df, out + x);
+    hn::StoreU(a1, df, out + x + L);
+  }
+  if (x < n) {
+    const f32* tail[4096];
+    for (Index j = 0; j < th; ++j) tail[j] = rows[j] + x;
+    if constexpr (kSad)
+      sad_rows_reference(tail, t, tw, th, n - x, out + x);
+    else
+      ccorr_rows_reference(tail, t, tw, th, n - x, out + x);
+  }
+}
+
+void CcorrU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n, int32_t* out) {
+  RowsU8<false>(rows, t, tw, th, n, out);
+}
+void SadU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n, int32_t* out) {
+  RowsU8<true>(rows, t, tw, th, n, out);
+}
+void CcorrF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out) {
+  RowsF32<false>(rows, t, tw, th, n, out);
+}
+void SadF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out) {
+  RowsF32<true>(rows, t, tw, th, n, out);
+}
+
+}  // namespace vc::imgproc::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vc::imgproc::detail {
+HWY_EXPORT(CcorrU8);
+HWY_EXPORT(SadU8);
+HWY_EXPORT(CcorrF32);
+HWY_EXPORT(SadF32);
+void ccorr_rows_simd(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
+                     std::int32_t* out) {
+  HWY_DYNAMIC_DISPATCH(CcorrU8)(rows, t, tw, th, n, out);
+}
+void ccorr_rows_simd(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out) {
+  HWY_DYNAMIC_DISPATCH(CcorrF32)(rows, t, tw, th, n, out);
+}
+void sad_rows_simd(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
+                   std::int32_t* out) {
+  HWY_DYNAMIC_DISPATCH(SadU8)(rows, t, tw, th, n, out);
+}
+void sad_rows_simd(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out) {
+  HWY_DYNAMIC_DISPATCH(SadF32)(rows, t, tw, th, n, out);
+}
+}  // namespace vc::imgproc::detail
+#endif

@@ -1,0 +1,168 @@
+// match_template against cv::matchTemplate (all six methods, u8 and f32, 1 and 3 channels),
+// direct against FFT, SAD against its definition, best_matches' suppression.
+#include "vc/imgproc/template_match.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "filter_test_util.hpp"
+#include "vc/imgproc/integral.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+using vc::test::as_mat;
+using vc::test::random_image;
+
+int cv_method(MatchMethod m) {
+  switch (m) {
+    case MatchMethod::SqDiff:
+      return cv::TM_SQDIFF;
+    case MatchMethod::SqDiffNormed:
+      return cv::TM_SQDIFF_NORMED;
+    case MatchMethod::CCorr:
+      return cv::TM_CCORR;
+    case MatchMethod::CCorrNormed:
+      return cv::TM_CCORR_NORMED;
+    case MatchMethod::CCoeff:
+      return cv::TM_CCOEFF;
+    case MatchMethod::CCoeffNormed:
+      return cv::TM_CCOEFF_NORMED;
+    default:
+      return -1;
+  }
+}
+
+// OpenCV computes Σ T·I by a float DFT, so its scores carry float rounding relative to the
+// size of Σ T·I (not of the score: SqDiff = ΣI² - 2ΣTI + ΣT² cancels). The tolerance is 1e-4
+// of the largest |score| for the plain methods and 1e-4 absolute for the normalised ones
+// (scores in [-1, 1]).
+template <PixelType T>
+void expect_matches_opencv(const Image<T>& img, const Image<T>& tpl, MatchPath path) {
+  for (MatchMethod m : {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
+                        MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+    Image<f32> ours = match_template<T>(img.view(), tpl.view(), m, path);
+    cv::Mat theirs;
+    cv::matchTemplate(as_mat(img), as_mat(tpl), theirs, cv_method(m));
+    ASSERT_EQ(theirs.cols, ours.width());
+    ASSERT_EQ(theirs.rows, ours.height());
+    double maxabs = 0;
+    cv::minMaxLoc(cv::abs(theirs), nullptr, &maxabs);
+    const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+                        m == MatchMethod::CCoeffNormed;
+    const double tol = normed ? 1e-4 : 1e-4 * maxabs;
+    double worst = 0;
+    for (int y = 0; y < theirs.rows; ++y)
+      for (int x = 0; x < theirs.cols; ++x)
+        worst = std::max(worst, std::abs(double(ours.at(x, y)) - theirs.at<float>(y, x)));
+    EXPECT_LE(worst, tol) << "method " << int(m) << " channels " << img.channels();
+    // And the best location agrees.
+    const MinMaxLoc a = min_max_loc(ours.view());
+    cv::Point mn, mx;
+    cv::minMaxLoc(theirs, nullptr, nullptr, &mn, &mx);
+    const Match best = lower_is_better(m) ? a.min : a.max;
+    const cv::Point cvbest = lower_is_better(m) ? mn : mx;
+    EXPECT_EQ(best.x, cvbest.x);
+    EXPECT_EQ(best.y, cvbest.y);
+  }
+}
+
+// A template cut from the image at (31, 17), so there is one clear best match.
+template <PixelType T>
+Image<T> cut(const Image<T>& img, Index x, Index y, Index w, Index h) {
+  Image<T> t(w, h, img.channels());
+  for (Index j = 0; j < h; ++j)
+    for (Index i = 0; i < w * img.channels(); ++i)
+      t.row(j)[i] = img.row(y + j)[x * img.channels() + i];
+  return t;
+}
+
+TEST(MatchTemplate, U8AllMethodsDirect) {
+  for (int ch : {1, 3}) {
+    Image<u8> img = random_image<u8>(90, 70, ch, 21u + unsigned(ch));
+    expect_matches_opencv(img, cut(img, 31, 17, 12, 9), MatchPath::Direct);
+  }
+}
+
+TEST(MatchTemplate, U8AllMethodsFft) {
+  Image<u8> img = random_image<u8>(120, 100, 1, 23);
+  expect_matches_opencv(img, cut(img, 40, 30, 50, 40), MatchPath::Fft);
+}
+
+TEST(MatchTemplate, F32AllMethods) {
+  Image<f32> img = random_image<f32>(80, 60, 1, 24, 0, 1);
+  expect_matches_opencv(img, cut(img, 5, 9, 10, 11), MatchPath::Direct);
+}
+
+TEST(MatchTemplate, DirectEqualsFft) {
+  Image<u8> img = random_image<u8>(100, 80, 3, 25);
+  Image<u8> tpl = cut(img, 20, 20, 21, 19);
+  Image<f32> a = match_template<u8>(img.view(), tpl.view(), MatchMethod::CCorr, MatchPath::Direct);
+  Image<f32> b = match_template<u8>(img.view(), tpl.view(), MatchMethod::CCorr, MatchPath::Fft);
+  // Direct is exact (integers); the double FFT is within ~1e-10 relative, then both round to f32.
+  for (Index y = 0; y < a.height(); ++y)
+    for (Index x = 0; x < a.width(); ++x)
+      EXPECT_NEAR(a.at(x, y), b.at(x, y), 1e-6 * std::abs(a.at(x, y)) + 1e-3);
+}
+
+TEST(MatchTemplate, SadDefinition) {
+  Image<u8> img = random_image<u8>(30, 20, 1, 26);
+  Image<u8> tpl = cut(img, 3, 4, 5, 6);
+  Image<f32> s = match_template<u8>(img.view(), tpl.view(), MatchMethod::Sad);
+  for (Index y = 0; y < s.height(); ++y)
+    for (Index x = 0; x < s.width(); ++x) {
+      int sum = 0;
+      for (Index j = 0; j < 6; ++j)
+        for (Index i = 0; i < 5; ++i)
+          sum += std::abs(int(img.at(x + i, y + j)) - int(tpl.at(i, j)));
+      EXPECT_EQ(s.at(x, y), float(sum));
+    }
+  EXPECT_EQ(min_max_loc(s.view()).min.score, 0.f);
+  EXPECT_EQ(min_max_loc(s.view()).min.x, 3);
+  EXPECT_EQ(min_max_loc(s.view()).min.y, 4);
+}
+
+TEST(MatchTemplate, BestMatchesSuppressesNeighbours) {
+  Image<f32> s = Image<f32>::zeros(20, 10);
+  s.at(5, 5) = 10;
+  s.at(6, 5) = 9;  // inside the suppression box of (5, 5)
+  s.at(15, 2) = 8;
+  const auto m = best_matches(s.view(), MatchMethod::CCorr, 3, 4, 4);
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m[0].x, 5);
+  EXPECT_EQ(m[1].x, 15);
+  EXPECT_EQ(m[1].score, 8);
+  EXPECT_LT(m[2].score, 8);
+}
+
+TEST(MatchTemplate, BadArguments) {
+  Image<u8> img(10, 10, 1), big(11, 3, 1), rgb(3, 3, 3);
+  EXPECT_THROW(match_template<u8>(img.view(), big.view(), MatchMethod::SqDiff), vc::Error);
+  EXPECT_THROW(match_template<u8>(img.view(), rgb.view(), MatchMethod::SqDiff), vc::Error);
+  EXPECT_THROW(match_template<u8>(img.view(), ImageView<const u8>(), MatchMethod::SqDiff),
+               vc::Error);
+  EXPECT_FALSE(parse_match_method("nope").has_value());
+}
+
+TEST(Integral, EqualsOpenCV) {
+  Image<u8> img = random_image<u8>(37, 23, 3, 27);
+  const SumTable<std::int32_t> s = integral<std::int32_t, u8>(img.view());
+  const SumTable<double> sq = integral_squared<u8>(img.view());
+  cv::Mat cs, csq;
+  cv::integral(as_mat(img), cs, csq, CV_32S, CV_64F);
+  ASSERT_EQ(cs.cols, s.width);
+  ASSERT_EQ(cs.rows, s.height);
+  for (int y = 0; y < cs.rows; ++y)
+    for (int x = 0; x < cs.cols; ++x)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(s.at(x, y, c), cs.at<cv::Vec3i>(y, x)[c]);
+        EXPECT_EQ(sq.at(x, y, c), csq.at<cv::Vec3d>(y, x)[c]);
+      }
+  Image<f32> f = random_image<f32>(20, 10, 1, 28, -1, 1);
+  const SumTable<double> sf = integral<double, f32>(f.view());
+  cv::integral(as_mat(f), cs, CV_64F);
+  for (int y = 0; y < cs.rows; ++y)
+    for (int x = 0; x < cs.cols; ++x) EXPECT_NEAR(sf.at(x, y), cs.at<double>(y, x), 1e-9);
+}
+
+}  // namespace
+}  // namespace vc::imgproc
