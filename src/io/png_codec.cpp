@@ -6,6 +6,7 @@
 
 #include <spng.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -60,6 +61,53 @@ Ctx open_decoder(std::span<const std::byte> data, const Source& src, spng_ihdr& 
   return ctx;
 }
 
+// Walks the chunk list (length, type, data, CRC) up to IEND so that a file cut anywhere,
+// even inside the final CRC, is "truncated <chunk>" (libspng stops reading before that).
+void check_chunks_complete(std::span<const std::byte> data, const Source& src) {
+  std::size_t pos = 8;
+  for (;;) {
+    if (data.size() - pos < 8) bad_format(src, "truncated PNG (no IEND chunk)");
+    const auto* p = reinterpret_cast<const unsigned char*>(data.data()) + pos;
+    const std::uint64_t length = std::uint64_t(p[0]) << 24 | p[1] << 16 | p[2] << 8 | p[3];
+    std::string type(reinterpret_cast<const char*>(p + 4), 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    if (length > 0x7fffffffu) bad_format(src, "PNG chunk " + type + " has a length over 2^31");
+    if (length + 12 > data.size() - pos) bad_format(src, "truncated " + type + " chunk");
+    pos += std::size_t(length) + 12;
+    if (type == "IEND") return;
+  }
+}
+
+// libspng expands an index past the end of the palette without complaint; such a file is
+// corrupt (PNG spec 11.2.3), so the indices are checked in a first pass when the palette
+// is shorter than the bit depth allows.
+void check_palette_indices(std::span<const std::byte> data, const Source& src) {
+  spng_ihdr h{};
+  Ctx ctx = open_decoder(data, src, h);
+  spng_plte plte{};
+  if (int e = spng_get_plte(ctx.get(), &plte)) bad_format(src, reason(e, "PLTE"));
+  if (plte.n_entries >= (1u << h.bit_depth)) return;
+  std::size_t size = 0;
+  if (int e = spng_decoded_image_size(ctx.get(), SPNG_FMT_PNG, &size))
+    bad_format(src, reason(e, "PNG header"));
+  std::vector<unsigned char> raw(size);
+  if (int e = spng_decode_image(ctx.get(), raw.data(), size, SPNG_FMT_PNG, 0))
+    bad_format(src, reason(e, "IDAT"));
+  const std::size_t row_bytes = (std::size_t(h.width) * h.bit_depth + 7) / 8;
+  const unsigned mask = (1u << h.bit_depth) - 1;
+  for (std::uint32_t y = 0; y < h.height; ++y)
+    for (std::uint32_t x = 0; x < h.width; ++x) {
+      const std::size_t bit = std::size_t(x) * h.bit_depth;
+      const unsigned byte = raw[y * row_bytes + bit / 8];
+      const unsigned index = (byte >> (8 - h.bit_depth - bit % 8)) & mask;
+      if (index >= plte.n_entries)
+        bad_format(src, "PNG palette index " + std::to_string(index) +
+                            " out of range (palette has " + std::to_string(plte.n_entries) +
+                            " colours)");
+    }
+}
+
 bool has_trns(spng_ctx* ctx) {
   spng_trns trns{};
   return spng_get_trns(ctx, &trns) == 0;
@@ -106,6 +154,9 @@ AnyImage decode_rows(spng_ctx* ctx, const spng_ihdr& h, const Layout& l, const S
     e = spng_decode_row(ctx, img.row(Index(info.row_num)), row_bytes);
   } while (e == 0);
   if (e != SPNG_EOI) bad_format(src, reason(e, "IDAT"));
+  // libspng stops when the zlib stream ends; read on to IEND so that a file cut inside the
+  // last IDAT's CRC or the IEND chunk is reported as truncated, not silently accepted.
+  if (int t = spng_decode_chunks(ctx)) bad_format(src, reason(t, "chunks after IDAT"));
   return AnyImage(std::move(img));
 }
 
@@ -133,6 +184,8 @@ AnyImage decode_png(std::span<const std::byte> data, const Source& src) {
   const Layout l = choose_layout(ctx.get(), h);
   const std::size_t elem = l.bit_depth == 16 ? 2 : 1;
   check_image_size(src, Index(h.width), Index(h.height), l.channels, elem);
+  check_chunks_complete(data, src);
+  if (h.color_type == SPNG_COLOR_TYPE_INDEXED) check_palette_indices(data, src);
   if (elem == 2) return decode_rows<u16>(ctx.get(), h, l, src);
   return decode_rows<u8>(ctx.get(), h, l, src);
 }

@@ -190,7 +190,9 @@ TEST(Bmp, BitFields32And16) {
     EXPECT_EQ(img.get<u8>().at(0, 2, 0), s.pixels[2]);
     EXPECT_EQ(img.get<u8>().at(0, 2, 1), s.pixels[1]);
     EXPECT_EQ(img.get<u8>().at(0, 2, 2), s.pixels[0]);
-    if (size > 40) EXPECT_EQ(img.get<u8>().at(0, 2, 3), s.pixels[3]);
+    if (size > 40) {
+      EXPECT_EQ(img.get<u8>().at(0, 2, 3), s.pixels[3]);
+    }
   }
   // 16-bit 5-6-5: 5-bit red 31 is 255, 6-bit green 32 is round(32 * 255 / 63) = 130.
   BmpSpec s;
