@@ -59,8 +59,8 @@ TEST(Geometry, ProjectionsSplitAVectorIntoOrthogonalParts) {
     // |along| = |v| |cos angle|.
     EXPECT_NEAR(length(along), length(v) * std::abs(std::cos(angle_between(v, n))), 1e-12);
   }
-  EXPECT_TRUE(throws_error([] { (void)project_onto(Vec3(1, 2, 3), Vec3()); }, "project_onto",
-                           "onto"));
+  EXPECT_TRUE(
+      throws_error([] { (void)project_onto(Vec3(1, 2, 3), Vec3()); }, "project_onto", "onto"));
   EXPECT_TRUE(throws_error([] { (void)project_onto_plane(Vec3(1, 2, 3), Vec3()); },
                            "project_onto_plane", "normal"));
 }

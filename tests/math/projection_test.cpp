@@ -33,6 +33,14 @@ static_assert(transform_point(window_to_viewport(Vec2d(0, 0), Vec2d(10, 10), Vec
                                                  Vec2d(300, 300)),
                               Vec2d(10, 10)) == Vec2d(300, 300));
 
+// project and unproject are constexpr: the identity pipeline maps the origin to the
+// viewport centre at mid depth, and back.
+static_assert(project(Vec3d(0, 0, 0), Mat4d::identity(), Mat4d::identity(), Vec4d(0, 0, 2, 2)) ==
+              Vec3d(1, 1, 0.5));
+static_assert(unproject(Vec3d(1, 1, 0.5), Mat4d::identity(), Mat4d::identity(),
+                        Vec4d(0, 0, 2, 2)) == Vec3d(0, 0, 0));
+static_assert(pick_matrix(Vec2d(1, 1), Vec2d(2, 2), Vec4d(0, 0, 2, 2)) == Mat4d::identity());
+
 TEST(Projection, OrthoAndFrustumMatchGlm) {
   // Oracle: glm::ortho / glm::frustum (RH, NO: = glOrtho / glFrustum). Normwise relative error.
   Rng rng(41);

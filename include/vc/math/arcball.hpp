@@ -7,8 +7,11 @@
 // sphere point p0 to p1 gives the quaternion q = (p0 · p1, p0 × p1): the rotation about
 // p0 × p1 by twice the arc from p0 to p1. Twice, so that a drag across the whole ball turns
 // the object a full turn, and drags compose without hysteresis along a great circle.
-// The sphere lives in eye space (x right, y up, z towards the viewer), so the rotation is
-// applied on the left of the modelview's rotation: modelview = view * arcball.matrix() * model.
+// The sphere lives in eye space (x right, y up, z towards the viewer), so the rotation acts
+// after the viewing rotation, about the eye-space centre of interest c = view * C:
+//   modelview = translate(c) * arcball.matrix() * translate(-c) * view * model,
+// which for the usual viewer camera (on +Z looking at the origin, view = translate(0, 0, -d))
+// is translate(0, 0, -d) * arcball.matrix() * model.
 
 #include "vc/math/mat.hpp"
 #include "vc/math/quaternion.hpp"
