@@ -1,0 +1,121 @@
+// CLAHE (Zuiderveld 1994) with cv::CLAHE's tiling, clipping and interpolation (clahe.hpp).
+#include "vc/imgproc/clahe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "checks.hpp"
+#include "vc/core/border.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/core/saturate.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+constexpr int kBins = 256;
+
+// One channel: src and dst are single-channel views (channel c of the image).
+void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const ClaheOptions& o) {
+  const Index w = src.width(), h = src.height();
+  const int tx = o.tiles_x, ty = o.tiles_y;
+  // When either side is not a multiple of its tile count, cv::CLAHE pads (reflect-101)
+  // both sides by tiles - size % tiles — a whole extra tile column on a side that was
+  // already a multiple. The tile size follows from the padded size.
+  const bool padded = w % tx != 0 || h % ty != 0;
+  const Index tw = padded ? (w + tx - w % tx) / tx : w / tx;
+  const Index th = padded ? (h + ty - h % ty) / ty : h / ty;
+  auto pixel = [&](Index x, Index y) -> int {
+    if (padded) {
+      x = border_index(x, w, Border::Reflect101);
+      y = border_index(y, h, Border::Reflect101);
+    }
+    return src.at(x, y, c);
+  };
+  const Index tile_pixels = tw * th;
+  const int clip = std::max(int(o.clip_limit * double(tile_pixels) / kBins), 1);
+  const float lut_scale = float(kBins - 1) / float(tile_pixels);
+  std::vector<u8> luts(std::size_t(tx) * ty * kBins);
+  parallel_for(0, Index(tx) * ty, 1, [&](Index t0, Index t1) {
+    for (Index t = t0; t < t1; ++t) {
+      const Index bx = t % tx, by = t / tx;
+      int hist[kBins] = {};
+      for (Index y = by * th; y < (by + 1) * th; ++y)
+        for (Index x = bx * tw; x < (bx + 1) * tw; ++x) ++hist[pixel(x, y)];
+      int clipped = 0;
+      for (int& v : hist)
+        if (v > clip) clipped += v - clip, v = clip;
+      const int batch = clipped / kBins;
+      int residual = clipped - batch * kBins;
+      for (int& v : hist) v += batch;
+      if (residual > 0) {
+        const int step = std::max(kBins / residual, 1);
+        for (int i = 0; i < kBins && residual > 0; i += step, --residual) ++hist[i];
+      }
+      u8* lut = luts.data() + std::size_t(t) * kBins;
+      int sum = 0;
+      for (int i = 0; i < kBins; ++i) {
+        sum += hist[i];
+        lut[i] = saturate<u8>(float(sum) * lut_scale);
+      }
+    }
+  });
+  // Bilinear blend of the four nearest tiles' tables, in float as cv::CLAHE.
+  const float inv_tw = 1.0f / float(tw), inv_th = 1.0f / float(th);
+  std::vector<int> x1s(static_cast<std::size_t>(w)), x2s(static_cast<std::size_t>(w));
+  std::vector<float> xas(static_cast<std::size_t>(w));
+  for (Index x = 0; x < w; ++x) {
+    const float txf = float(x) * inv_tw - 0.5f;
+    int t1 = int(std::floor(txf));
+    xas[std::size_t(x)] = txf - float(t1);
+    x1s[std::size_t(x)] = std::max(t1, 0);
+    x2s[std::size_t(x)] = std::min(t1 + 1, tx - 1);
+  }
+  const int ch = src.channels();
+  parallel_rows(h, w, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const float tyf = float(y) * inv_th - 0.5f;
+      int r1 = int(std::floor(tyf));
+      const float ya = tyf - float(r1), ya1 = 1.0f - ya;
+      const int r2 = std::min(r1 + 1, ty - 1);
+      r1 = std::max(r1, 0);
+      const u8* l1 = luts.data() + std::size_t(r1) * tx * kBins;
+      const u8* l2 = luts.data() + std::size_t(r2) * tx * kBins;
+      const u8* s = src.row(y);
+      u8* d = dst.row(y);
+      for (Index x = 0; x < w; ++x) {
+        const int v = s[x * ch + c];
+        const std::size_t i1 = std::size_t(x1s[std::size_t(x)]) * kBins + v;
+        const std::size_t i2 = std::size_t(x2s[std::size_t(x)]) * kBins + v;
+        const float xa = xas[std::size_t(x)], xa1 = 1.0f - xa;
+        const float res = (float(l1[i1]) * xa1 + float(l1[i2]) * xa) * ya1 +
+                          (float(l2[i1]) * xa1 + float(l2[i2]) * xa) * ya;
+        d[x * ch + c] = saturate<u8>(res);
+      }
+    }
+  });
+}
+
+}  // namespace
+
+void clahe(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o) {
+  detail::check_not_empty("clahe", src);
+  detail::check_channels("clahe", src, 1, 4);
+  check_same_shape("clahe", src, dst);
+  detail::check_finite("clahe", "clip_limit", o.clip_limit);
+  check_arg(o.clip_limit > 0, "clahe", "clip_limit", "must be > 0");
+  check_arg(o.tiles_x >= 1 && o.tiles_y >= 1 && o.tiles_x <= 256 && o.tiles_y <= 256, "clahe",
+            "tiles", "must be in 1..256");
+  check_arg(o.tiles_x <= src.width() && o.tiles_y <= src.height(), "clahe", "tiles",
+            "must not exceed the image size");
+  check_arg(src.data() != dst.data(), "clahe", "dst", "must not be the source (not in place)");
+  for (int c = 0; c < src.channels(); ++c) clahe_channel(src, c, dst, o);
+}
+
+Image<u8> clahe(ImageView<const u8> src, const ClaheOptions& o) {
+  Image<u8> out(src.width(), src.height(), src.channels());
+  clahe(src, out.view(), o);
+  return out;
+}
+
+}  // namespace vc::imgproc

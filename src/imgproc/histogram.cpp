@@ -1,0 +1,188 @@
+// Histograms: counting per row chunk (integer counts merged in chunk order), cumulative sums
+// and the plot.
+#include "vc/imgproc/histogram.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "checks.hpp"
+#include "vc/core/parallel.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+struct Binning {
+  int bins;
+  double lo, hi, a, b;
+  bool include_hi;  // the f32 default range [0, 1] counts 1 in the last bin
+};
+
+template <class T>
+Binning make_binning(ImageView<const T> src, int bins, double lo, double hi) {
+  detail::check_not_empty("histogram", src);
+  check_arg(bins >= 1 && bins <= (1 << 20), "histogram", "bins", "must be in 1..1048576");
+  detail::check_finite("histogram", "lo", lo);
+  detail::check_finite("histogram", "hi", hi);
+  bool include_hi = false;
+  if (lo == 0 && hi == 0) {
+    hi = std::is_same_v<T, f32> ? 1.0 : full_scale<T>() + 1;
+    include_hi = std::is_same_v<T, f32>;
+  }
+  check_arg(lo < hi, "histogram", "range", "lo must be < hi");
+  const double a = bins / (hi - lo);
+  return {bins, lo, hi, a, -lo * a, include_hi};
+}
+
+template <class T>
+inline int bin_of(const Binning& g, T v) {
+  const double d = double(v);
+  if (!(d >= g.lo && (d < g.hi || (g.include_hi && d == g.hi)))) return -1;
+  const int i = int(std::floor(d * g.a + g.b));
+  return std::clamp(i, 0, g.bins - 1);
+}
+
+template <class T>
+void count_rows(ImageView<const T> src, const Binning& g, Index y0, Index y1,
+                std::vector<std::vector<std::uint64_t>>& counts) {
+  const int ch = src.channels();
+  if constexpr (!std::is_same_v<T, f32>) {
+    // Integer images: bin every possible value once.
+    std::vector<int> tab(std::size_t(full_scale<T>()) + 1);
+    for (std::size_t v = 0; v < tab.size(); ++v) tab[v] = bin_of<double>(g, double(v));
+    for (Index y = y0; y < y1; ++y) {
+      const T* s = src.row(y);
+      for (Index x = 0; x < src.width(); ++x)
+        for (int c = 0; c < ch; ++c) {
+          const int b = tab[s[x * ch + c]];
+          if (b >= 0) ++counts[std::size_t(c)][std::size_t(b)];
+        }
+    }
+  } else {
+    for (Index y = y0; y < y1; ++y) {
+      const T* s = src.row(y);
+      for (Index x = 0; x < src.width(); ++x)
+        for (int c = 0; c < ch; ++c) {
+          const int b = bin_of(g, s[x * ch + c]);
+          if (b >= 0) ++counts[std::size_t(c)][std::size_t(b)];
+        }
+    }
+  }
+}
+
+Histogram empty_histogram(const Binning& g, int channels) {
+  Histogram h;
+  h.bins = g.bins;
+  h.lo = g.lo;
+  h.hi = g.hi;
+  h.counts.assign(std::size_t(channels), std::vector<std::uint64_t>(std::size_t(g.bins), 0));
+  return h;
+}
+
+}  // namespace
+
+template <class T>
+Histogram histogram_reference(ImageView<const T> src, int bins, double lo, double hi) {
+  const Binning g = make_binning(src, bins, lo, hi);
+  Histogram h = empty_histogram(g, src.channels());
+  for (Index y = 0; y < src.height(); ++y)
+    for (Index x = 0; x < src.width(); ++x)
+      for (int c = 0; c < src.channels(); ++c) {
+        const int b = bin_of(g, src.at(x, y, c));
+        if (b >= 0) ++h.counts[std::size_t(c)][std::size_t(b)];
+      }
+  return h;
+}
+
+template <class T>
+Histogram histogram(ImageView<const T> src, int bins, double lo, double hi) {
+  const Binning g = make_binning(src, bins, lo, hi);
+  Histogram h = empty_histogram(g, src.channels());
+  std::mutex m;
+  // Integer sums are order independent, so merging under a lock is deterministic.
+  parallel_rows(
+      src.height(), src.width() * src.channels(),
+      [&](Index y0, Index y1) {
+        Histogram part = empty_histogram(g, src.channels());
+        count_rows(src, g, y0, y1, part.counts);
+        std::lock_guard lock(m);
+        for (std::size_t c = 0; c < h.counts.size(); ++c)
+          for (std::size_t i = 0; i < h.counts[c].size(); ++i) h.counts[c][i] += part.counts[c][i];
+      },
+      Index(1) << 18);
+  return h;
+}
+
+Histogram cumulative(const Histogram& h) {
+  Histogram out = h;
+  for (auto& ch : out.counts)
+    for (std::size_t i = 1; i < ch.size(); ++i) ch[i] += ch[i - 1];
+  return out;
+}
+
+Image<u8> plot_histogram(const Histogram& h, const HistogramPlotOptions& o) {
+  check_arg(h.bins >= 1 && h.channels() >= 1, "plot_histogram", "h", "histogram is empty");
+  check_arg(o.width >= 64 && o.height >= 64 && o.width <= 8192 && o.height <= 8192,
+            "plot_histogram", "size", "must be within 64..8192 pixels each way");
+  Image<u8> img(o.width, o.height, 3);
+  for (Index y = 0; y < o.height; ++y) std::fill_n(img.row(y), o.width * 3, u8(255));
+  const Index margin = o.axes ? 24 : 0;
+  const Index x0 = margin, x1 = o.width - 4, ytop = 4, ybot = o.height - 1 - margin;
+  const Index pw = x1 - x0, ph = ybot - ytop;
+  const int nch = std::min(h.channels(), 3);
+  static constexpr u8 kColours[3][3] = {{200, 0, 0}, {0, 160, 0}, {0, 0, 220}};
+  std::uint64_t peak = 1;
+  for (int c = 0; c < nch; ++c)
+    for (auto v : h.counts[std::size_t(c)]) peak = std::max(peak, v);
+  auto bin_at = [&](Index px) { return std::min<Index>(h.bins - 1, px * h.bins / pw); };
+  for (int c = 0; c < nch; ++c) {
+    const auto& cnt = h.counts[std::size_t(c)];
+    for (Index px = 0; px < pw; ++px) {
+      const Index top = ybot - Index(double(cnt[std::size_t(bin_at(px))]) / double(peak) * ph);
+      for (Index y = std::max(top, ytop); y <= ybot; ++y) {
+        u8* p = img.row(y) + (x0 + px) * 3;
+        for (int k = 0; k < 3; ++k) {
+          const u8 col = nch == 1 ? 96 : kColours[c][k];
+          // Multiply blending so overlapping channels stay visible.
+          p[k] = u8(int(p[k]) * (nch == 1 ? col : (255 + col) / 2) / 255);
+        }
+      }
+    }
+    if (o.cumulative) {
+      std::vector<double> cdf(cnt.size());
+      double acc = 0;
+      for (std::size_t i = 0; i < cnt.size(); ++i) cdf[i] = acc += double(cnt[i]);
+      const double total = std::max(acc, 1.0);
+      Index prev = -1;
+      for (Index px = 0; px < pw; ++px) {
+        const Index y = ybot - Index(cdf[std::size_t(bin_at(px))] / total * ph);
+        const Index a = prev < 0 ? y : std::min(prev, y), b = prev < 0 ? y : std::max(prev, y);
+        for (Index yy = a; yy <= b; ++yy) {
+          u8* p = img.row(std::clamp(yy, ytop, ybot)) + (x0 + px) * 3;
+          for (int k = 0; k < 3; ++k) p[k] = nch == 1 ? 0 : u8(kColours[c][k] / 2);
+        }
+        prev = y;
+      }
+    }
+  }
+  if (o.axes) {
+    for (Index x = x0; x <= x1; ++x) std::fill_n(img.row(ybot + 1) + x * 3, 3, u8(0));
+    for (Index y = ytop; y <= ybot + 1; ++y) std::fill_n(img.row(y) + (x0 - 1) * 3, 3, u8(0));
+    for (int t = 0; t <= 4; ++t) {
+      const Index x = x0 + std::min<Index>(pw - 1, t * pw / 4);
+      for (Index y = ybot + 1; y < ybot + 8; ++y) std::fill_n(img.row(y) + x * 3, 3, u8(0));
+      const Index y = ybot - t * ph / 4;
+      for (Index xx = x0 - 8; xx < x0; ++xx) std::fill_n(img.row(y) + xx * 3, 3, u8(0));
+    }
+  }
+  return img;
+}
+
+#define VC_INSTANTIATE_HIST(T)                                              \
+  template Histogram histogram<T>(ImageView<const T>, int, double, double); \
+  template Histogram histogram_reference<T>(ImageView<const T>, int, double, double);
+VC_INSTANTIATE_HIST(u8)
+VC_INSTANTIATE_HIST(u16)
+VC_INSTANTIATE_HIST(f32)
+
+}  // namespace vc::imgproc

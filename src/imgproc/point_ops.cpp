@@ -1,0 +1,231 @@
+// Point operations: each is a function F(v) on values in [0, M]; integer images evaluate F
+// once per possible value into a table (apply_lut), f32 images evaluate it per pixel.
+#include "vc/imgproc/point_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "checks.hpp"
+#include "vc/core/saturate.hpp"
+#include "vc/imgproc/lut.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+template <class T>
+constexpr double kMax = full_scale<T>();
+
+template <class T>
+T clip_round(double v) {
+  if constexpr (std::is_same_v<T, f32>) {
+    if (!(v == v)) return 0.f;
+    return f32(std::clamp(v, 0.0, 1.0));
+  } else {
+    return saturate<T>(v);
+  }
+}
+
+// Runs F over every element: table look-up for u8/u16 (one table per channel when
+// `tables` holds channels × entries), per pixel for f32.
+template <class T, class F>
+void run_point(std::string_view op, ImageView<const T> src, ImageView<T> dst, const F& f) {
+  detail::check_not_empty(op, src);
+  check_same_shape(op, src, dst);
+  if constexpr (std::is_same_v<T, f32>) {
+    map_pixels<f32>(src, dst, [&](f32 v) { return clip_round<f32>(f(double(v))); });
+  } else {
+    const std::size_t n = std::size_t(kMax<T>) + 1;
+    std::vector<T> table(n);
+    for (std::size_t v = 0; v < n; ++v) table[v] = clip_round<T>(f(double(v)));
+    apply_lut(src, dst, std::span<const T>(table));
+  }
+}
+
+template <class T>
+Image<T> like(ImageView<const T> src) {
+  return Image<T>(src.width(), src.height(), src.channels());
+}
+
+// The value at fraction q of the sorted values of channel c: the smallest v with more than
+// q × N values <= v (q = 0: the minimum), or for `from_top` the largest v with more than
+// q × N values >= v (q = 0: the maximum).
+template <class T>
+double channel_percentile(ImageView<const T> src, int c, double q, bool from_top) {
+  const double total = double(src.width()) * double(src.height());
+  const double need = q * total;
+  if constexpr (std::is_same_v<T, f32>) {
+    std::vector<f32> v;
+    v.reserve(std::size_t(total));
+    for (Index y = 0; y < src.height(); ++y)
+      for (Index x = 0; x < src.width(); ++x) v.push_back(src.at(x, y, c));
+    std::sort(v.begin(), v.end());
+    std::size_t k = std::min(v.size() - 1, std::size_t(std::floor(need)));
+    return from_top ? v[v.size() - 1 - k] : v[k];
+  } else {
+    std::vector<double> hist(std::size_t(kMax<T>) + 1, 0.0);
+    for (Index y = 0; y < src.height(); ++y)
+      for (Index x = 0; x < src.width(); ++x) hist[src.at(x, y, c)] += 1;
+    double acc = 0;
+    const Index n = Index(hist.size());
+    for (Index i = 0; i < n; ++i) {
+      const Index v = from_top ? n - 1 - i : i;
+      acc += hist[std::size_t(v)];
+      if (acc > need) return double(v);
+    }
+    return from_top ? 0 : kMax<T>;
+  }
+}
+
+}  // namespace
+
+namespace detail {
+template <class T>
+void point_reference(ImageView<const T> src, ImageView<T> dst,
+                     const std::function<double(double)>& f) {
+  check_same_shape("point_reference", src, dst);
+  for (Index y = 0; y < src.height(); ++y)
+    for (Index x = 0; x < src.width(); ++x)
+      for (int c = 0; c < src.channels(); ++c)
+        dst.at(x, y, c) = clip_round<T>(f(double(src.at(x, y, c))));
+}
+}  // namespace detail
+
+template <class T>
+void negate(ImageView<const T> src, ImageView<T> dst) {
+  run_point("negate", src, dst, [](double v) { return kMax<T> - v; });
+}
+template <class T>
+void brightness(ImageView<const T> src, ImageView<T> dst, double b) {
+  detail::check_finite("brightness", "b", b);
+  run_point("brightness", src, dst, [b](double v) { return v + b; });
+}
+template <class T>
+void contrast(ImageView<const T> src, ImageView<T> dst, double gain, double bias) {
+  detail::check_finite("contrast", "gain", gain);
+  detail::check_finite("contrast", "bias", bias);
+  check_arg(gain >= 0, "contrast", "gain", "must be >= 0");
+  run_point("contrast", src, dst, [=](double v) { return gain * v + bias; });
+}
+template <class T>
+void gamma(ImageView<const T> src, ImageView<T> dst, double g) {
+  detail::check_finite("gamma", "gamma", g);
+  check_arg(g > 0, "gamma", "gamma", "must be > 0");
+  run_point("gamma", src, dst,
+            [g](double v) { return kMax<T> * std::pow(std::max(v, 0.0) / kMax<T>, g); });
+}
+template <class T>
+void solarise(ImageView<const T> src, ImageView<T> dst, double t) {
+  detail::check_finite("solarise", "threshold", t);
+  check_arg(t >= 0 && t <= kMax<T>, "solarise", "threshold", "must be in [0, full scale]");
+  run_point("solarise", src, dst, [=](double v) { return v > t ? kMax<T> - v : v; });
+}
+template <class T>
+void quantise(ImageView<const T> src, ImageView<T> dst, int levels) {
+  const double steps = std::is_same_v<T, f32> ? 1.0 : kMax<T> + 1;
+  check_arg(levels >= 2 && (std::is_same_v<T, f32> || levels <= steps), "quantise", "levels",
+            "must be in 2..(full scale + 1)");
+  run_point("quantise", src, dst, [=](double v) {
+    const double k = std::min(std::floor(v * levels / steps), double(levels - 1));
+    return k * kMax<T> / (levels - 1);
+  });
+}
+
+template <class T>
+void stretch(ImageView<const T> src, ImageView<T> dst, double percentile) {
+  detail::check_finite("stretch", "percentile", percentile);
+  check_arg(percentile >= 0 && percentile < 50, "stretch", "percentile", "must be in [0, 50)");
+  detail::check_not_empty("stretch", src);
+  check_same_shape("stretch", src, dst);
+  const int ch = src.channels();
+  double lo[4], hi[4];
+  for (int c = 0; c < ch; ++c) {
+    lo[c] = channel_percentile(src, c, percentile / 100, false);
+    hi[c] = channel_percentile(src, c, percentile / 100, true);
+  }
+  auto f = [&](int c, double v) {
+    if (!(hi[c] > lo[c])) return v;
+    return (v - lo[c]) * kMax<T> / (hi[c] - lo[c]);
+  };
+  if constexpr (std::is_same_v<T, f32>) {
+    const Index w = src.width();
+    parallel_rows(src.height(), w * ch, [&](Index y0, Index y1) {
+      for (Index y = y0; y < y1; ++y)
+        for (Index x = 0; x < w; ++x)
+          for (int c = 0; c < ch; ++c)
+            dst.at(x, y, c) = clip_round<f32>(f(c, double(src.at(x, y, c))));
+    });
+  } else {
+    const std::size_t n = std::size_t(kMax<T>) + 1;
+    std::vector<T> table(n * std::size_t(ch));
+    for (std::size_t v = 0; v < n; ++v)
+      for (int c = 0; c < ch; ++c) table[v * ch + c] = clip_round<T>(f(c, double(v)));
+    apply_lut(src, dst, std::span<const T>(table));
+  }
+}
+
+template <class T>
+Image<T> negate(ImageView<const T> src) {
+  Image<T> out = like(src);
+  negate<T>(src, out.view());
+  return out;
+}
+template <class T>
+Image<T> brightness(ImageView<const T> src, double b) {
+  Image<T> out = like(src);
+  brightness<T>(src, out.view(), b);
+  return out;
+}
+template <class T>
+Image<T> contrast(ImageView<const T> src, double gain, double bias) {
+  Image<T> out = like(src);
+  contrast<T>(src, out.view(), gain, bias);
+  return out;
+}
+template <class T>
+Image<T> gamma(ImageView<const T> src, double g) {
+  Image<T> out = like(src);
+  gamma<T>(src, out.view(), g);
+  return out;
+}
+template <class T>
+Image<T> solarise(ImageView<const T> src, double t) {
+  Image<T> out = like(src);
+  solarise<T>(src, out.view(), t);
+  return out;
+}
+template <class T>
+Image<T> stretch(ImageView<const T> src, double p) {
+  Image<T> out = like(src);
+  stretch<T>(src, out.view(), p);
+  return out;
+}
+template <class T>
+Image<T> quantise(ImageView<const T> src, int levels) {
+  Image<T> out = like(src);
+  quantise<T>(src, out.view(), levels);
+  return out;
+}
+
+#define VC_INSTANTIATE_POINT(T)                                                   \
+  template void detail::point_reference<T>(ImageView<const T>, ImageView<T>,      \
+                                           const std::function<double(double)>&); \
+  template void negate<T>(ImageView<const T>, ImageView<T>);                      \
+  template Image<T> negate<T>(ImageView<const T>);                                \
+  template void brightness<T>(ImageView<const T>, ImageView<T>, double);          \
+  template Image<T> brightness<T>(ImageView<const T>, double);                    \
+  template void contrast<T>(ImageView<const T>, ImageView<T>, double, double);    \
+  template Image<T> contrast<T>(ImageView<const T>, double, double);              \
+  template void gamma<T>(ImageView<const T>, ImageView<T>, double);               \
+  template Image<T> gamma<T>(ImageView<const T>, double);                         \
+  template void solarise<T>(ImageView<const T>, ImageView<T>, double);            \
+  template Image<T> solarise<T>(ImageView<const T>, double);                      \
+  template void stretch<T>(ImageView<const T>, ImageView<T>, double);             \
+  template Image<T> stretch<T>(ImageView<const T>, double);                       \
+  template void quantise<T>(ImageView<const T>, ImageView<T>, int);               \
+  template Image<T> quantise<T>(ImageView<const T>, int);
+VC_INSTANTIATE_POINT(u8)
+VC_INSTANTIATE_POINT(u16)
+VC_INSTANTIATE_POINT(f32)
+
+}  // namespace vc::imgproc

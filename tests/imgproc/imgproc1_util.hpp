@@ -1,0 +1,99 @@
+#pragma once
+// Test helpers for the imgproc1 tests: seeded synthetic images, and zero-copy cv::Mat views
+// of vc images for the OpenCV oracle (channels stay in RGB order; the tests use OpenCV's
+// RGB conversion codes or swap explicitly).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <random>
+
+#include "vc/core/image.hpp"
+
+namespace vc::test1 {
+
+template <class T>
+constexpr int cv_depth() {
+  if constexpr (std::is_same_v<T, u8>)
+    return CV_8U;
+  else if constexpr (std::is_same_v<T, u16>)
+    return CV_16U;
+  else if constexpr (std::is_same_v<T, s16>)
+    return CV_16S;
+  else
+    return CV_32F;
+}
+
+template <class T>
+cv::Mat as_mat(ImageView<T> v) {
+  using E = std::remove_const_t<T>;
+  return cv::Mat(int(v.height()), int(v.width()), CV_MAKETYPE(cv_depth<E>(), v.channels()),
+                 const_cast<E*>(v.data()), std::size_t(v.stride_bytes()));
+}
+template <class T>
+cv::Mat as_mat(const Image<T>& img) {
+  return as_mat(img.view());
+}
+template <class T>
+Image<T> from_mat(const cv::Mat& m) {
+  Image<T> out(m.cols, m.rows, m.channels());
+  for (int y = 0; y < m.rows; ++y)
+    std::memcpy(out.row(y), m.ptr(y), std::size_t(m.cols) * m.elemSize());
+  return out;
+}
+
+// Uniform noise over the type's range (f32: [0, 1]).
+template <class T>
+Image<T> random_image(Index w, Index h, int ch, unsigned seed) {
+  std::mt19937 rng(seed);
+  Image<T> img(w, h, ch);
+  for (Index y = 0; y < h; ++y)
+    for (Index i = 0; i < w * ch; ++i) {
+      if constexpr (std::is_same_v<T, f32>)
+        img.row(y)[i] = std::uniform_real_distribution<float>(0.f, 1.f)(rng);
+      else
+        img.row(y)[i] = T(std::uniform_int_distribution<int>(0, int(full_scale<T>()))(rng));
+    }
+  return img;
+}
+
+// A smooth picture (sums of low-frequency waves) plus mild noise: shapes whose histogram
+// has structure, and gradients small enough that sub-pixel shifts move values by < 1 level.
+inline Image<u8> smooth_image(Index w, Index h, int ch, unsigned seed, double noise = 0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, noise > 0 ? noise : 1);
+  Image<u8> img(w, h, ch);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x)
+      for (int c = 0; c < ch; ++c) {
+        double v = 128 + 60 * std::sin(x * 0.021 + c) * std::cos(y * 0.017 - c) +
+                   40 * std::sin((x + y) * 0.011 + 2 * c);
+        if (noise > 0) v += n(rng);
+        img.at(x, y, c) = u8(std::clamp(v, 0.0, 255.0));
+      }
+  return img;
+}
+
+// Largest absolute difference and the number of differing elements.
+struct Diff {
+  double max = 0;
+  long count = 0;
+};
+inline Diff diff(const cv::Mat& a, const cv::Mat& b) {
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.type(), b.type());
+  Diff d;
+  if (a.size() != b.size() || a.type() != b.type()) {
+    d.max = 1e30;
+    return d;
+  }
+  cv::Mat da, db;
+  a.convertTo(da, CV_64F);
+  b.convertTo(db, CV_64F);
+  cv::Mat ad = cv::abs(da - db);
+  cv::minMaxLoc(ad.reshape(1), nullptr, &d.max);
+  d.count = cv::countNonZero(ad.reshape(1) > 0);
+  return d;
+}
+
+}  // namespace vc::test1
