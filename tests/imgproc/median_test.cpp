@@ -1,0 +1,66 @@
+// median_blur against cv::medianBlur (exact: a median is one of the inputs) and the SIMD and
+// histogram paths against the nth_element reference.
+#include "vc/imgproc/median.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "filter_test_util.hpp"
+#include "vc/core/parallel.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+using vc::test::as_mat;
+using vc::test::compare;
+using vc::test::random_image;
+
+TEST(Median, U8EqualsOpenCV) {
+  for (int ch : {1, 3})
+    for (int k : {3, 5, 7, 11}) {
+      Image<u8> src = random_image<u8>(67, 45, ch, 40u + unsigned(k));
+      Image<u8> ours = median_blur<u8>(src.view(), k);
+      cv::Mat theirs;
+      cv::medianBlur(as_mat(src), theirs, k);
+      EXPECT_EQ(compare<u8>(ours.view(), theirs).max_abs, 0) << "k=" << k << " ch=" << ch;
+    }
+}
+
+TEST(Median, U16AndF32EqualOpenCV) {
+  for (int k : {3, 5}) {
+    Image<u16> a = random_image<u16>(50, 33, 1, 50, 0, 65535);
+    cv::Mat theirs;
+    cv::medianBlur(as_mat(a), theirs, k);
+    EXPECT_EQ(compare<u16>(median_blur<u16>(a.view(), k).view(), theirs).max_abs, 0);
+    Image<f32> f = random_image<f32>(50, 33, 1, 51, -1, 1);
+    cv::medianBlur(as_mat(f), theirs, k);
+    EXPECT_EQ(compare<f32>(median_blur<f32>(f.view(), k).view(), theirs).max_abs, 0);
+  }
+}
+
+TEST(Median, FastPathsEqualReference) {
+  Image<s16> s = random_image<s16>(45, 37, 2, 52, -1000, 1000);
+  for (int k : {3, 5, 7}) {
+    Image<s16> ref(45, 37, 2);
+    median_blur_reference<s16>(s.view(), ref.view(), k);
+    EXPECT_TRUE(vc::test::same_pixels<s16>(ref.view(), median_blur<s16>(s.view(), k).view()));
+  }
+  Image<u8> u = random_image<u8>(80, 41, 1, 53);
+  for (int k : {3, 5, 9, 15}) {
+    Image<u8> ref(80, 41, 1);
+    median_blur_reference<u8>(u.view(), ref.view(), k);
+    for (int t : {1, 2}) {
+      set_threads(t);
+      EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), median_blur<u8>(u.view(), k).view())) << k;
+    }
+  }
+  set_threads(0);
+}
+
+TEST(Median, BadArguments) {
+  Image<u8> src(5, 5, 1);
+  EXPECT_THROW(median_blur<u8>(src.view(), 4), vc::Error);
+  EXPECT_THROW(median_blur<u8>(src.view(), 0), vc::Error);
+}
+
+}  // namespace
+}  // namespace vc::imgproc
