@@ -52,6 +52,9 @@ TEST(Projection, OrthoAndFrustumMatchGlm) {
     EXPECT_LE(rel_error(ortho(l, r, b, t, -f, f), from_glm(glm::ortho(l, r, b, t, -f, f))), 1e-5);
     EXPECT_LE(rel_error(frustum(l, r, b, t, n, f), from_glm(glm::frustum(l, r, b, t, n, f))), 1e-5);
     EXPECT_LE(rel_error(ortho_2d(l, r, b, t), from_glm(glm::ortho(l, r, b, t))), 1e-5);
+    EXPECT_LE(
+        rel_error(ortho_zero_one(l, r, b, t, n, f), from_glm(glm::orthoRH_ZO(l, r, b, t, n, f))),
+        1e-5);
   }
 }
 

@@ -54,6 +54,16 @@ constexpr Mat<4, T> ortho(T left, T right, T bottom, T top, T near, T far) {
   return m;
 }
 
+// ortho with NDC depth in [0, 1] (z = -n → 0, z = -f → 1): third row
+// (0, 0, -1/(f-n), -n/(f-n)), as glm::orthoRH_ZO.
+template <std::floating_point T>
+constexpr Mat<4, T> ortho_zero_one(T left, T right, T bottom, T top, T near, T far) {
+  Mat<4, T> m = ortho(left, right, bottom, top, near, far);  // validates the arguments
+  m(2, 2) = -T(1) / (far - near);
+  m(2, 3) = -near / (far - near);
+  return m;
+}
+
 // gluOrtho2D: ortho with near = -1, far = 1.
 template <std::floating_point T>
 constexpr Mat<4, T> ortho_2d(T left, T right, T bottom, T top) {

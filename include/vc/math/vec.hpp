@@ -37,8 +37,10 @@ constexpr void require(bool ok, const char* op, const char* arg, const char* rea
   if (!ok) vc::throw_invalid(op, arg, reason);
 }
 
-// sqrt usable in constant expressions: Newton's iteration from a power-of-two start until it
-// stops moving. At run time std::sqrt (correctly rounded, IEEE 754) is used instead.
+// sqrt usable in constant expressions: Newton's iteration x' = (x + v/x) / 2 from
+// max(v, 1) ≥ √v, which decreases monotonically until it stops moving (exact squares come out
+// exact; others may differ from the correctly rounded value by an ulp). At run time std::sqrt
+// (correctly rounded, IEEE 754) is used instead.
 template <std::floating_point T>
 constexpr T sqrt(T v) {
   if (!std::is_constant_evaluated()) return std::sqrt(v);
