@@ -62,18 +62,13 @@ float corner_angle(const PolygonMesh& mesh, Index f, std::size_t k) {
 
 }  // namespace
 
-PolygonMesh with_smooth_normals(const PolygonMesh& mesh, float crease_angle_rad) {
+std::vector<Vec3> corner_normals(const PolygonMesh& mesh, float crease_angle_rad) {
   check_arg(crease_angle_rad >= 0.0f && crease_angle_rad <= std::numbers::pi_v<float> + 1e-6f,
-            "with_smooth_normals", "crease_angle_rad", "must be in [0, pi]");
-  validate(mesh, "with_smooth_normals");
+            "corner_normals", "crease_angle_rad", "must be in [0, pi]");
+  validate(mesh, "corner_normals");
   const std::vector<Vec3> fn = face_normals(mesh);
   const MeshTopology topo(mesh);
   const float cos_crease = std::cos(crease_angle_rad);
-
-  PolygonMesh out;
-  out.face_starts = mesh.face_starts;
-  out.indices.resize(mesh.indices.size());
-  // Corner normals, then one output vertex per distinct (input vertex, normal) pair.
   std::vector<Vec3> corner_normal(mesh.indices.size());
   for (Index f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
@@ -91,6 +86,16 @@ PolygonMesh with_smooth_normals(const PolygonMesh& mesh, float crease_angle_rad)
       corner_normal[mesh.face_starts[std::size_t(f)] + k] = n;
     }
   }
+  return corner_normal;
+}
+
+PolygonMesh with_smooth_normals(const PolygonMesh& mesh, float crease_angle_rad) {
+  check_arg(crease_angle_rad >= 0.0f && crease_angle_rad <= std::numbers::pi_v<float> + 1e-6f,
+            "with_smooth_normals", "crease_angle_rad", "must be in [0, pi]");
+  const std::vector<Vec3> corner_normal = corner_normals(mesh, crease_angle_rad);
+  PolygonMesh out;
+  out.face_starts = mesh.face_starts;
+  out.indices.resize(mesh.indices.size());
   // Deduplicate per input vertex: the corners of one vertex are few, a linear scan suffices.
   std::vector<std::vector<std::uint32_t>> made(mesh.positions.size());
   for (std::size_t c = 0; c < mesh.indices.size(); ++c) {

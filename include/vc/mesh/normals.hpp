@@ -32,6 +32,9 @@ std::vector<Vec3> face_normals(const PolygonMesh& mesh);
 // in [0, pi]: 0 gives flat faces, pi fully smooth vertices. Faces share a vertex when they use
 // the same index: weld a polygon soup first. Returns a new mesh; the input is unchanged.
 PolygonMesh with_smooth_normals(const PolygonMesh& mesh, float crease_angle_rad);
+// The smooth normal of with_smooth_normals at every corner (one per entry of mesh.indices),
+// without building the split mesh: for readers that key vertices by their own attributes.
+std::vector<Vec3> corner_normals(const PolygonMesh& mesh, float crease_angle_rad);
 // Flat shading: every face gets its own vertices carrying its face normal.
 PolygonMesh with_flat_normals(const PolygonMesh& mesh);
 
