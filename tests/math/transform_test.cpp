@@ -125,6 +125,11 @@ TEST(Transform, RotationsPreserveLengthAndHandedness) {
     Vec3d v = rng.vec3<double>(-10, 10);
     EXPECT_NEAR(length(transform_vector(r, v)), length(v), 1e-13);
     EXPECT_NEAR(determinant(r), 1.0, 1e-14);  // +1: a rotation, never a reflection
+    // Handedness: R (a × b) = (R a) × (R b) (a reflection would flip the sign).
+    Vec3d a = rng.vec3<double>(), b = rng.vec3<double>();
+    EXPECT_LE(length(transform_vector(r, cross(a, b)) -
+                     cross(transform_vector(r, a), transform_vector(r, b))),
+              1e-14);
     EXPECT_LE(rel_error(transpose(r) * r, Mat4d::identity()), 1e-15);
     // The axis is fixed.
     EXPECT_LE(rel_error(transform_vector(r, axis), axis), 1e-15);
