@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "vc/core/any_image.hpp"
 
@@ -33,5 +34,12 @@ struct DemoSection {
 };
 
 bool register_demo_section(DemoSection section);
+// The registered sections in page order (by order, then title).
+std::vector<DemoSection> demo_sections();
+
+// The gallery's test card, RGB u8, for any section to process (demo_core.cpp): colour bars,
+// grey and R/G/B ramps, a zone plate (cos(pi r^2 / (2 R)), reaching 0.5 cycles/pixel at its
+// rim) and checkerboards of 16, 4 and 1 pixel. width >= 64 and height >= 64.
+Image<u8> demo_test_card(Index width = 512, Index height = 384);
 
 }  // namespace vc::cli
