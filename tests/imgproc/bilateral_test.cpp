@@ -1,0 +1,38 @@
+// bilateral_filter against cv::bilateralFilter (u8, 1 and 3 channels).
+#include "vc/imgproc/bilateral.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "filter_test_util.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+TEST(Bilateral, U8WithinOneOfOpenCV) {
+  for (int ch : {1, 3})
+    for (auto [d, sc, ss] : {std::tuple{5, 30.0, 2.0}, {9, 75.0, 75.0}, {0, 20.0, 3.0}}) {
+      Image<u8> src =
+          ch == 1 ? vc::test::test_scene(70, 50, 5) : vc::test::random_image<u8>(70, 50, 3, 60);
+      Image<u8> ours = bilateral_filter(src.view(), d, sc, ss);
+      cv::Mat theirs;
+      cv::bilateralFilter(vc::test::as_mat(src), theirs, d, sc, ss);
+      // Same weights (f32 tables of the same exp values); OpenCV's SIMD loop sums the taps in
+      // another order, so a quotient lying within float rounding of .5 can round the other way.
+      const auto diff = vc::test::compare<u8>(ours.view(), theirs);
+      EXPECT_LE(diff.max_abs, 1) << d << " " << ch;
+      EXPECT_LT(double(diff.count) / double(diff.total), 0.01) << d << " " << ch;
+    }
+}
+
+TEST(Bilateral, FlatImageUnchangedAndBadArguments) {
+  Image<u8> flat(20, 20, 1);
+  for (Index y = 0; y < 20; ++y)
+    for (Index x = 0; x < 20; ++x) flat.at(x, y) = 77;
+  Image<u8> out = bilateral_filter(flat.view(), 7, 10, 10);
+  EXPECT_TRUE(vc::test::same_pixels<u8>(flat.view(), out.view()));
+  Image<u8> two(4, 4, 2);
+  EXPECT_THROW(bilateral_filter(two.view(), 5, 10, 10), vc::Error);
+}
+
+}  // namespace
+}  // namespace vc::imgproc
