@@ -98,14 +98,22 @@ MeshFile decode_stl(std::span<const std::byte> data, std::string_view name,
                     const MeshReadOptions& options) {
   check_arg(data.size() <= options.limit_bytes, kOp, "data", "larger than options.limit_bytes");
   mesh::PolygonMesh soup;
-  // Binary files may also start with "solid": the size formula decides first.
+  // Binary files may also start with "solid": the size formula decides first; otherwise a
+  // file is ASCII when "solid" is followed on the next line by "facet" or "endsolid".
   const bool binary_size =
       data.size() >= 84 && (data.size() - 84) % 50 == 0 &&
       (data.size() - 84) / 50 == (std::uint32_t(data[80]) | std::uint32_t(data[81]) << 8 |
                                   std::uint32_t(data[82]) << 16 | std::uint32_t(data[83]) << 24);
   const std::string_view text(reinterpret_cast<const char*>(data.data()), data.size());
+  bool ascii = false;
   if (!binary_size &&
       detail::trim(text.substr(0, std::min<std::size_t>(text.size(), 80))).starts_with("solid")) {
+    const std::size_t nl = text.find('\n');
+    const std::string_view second =
+        nl == std::string_view::npos ? std::string_view{} : detail::trim(text.substr(nl + 1, 64));
+    ascii = second.starts_with("facet") || second.starts_with("endsolid");
+  }
+  if (ascii) {
     decode_ascii(text, name, soup);
   } else {
     if (data.size() < 84)
