@@ -39,7 +39,6 @@ bool setup_triangle(const WindowVertex v[3], float z_offset, const detail::Pixel
     Y[i] = to_fixed(v[i].y);
   }
   // Edge i runs from vertex i+1 to vertex i+2 (opposite vertex i).
-  std::int64_t sum = 0;
   for (int i = 0; i < 3; ++i) {
     const int a = (i + 1) % 3, b = (i + 2) % 3;
     const std::int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
@@ -51,8 +50,9 @@ bool setup_triangle(const WindowVertex v[3], float z_offset, const detail::Pixel
     // runs to the right (dy == 0, dx > 0).
     const bool owned = dy < 0 || (dy == 0 && dx > 0);
     t.bias[i] = owned ? 0 : 1;
-    sum += t.a[i] * X[i] + t.b[i] * Y[i] + t.c[i];
   }
+  // E_0 at vertex 0 is twice the area (so is E_i at vertex i).
+  const std::int64_t sum = t.a[0] * X[0] + t.b[0] * Y[0] + t.c[0];
   if (sum <= 0) return false;
   const std::int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
   const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
