@@ -1,0 +1,316 @@
+// Resize (resize.hpp): per-column and per-row source indices and weights computed once,
+// then a horizontal pass per source row and a vertical pass per destination row.
+#include "vc/imgproc/resize.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <vector>
+
+#include "checks.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/core/saturate.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+constexpr int kCoefScale = 1 << kResizeCoefBits;
+
+// Source index of each tap's first sample and the tap weights, along one axis.
+struct Axis {
+  int taps = 2;
+  std::vector<Index> start;  // first tap's source index (may be < 0 or beyond the edge)
+  std::vector<float> wf;     // taps weights per output index
+  std::vector<int> wi;       // the same in 11-bit fixed point
+};
+
+// clamp_edges: OpenCV pins the position to the edge pixel (weight 0 on the neighbour) for
+// the linear and area kernels along x; along y it leaves the fraction and clamps row indices.
+Axis make_axis(Index src_n, Index dst_n, Interpolation interp, bool clamp_edges) {
+  Axis a;
+  a.taps = kernel_taps(interp == Interpolation::Area ? Interpolation::Linear : interp);
+  const int k = a.taps, half = k / 2;
+  const double scale = 1.0 / (double(dst_n) / double(src_n));
+  const double inv_scale = double(dst_n) / double(src_n);
+  a.start.resize(std::size_t(dst_n));
+  a.wf.resize(std::size_t(dst_n) * k);
+  a.wi.resize(a.wf.size());
+  const bool pin = interp == Interpolation::Linear || interp == Interpolation::Area;
+  for (Index d = 0; d < dst_n; ++d) {
+    Index s;
+    float f;
+    if (interp == Interpolation::Area) {
+      s = Index(std::floor(double(d) * scale));
+      f = float(double(d + 1) - double(s + 1) * inv_scale);
+      f = f <= 0 ? 0.f : f - std::floor(f);
+    } else {
+      f = float((double(d) + 0.5) * scale - 0.5);
+      s = Index(std::floor(f));
+      f -= float(s);
+    }
+    if (clamp_edges && pin) {
+      if (s < 0) f = 0, s = 0;
+      if (s >= src_n - 1) f = 0, s = src_n - 1;
+    }
+    float* w = &a.wf[std::size_t(d) * k];
+    if (interp == Interpolation::Cubic)
+      cubic_weights(f, w);
+    else if (interp == Interpolation::Lanczos4)
+      lanczos4_weights(f, w);
+    else
+      linear_weights(f, w);
+    for (int t = 0; t < k; ++t) a.wi[std::size_t(d) * k + t] = saturate<s16>(w[t] * kCoefScale);
+    a.start[std::size_t(d)] = s - (half - 1);
+  }
+  return a;
+}
+
+// Horizontal pass of one source row into `out` (dst_w × ch values of W).
+template <class T, class W>
+void horizontal(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
+  const int k = ax.taps;
+  for (Index d = 0; d < dw; ++d) {
+    const Index x0 = ax.start[std::size_t(d)];
+    const bool inside = x0 >= 0 && x0 + k <= sw;
+    for (int c = 0; c < ch; ++c) {
+      W sum = 0;
+      for (int t = 0; t < k; ++t) {
+        const Index x = inside ? x0 + t : std::clamp<Index>(x0 + t, 0, sw - 1);
+        if constexpr (std::is_same_v<W, int>)
+          sum += int(s[x * ch + c]) * ax.wi[std::size_t(d) * k + t];
+        else
+          sum += float(s[x * ch + c]) * ax.wf[std::size_t(d) * k + t];
+      }
+      out[d * ch + c] = sum;
+    }
+  }
+}
+
+// Vertical pass of u8 from 11-bit × 11-bit integers, as cv::resize computes it. The
+// 2-tap kernels (linear, and area when enlarging) use ((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1
+// >> 16) rounded from 2 more bits, for every column. Cubic: OpenCV's vector code (8 values at
+// a time) sums in float, S0 b0 + (S1 b1 + (S2 b2 + S3 b3)), rounded to nearest; its scalar
+// tail rounds the exact 22-bit sum. Both are reproduced, split at the same column. Lanczos:
+// the exact 22-bit sum throughout.
+void vertical_u8(const int* const* rows, const int* b, int k, Index n, u8* d,
+                 Interpolation interp) {
+  Index x = 0;
+  if (k == 2) {
+    for (; x < n; ++x) {
+      const int v = ((rows[0][x] >> 4) * b[0] >> 16) + ((rows[1][x] >> 4) * b[1] >> 16);
+      d[x] = saturate<u8>((v + 2) >> 2);
+    }
+    return;
+  }
+  if (interp == Interpolation::Cubic) {
+    const float scale = 1.f / float(kCoefScale * kCoefScale);
+    const float f0 = float(b[0]) * scale, f1 = float(b[1]) * scale, f2 = float(b[2]) * scale,
+                f3 = float(b[3]) * scale;
+    for (const Index vec_end = n / 8 * 8; x < vec_end; ++x) {
+      const float v = float(rows[0][x]) * f0 +
+                      (float(rows[1][x]) * f1 + (float(rows[2][x]) * f2 + float(rows[3][x]) * f3));
+      d[x] = saturate<u8>(v);
+    }
+  }
+  for (; x < n; ++x) {
+    long long v = 0;
+    for (int t = 0; t < k; ++t) v += (long long)rows[t][x] * b[t];
+    d[x] = saturate<u8>((v + (1LL << (2 * kResizeCoefBits - 1))) >> (2 * kResizeCoefBits));
+  }
+}
+
+// Vertical pass in float (u16, f32). Cubic follows OpenCV's vector order for the first
+// n / 8 × 8 columns and its scalar order for the rest.
+template <class T>
+void vertical_float(const float* const* rows, const float* b, int k, Index n, T* d) {
+  Index x = 0;
+  if (k == 4)
+    for (const Index vec_end = n / 8 * 8; x < vec_end; ++x)
+      d[x] = saturate<T>(rows[0][x] * b[0] +
+                         (rows[1][x] * b[1] + (rows[2][x] * b[2] + rows[3][x] * b[3])));
+  for (; x < n; ++x) {
+    float v = rows[0][x] * b[0];
+    for (int t = 1; t < k; ++t) v += rows[t][x] * b[t];
+    d[x] = saturate<T>(v);
+  }
+}
+
+template <class T>
+void resize_separable(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
+  using W = std::conditional_t<std::is_same_v<T, u8>, int, float>;
+  const Index sw = src.width(), sh = src.height(), dw = dst.width(), dh = dst.height();
+  const int ch = src.channels();
+  const Axis ax = make_axis(sw, dw, interp, true);
+  const Axis ay = make_axis(sh, dh, interp, false);
+  const int k = ay.taps;
+  const Index n = dw * ch;
+  parallel_rows(dh, n * k, [&](Index y0, Index y1) {
+    // Horizontal results of the source rows this chunk needs, computed once each.
+    const Index r0 = std::clamp<Index>(ay.start[std::size_t(y0)], 0, sh - 1);
+    const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
+    std::vector<W> buf(std::size_t((r1 - r0 + 1) * n));
+    for (Index r = r0; r <= r1; ++r)
+      horizontal<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
+    const W* rows[8];
+    for (Index y = y0; y < y1; ++y) {
+      for (int t = 0; t < k; ++t) {
+        const Index r = std::clamp<Index>(ay.start[std::size_t(y)] + t, 0, sh - 1);
+        rows[t] = &buf[std::size_t((r - r0) * n)];
+      }
+      T* d = dst.row(y);
+      if constexpr (std::is_same_v<T, u8>) {
+        vertical_u8(rows, &ay.wi[std::size_t(y) * k], k, n, d, interp);
+      } else {
+        vertical_float<T>(rows, &ay.wf[std::size_t(y) * k], k, n, d);
+      }
+    }
+  });
+}
+
+template <class T>
+void resize_nearest(ImageView<const T> src, ImageView<T> dst) {
+  const Index sw = src.width(), sh = src.height(), dw = dst.width(), dh = dst.height();
+  const int ch = src.channels();
+  const double fx = 1.0 / (double(dw) / double(sw)), fy = 1.0 / (double(dh) / double(sh));
+  std::vector<Index> xs(static_cast<std::size_t>(dw));
+  for (Index x = 0; x < dw; ++x)
+    xs[std::size_t(x)] = std::min<Index>(Index(std::floor(double(x) * fx)), sw - 1);
+  parallel_rows(dh, dw * ch, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const T* s = src.row(std::min<Index>(Index(std::floor(double(y) * fy)), sh - 1));
+      T* d = dst.row(y);
+      for (Index x = 0; x < dw; ++x)
+        for (int c = 0; c < ch; ++c) d[x * ch + c] = s[xs[std::size_t(x)] * ch + c];
+    }
+  });
+}
+
+// Integer shrink factors: the plain block average.
+template <class T>
+void resize_area_blocks(ImageView<const T> src, ImageView<T> dst, int fx, int fy) {
+  const Index dw = dst.width(), dh = dst.height();
+  const int ch = src.channels();
+  const float scale = 1.f / float(fx * fy);
+  parallel_rows(dh, dw * ch * fx * fy, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      T* d = dst.row(y);
+      for (Index x = 0; x < dw; ++x)
+        for (int c = 0; c < ch; ++c) {
+          using W = std::conditional_t<std::is_same_v<T, f32>, float, int>;
+          W sum = 0;
+          for (int j = 0; j < fy; ++j) {
+            const T* s = src.row(y * fy + j) + x * fx * ch + c;
+            for (int i = 0; i < fx; ++i) sum += s[i * ch];
+          }
+          if constexpr (std::is_same_v<T, f32>) {
+            d[x * ch + c] = fx == 2 && fy == 2 ? sum * 0.25f : sum * scale;
+          } else if (fx == 2 && fy == 2) {
+            d[x * ch + c] = T((sum + 2) >> 2);  // OpenCV's 2 × 2 rounding: half up
+          } else {
+            d[x * ch + c] = saturate<T>(float(sum) * scale);
+          }
+        }
+    }
+  });
+}
+
+// Fractional shrink: each destination cell [d s, (d + 1) s) covers whole source pixels with
+// weight 1/s and partial ones with their covered fraction / s.
+struct AreaTap {
+  Index d, s;
+  float w;
+};
+std::vector<AreaTap> area_taps(Index src_n, Index dst_n) {
+  const double scale = double(src_n) / double(dst_n);
+  std::vector<AreaTap> taps;
+  for (Index d = 0; d < dst_n; ++d) {
+    const double f1 = double(d) * scale, f2 = f1 + scale;
+    const double cell = std::min(scale, double(src_n) - f1);
+    Index s1 = Index(std::ceil(f1)), s2 = Index(std::floor(f2));
+    s2 = std::min(s2, src_n - 1);
+    s1 = std::min(s1, s2);
+    if (double(s1) - f1 > 1e-3) taps.push_back({d, s1 - 1, float((double(s1) - f1) / cell)});
+    for (Index s = s1; s < s2; ++s) taps.push_back({d, s, float(1.0 / cell)});
+    if (f2 - double(s2) > 1e-3)
+      taps.push_back({d, s2, float(std::min(std::min(f2 - double(s2), 1.0), cell) / cell)});
+  }
+  return taps;
+}
+
+template <class T>
+void resize_area_fractional(ImageView<const T> src, ImageView<T> dst) {
+  const int ch = src.channels();
+  const Index dw = dst.width(), dh = dst.height();
+  const auto xt = area_taps(src.width(), dw);
+  const auto yt = area_taps(src.height(), dh);
+  // Rows are independent: split the y taps at destination-row boundaries.
+  std::vector<std::size_t> row_begin(std::size_t(dh) + 1, yt.size());
+  for (std::size_t j = yt.size(); j-- > 0;) row_begin[std::size_t(yt[j].d)] = j;
+  for (Index y = dh; y-- > 0;)
+    row_begin[std::size_t(y)] = std::min(row_begin[std::size_t(y)], row_begin[std::size_t(y) + 1]);
+  const Index n = dw * ch;
+  parallel_rows(dh, n * 4, [&](Index y0, Index y1) {
+    std::vector<float> buf(static_cast<std::size_t>(n)), sum(static_cast<std::size_t>(n));
+    for (Index y = y0; y < y1; ++y) {
+      bool first = true;
+      for (std::size_t j = row_begin[std::size_t(y)]; j < row_begin[std::size_t(y) + 1]; ++j) {
+        std::fill(buf.begin(), buf.end(), 0.f);
+        const T* s = src.row(yt[j].s);
+        for (const auto& t : xt)
+          for (int c = 0; c < ch; ++c)
+            buf[std::size_t(t.d * ch + c)] += float(s[t.s * ch + c]) * t.w;
+        const float beta = yt[j].w;
+        for (Index x = 0; x < n; ++x) {
+          if (first)
+            sum[std::size_t(x)] = beta * buf[std::size_t(x)];
+          else
+            sum[std::size_t(x)] += beta * buf[std::size_t(x)];
+        }
+        first = false;
+      }
+      T* d = dst.row(y);
+      for (Index x = 0; x < n; ++x) d[x] = saturate<T>(sum[std::size_t(x)]);
+    }
+  });
+}
+
+}  // namespace
+
+template <class T>
+void resize(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
+  detail::check_not_empty("resize", src);
+  detail::check_channels("resize", src, 1, 4);
+  check_arg(!dst.empty() && dst.channels() == src.channels(), "resize", "dst",
+            "must be non-empty with the source's channels");
+  check_arg(dst.width() <= 65536 && dst.height() <= 65536, "resize", "size",
+            "must be at most 65536 each way");
+  check_arg(src.data() != dst.data(), "resize", "dst", "must not be the source (not in place)");
+  const Index sw = src.width(), sh = src.height(), dw = dst.width(), dh = dst.height();
+  const bool int_x = sw % dw == 0, int_y = sh % dh == 0;
+  if (interp == Interpolation::Nearest) return resize_nearest(src, dst);
+  if (interp == Interpolation::Linear && int_x && int_y && sw == 2 * dw && sh == 2 * dh)
+    return resize_area_blocks(src, dst, 2, 2);
+  if (interp == Interpolation::Area && sw >= dw && sh >= dh) {
+    if (int_x && int_y) return resize_area_blocks(src, dst, int(sw / dw), int(sh / dh));
+    return resize_area_fractional(src, dst);
+  }
+  resize_separable(src, dst, interp);
+}
+
+template <class T>
+Image<T> resize(ImageView<const T> src, Size2 size, Interpolation interp) {
+  check_arg(size.width >= 1 && size.height >= 1 && size.width <= 65536 && size.height <= 65536,
+            "resize", "size", "must be within 1..65536 each way");
+  Image<T> out(size.width, size.height, src.channels());
+  resize<T>(src, out.view(), interp);
+  return out;
+}
+
+template void resize<u8>(ImageView<const u8>, ImageView<u8>, Interpolation);
+template void resize<u16>(ImageView<const u16>, ImageView<u16>, Interpolation);
+template void resize<f32>(ImageView<const f32>, ImageView<f32>, Interpolation);
+template Image<u8> resize<u8>(ImageView<const u8>, Size2, Interpolation);
+template Image<u16> resize<u16>(ImageView<const u16>, Size2, Interpolation);
+template Image<f32> resize<f32>(ImageView<const f32>, Size2, Interpolation);
+
+}  // namespace vc::imgproc

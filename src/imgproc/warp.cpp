@@ -1,0 +1,194 @@
+// Affine and perspective warps: OpenCV's fixed-point position arithmetic feeding the shared
+// sampler (sampler.hpp).
+#include "vc/imgproc/warp.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <vector>
+
+#include "checks.hpp"
+#include "sampler.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/core/saturate.hpp"
+
+namespace vc::imgproc {
+namespace {
+
+constexpr int kAbBits = 10;  // fixed-point bits of the affine row accumulation
+constexpr int kAbScale = 1 << kAbBits;
+
+inline int round_int(double v) {
+  if (!(v == v)) return 0;
+  if (v >= double(INT_MAX)) return INT_MAX;
+  if (v <= double(INT_MIN)) return INT_MIN;
+  return int(std::nearbyint(v));
+}
+inline int clamp_short(int v) {
+  return std::clamp(v, -32768, 32767);
+}
+
+bool finite(const math::Mat3d& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(m(r, c))) return false;
+  return true;
+}
+
+template <class T>
+void check_warp(std::string_view op, ImageView<const T> src, ImageView<T> dst,
+                const WarpOptions& o) {
+  detail::check_not_empty(op, src);
+  detail::check_channels(op, src, 1, 4);
+  check_arg(o.interp != Interpolation::Area, op, "interp", "area is for resize only");
+  check_arg(!dst.empty() && dst.channels() == src.channels(), op, "dst",
+            "must be non-empty with the source's channels");
+  check_arg(src.data() != dst.data(), op, "dst", "must not be the source (not in place)");
+  for (double v : o.border_value) detail::check_finite(op, "border_value", v);
+}
+
+detail::SampleParams params(const WarpOptions& o) {
+  return {o.interp, o.border, o.border_value};
+}
+
+}  // namespace
+
+template <class T>
+void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                 const WarpOptions& o) {
+  check_warp("warp_affine", src, dst, o);
+  check_arg(finite(m), "warp_affine", "m", "must be finite");
+  double a[6] = {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2)};
+  const double det = a[0] * a[4] - a[1] * a[3];
+  check_arg(det != 0 && std::isfinite(1.0 / det), "warp_affine", "m", "matrix is singular");
+  if (!o.inverse_map) {
+    // The 2 × 2 inverse and the translation that goes with it.
+    const double d = 1.0 / det;
+    const double a11 = a[4] * d, a22 = a[0] * d;
+    a[0] = a11;
+    a[1] *= -d;
+    a[3] *= -d;
+    a[4] = a22;
+    const double b1 = -a[0] * a[2] - a[1] * a[5];
+    const double b2 = -a[3] * a[2] - a[4] * a[5];
+    a[2] = b1;
+    a[5] = b2;
+  }
+  const Index w = dst.width();
+  const bool nearest = o.interp == Interpolation::Nearest;
+  const int round_delta = nearest ? kAbScale / 2 : kAbScale / kInterTabSize / 2;
+  const int shift = nearest ? kAbBits : kAbBits - kInterBits;
+  std::vector<int> adelta(static_cast<std::size_t>(w)), bdelta(static_cast<std::size_t>(w));
+  for (Index x = 0; x < w; ++x) {
+    adelta[std::size_t(x)] = round_int(a[0] * double(x) * kAbScale);
+    bdelta[std::size_t(x)] = round_int(a[3] * double(x) * kAbScale);
+  }
+  const auto p = params(o);
+  parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
+    std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
+    for (Index y = y0; y < y1; ++y) {
+      const int X0 = round_int((a[1] * double(y) + a[2]) * kAbScale) + round_delta;
+      const int Y0 = round_int((a[4] * double(y) + a[5]) * kAbScale) + round_delta;
+      for (Index x = 0; x < w; ++x) {
+        // Wrapping int addition as OpenCV's (only reached for positions ~2^21 px away).
+        const int X = int(unsigned(X0) + unsigned(adelta[std::size_t(x)])) >> shift;
+        const int Y = int(unsigned(Y0) + unsigned(bdelta[std::size_t(x)])) >> shift;
+        if (nearest) {
+          xy[std::size_t(2 * x)] = clamp_short(X);
+          xy[std::size_t(2 * x + 1)] = clamp_short(Y);
+        } else {
+          xy[std::size_t(2 * x)] = clamp_short(X >> kInterBits);
+          xy[std::size_t(2 * x + 1)] = clamp_short(Y >> kInterBits);
+          alpha[std::size_t(x)] =
+              (Y & (kInterTabSize - 1)) * kInterTabSize + (X & (kInterTabSize - 1));
+        }
+      }
+      detail::sample_row(src, dst.row(y), xy.data(), alpha.data(), w, p);
+    }
+  });
+}
+
+template <class T>
+void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                      const WarpOptions& o) {
+  check_warp("warp_perspective", src, dst, o);
+  check_arg(finite(m), "warp_perspective", "m", "must be finite");
+  check_arg(!math::is_singular(m), "warp_perspective", "m", "matrix is singular");
+  const math::Mat3d inv = o.inverse_map ? m : math::inverse(m);
+  double M[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) M[r * 3 + c] = inv(r, c);
+  const Index w = dst.width(), h = dst.height();
+  // OpenCV's blocks: positions are computed from each block's first column.
+  constexpr Index kBlock = 32;
+  Index bh0 = std::min(kBlock / 2, h);
+  const Index bw0 = std::min(kBlock * kBlock / bh0, w);
+  const bool nearest = o.interp == Interpolation::Nearest;
+  const auto p = params(o);
+  parallel_rows(h, w * 4, [&](Index y0, Index y1) {
+    std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
+    for (Index y = y0; y < y1; ++y) {
+      for (Index xb = 0; xb < w; xb += bw0) {
+        const Index bw = std::min(bw0, w - xb);
+        const double X0 = M[0] * double(xb) + M[1] * double(y) + M[2];
+        const double Y0 = M[3] * double(xb) + M[4] * double(y) + M[5];
+        const double W0 = M[6] * double(xb) + M[7] * double(y) + M[8];
+        for (Index x1 = 0; x1 < bw; ++x1) {
+          const std::size_t x = std::size_t(xb + x1);
+          double W = W0 + M[6] * double(x1);
+          if (nearest) {
+            W = W != 0 ? 1. / W : 0;
+            const double fx =
+                std::clamp((X0 + M[0] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
+            const double fy =
+                std::clamp((Y0 + M[3] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
+            xy[2 * x] = clamp_short(round_int(fx));
+            xy[2 * x + 1] = clamp_short(round_int(fy));
+          } else {
+            W = W != 0 ? kInterTabSize / W : 0;
+            const double fx =
+                std::clamp((X0 + M[0] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
+            const double fy =
+                std::clamp((Y0 + M[3] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
+            const int X = round_int(fx), Y = round_int(fy);
+            xy[2 * x] = clamp_short(X >> kInterBits);
+            xy[2 * x + 1] = clamp_short(Y >> kInterBits);
+            alpha[x] = (Y & (kInterTabSize - 1)) * kInterTabSize + (X & (kInterTabSize - 1));
+          }
+        }
+      }
+      detail::sample_row(src, dst.row(y), xy.data(), alpha.data(), w, p);
+    }
+  });
+  (void)bh0;
+}
+
+template <class T>
+Image<T> warp_affine(ImageView<const T> src, const math::Mat3d& m, const WarpOptions& o) {
+  const Size2 s = o.size.width > 0 ? o.size : src.size();
+  check_arg(s.width > 0 && s.height > 0, "warp_affine", "size", "must be positive");
+  Image<T> out(s.width, s.height, src.channels());
+  warp_affine<T>(src, out.view(), m, o);
+  return out;
+}
+template <class T>
+Image<T> warp_perspective(ImageView<const T> src, const math::Mat3d& m, const WarpOptions& o) {
+  const Size2 s = o.size.width > 0 ? o.size : src.size();
+  check_arg(s.width > 0 && s.height > 0, "warp_perspective", "size", "must be positive");
+  Image<T> out(s.width, s.height, src.channels());
+  warp_perspective<T>(src, out.view(), m, o);
+  return out;
+}
+
+#define VC_INSTANTIATE_WARP(T)                                                                  \
+  template void warp_affine<T>(ImageView<const T>, ImageView<T>, const math::Mat3d&,            \
+                               const WarpOptions&);                                             \
+  template Image<T> warp_affine<T>(ImageView<const T>, const math::Mat3d&, const WarpOptions&); \
+  template void warp_perspective<T>(ImageView<const T>, ImageView<T>, const math::Mat3d&,       \
+                                    const WarpOptions&);                                        \
+  template Image<T> warp_perspective<T>(ImageView<const T>, const math::Mat3d&, const WarpOptions&);
+VC_INSTANTIATE_WARP(u8)
+VC_INSTANTIATE_WARP(u16)
+VC_INSTANTIATE_WARP(f32)
+
+}  // namespace vc::imgproc
