@@ -1,0 +1,21 @@
+# libFuzzer targets, one per decoder (configure with the `fuzz` preset: clang, VC_FUZZ=ON).
+# The image library is built with coverage instrumentation and ASan so that the fuzzer sees
+# its branches and its memory errors; the system codec libraries are not instrumented.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "VC_FUZZ needs clang (libFuzzer): use the fuzz preset")
+endif()
+
+foreach(lib vc_core vc_io)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+endforeach()
+
+foreach(format png jpeg pnm bmp)
+  add_executable(fuzz_${format} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_decoder.cpp)
+  string(SUBSTRING ${format} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${format} 1 -1 rest)
+  target_compile_definitions(fuzz_${format} PRIVATE VC_FUZZ_FORMAT=${first}${rest})
+  target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+  target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address)
+  target_link_libraries(fuzz_${format} PRIVATE vc::io)
+endforeach()
