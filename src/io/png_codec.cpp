@@ -63,7 +63,12 @@ Ctx open_decoder(std::span<const std::byte> data, const Source& src, spng_ihdr& 
 
 // Walks the chunk list (length, type, data, CRC) up to IEND so that a file cut anywhere,
 // even inside the final CRC, is "truncated <chunk>" (libspng stops reading before that).
-void check_chunks_complete(std::span<const std::byte> data, const Source& src) {
+// Also checks, before anything is allocated, that the IDAT data could hold the image at all:
+// deflate expands at most 1032:1 (zlib's technical notes), so a 100-byte file that claims a
+// gigabyte of pixels is refused without allocating the gigabyte.
+void check_chunks_complete(std::span<const std::byte> data, const spng_ihdr& h, int samples,
+                           const Source& src) {
+  std::uint64_t idat = 0;
   std::size_t pos = 8;
   for (;;) {
     if (data.size() - pos < 8) bad_format(src, "truncated PNG (no IEND chunk)");
@@ -75,8 +80,15 @@ void check_chunks_complete(std::span<const std::byte> data, const Source& src) {
     if (length > 0x7fffffffu) bad_format(src, "PNG chunk " + type + " has a length over 2^31");
     if (length + 12 > data.size() - pos) bad_format(src, "truncated " + type + " chunk");
     pos += std::size_t(length) + 12;
-    if (type == "IEND") return;
+    if (type == "IDAT") idat += length;
+    if (type == "IEND") break;
   }
+  // The filtered image without its filter bytes: a lower bound for interlaced files too.
+  const std::uint64_t raw =
+      (std::uint64_t(h.width) * std::uint64_t(samples) * h.bit_depth + 7) / 8 * h.height;
+  if (idat * 1032 + 1032 < raw)
+    bad_format(src, "truncated IDAT (" + std::to_string(idat) + " bytes cannot hold " +
+                        std::to_string(raw) + " bytes of pixels)");
 }
 
 // libspng expands an index past the end of the palette without complaint; such a file is
@@ -184,7 +196,8 @@ AnyImage decode_png(std::span<const std::byte> data, const Source& src) {
   const Layout l = choose_layout(ctx.get(), h);
   const std::size_t elem = l.bit_depth == 16 ? 2 : 1;
   check_image_size(src, Index(h.width), Index(h.height), l.channels, elem);
-  check_chunks_complete(data, src);
+  check_chunks_complete(data, h, h.color_type == SPNG_COLOR_TYPE_INDEXED ? 1 : file_channels(h),
+                        src);
   if (h.color_type == SPNG_COLOR_TYPE_INDEXED) check_palette_indices(data, src);
   if (elem == 2) return decode_rows<u16>(ctx.get(), h, l, src);
   return decode_rows<u8>(ctx.get(), h, l, src);

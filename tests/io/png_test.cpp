@@ -191,22 +191,25 @@ TEST(Png, CorruptAndTruncatedFilesAreBadFormat) {
   EXPECT_THROW(decode_image(flipped, "crc.png"), Error);
 }
 
-TEST(Png, HugeHeaderIsLimitExceededBeforeAllocating) {
-  RawPng p = make_raw(1, 1, 8, SPNG_COLOR_TYPE_GRAYSCALE, 1);
-  auto png = encode_raw(p);
-  // Patch IHDR to 100000 × 100000 and fix its CRC with libspng's own check as the judge:
-  // a mismatching CRC would be BadFormat, so LimitExceeded proves the header was accepted.
+// Rewrites IHDR's width and height and recomputes its CRC (CRC-32 of type + data, PNG 5.5).
+void patch_size(std::vector<unsigned char>& png, std::uint32_t w, std::uint32_t h) {
   auto put32 = [&](std::size_t at, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) png[at + i] = std::uint8_t(v >> (24 - 8 * i));
+    for (int i = 0; i < 4; ++i) png[at + std::size_t(i)] = std::uint8_t(v >> (24 - 8 * i));
   };
-  put32(16, 100000);
-  put32(20, 100000);
+  put32(16, w);
+  put32(20, h);
   std::uint32_t crc = 0xffffffffu;
   for (std::size_t i = 12; i < 12 + 4 + 13; ++i) {
     crc ^= png[i];
     for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
   }
   put32(29, ~crc);
+}
+
+TEST(Png, HugeHeaderIsLimitExceededBeforeAllocating) {
+  auto png = encode_raw(make_raw(1, 1, 8, SPNG_COLOR_TYPE_GRAYSCALE, 1));
+  // A mismatching CRC would be BadFormat, so LimitExceeded proves the header was accepted.
+  patch_size(png, 100000, 100000);
   ReadOptions small;
   small.limit_bytes = 1 << 20;
   try {
@@ -223,6 +226,20 @@ TEST(Png, HugeHeaderIsLimitExceededBeforeAllocating) {
     EXPECT_EQ(e.code(), ErrorCode::LimitExceeded) << e.what();
   }
   EXPECT_EQ(decode_info(to_bytes(png), "huge.png").width, 100000);
+}
+
+// 20000 x 20000 grey is within the 1 GiB limit, but a few bytes of IDAT cannot inflate to
+// 400 MB (deflate expands at most 1032:1): truncated, found before allocating.
+TEST(Png, IdatTooSmallForTheImageIsTruncated) {
+  auto png = encode_raw(make_raw(1, 1, 8, SPNG_COLOR_TYPE_GRAYSCALE, 1));
+  patch_size(png, 20000, 20000);
+  try {
+    decode_image(to_bytes(png), "short.png");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::BadFormat);
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("truncated IDAT"));
+  }
 }
 
 TEST(Png, RejectsDepthsItCannotHold) {
