@@ -1,0 +1,189 @@
+#pragma once
+// vc::gl::Context: an OpenGL 1.x-style fixed-function context on top of vc::pipeline
+// (OpenGL 2.1 specification, chapters 2–4, the fixed-function parts). Names follow GL
+// without the gl prefix (glPushMatrix -> push_matrix), angles are in degrees as GL takes them,
+// and GL's errors (GL_INVALID_OPERATION, GL_STACK_OVERFLOW, ...) throw vc::Error naming the
+// call instead of setting a flag; a call that throws changes no state.
+//
+// Drawing: begin/vertex/end (immediate mode) or the array draws. Each draw reduces the current
+// state to a small key (shade model, two-sided lighting, texture environment) that picks one
+// of the built-in vc::pipeline programs (src/gl/programs.hpp); the state itself becomes that
+// program's uniforms and the pipeline's DrawState. Lighting runs in the vertex shader for
+// Flat and Smooth (GL), in the fragment shader for the Phong and BlinnPhong extensions.
+//
+// Differences from GL, on purpose or for now:
+//  - one texture unit and one texture target (2D); textures are pipeline::Texture2D objects;
+//  - polygon mode applies to both faces (glPolygonMode(GL_FRONT_AND_BACK, mode));
+//  - normals are used as given unless Normalize is enabled (as GL; GL_RESCALE_NORMAL absent);
+//  - clear() ignores the scissor; no fog, stencil, accumulation, display lists, clip planes;
+//  - glRotate with a zero axis is a no-op (as Mesa).
+
+#include <array>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "vc/core/image.hpp"
+#include "vc/gl/lighting.hpp"
+#include "vc/gl/matrix_stack.hpp"
+#include "vc/gl/vertex.hpp"
+#include "vc/pipeline/framebuffer.hpp"
+#include "vc/pipeline/sampler.hpp"
+#include "vc/pipeline/state.hpp"
+#include "vc/pipeline/texture.hpp"
+
+namespace vc::gl {
+
+using math::Mat4;
+using math::Vec2;
+using Mode = pipeline::Topology;  // GL_POINTS ... GL_POLYGON
+
+enum class MatrixMode { Modelview, Projection, Texture };
+enum class Cap {
+  DepthTest,
+  CullFace,
+  Lighting,
+  Light0,  // Light0 + i for light i < 8
+  Light1,
+  Light2,
+  Light3,
+  Light4,
+  Light5,
+  Light6,
+  Light7,
+  Texture2D,
+  Blend,
+  PolygonOffsetFill,
+  Normalize,
+  ColourMaterial,
+  ScissorTest,
+};
+enum class Face { Front, Back, FrontAndBack };
+// Flat and Smooth are GL's; Phong (reflection vector) and BlinnPhong (GL's half vector) light
+// every fragment with the interpolated eye-space position and normal (extensions).
+enum class ShadeModel { Flat, Smooth, Phong, BlinnPhong };
+enum class TexEnv { Modulate, Replace, Decal };
+enum class ColourMaterial { Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
+
+// Client-side vertex arrays (glVertexPointer ...): positions required, the others empty or
+// as long as positions; empty arrays take the current normal/colour/texcoord.
+struct VertexArrays {
+  std::span<const Vec3> positions;
+  std::span<const Vec3> normals;
+  std::span<const Vec4> colours;
+  std::span<const Vec2> texcoords;
+};
+
+class Context {
+ public:
+  // A context drawing into its own RGBA8 + depth + stencil framebuffer of width × height
+  // (1..16384), viewport and scissor the whole framebuffer, every other state GL's initial one.
+  Context(Index width, Index height);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  pipeline::Framebuffer& framebuffer() { return fb_; }
+  const pipeline::Framebuffer& framebuffer() const { return fb_; }
+  // glReadPixels of the colour buffer, top row first (an ordinary image), RGBA.
+  Image<u8> read_colour() const { return fb_.read_colour_u8(0); }
+  // The depth buffer, window z in [0, 1], top row first.
+  Image<f32> read_depth() const { return fb_.read_depth(); }
+
+  // --- matrices (§2.11) ---
+  void matrix_mode(MatrixMode mode);
+  void load_identity();
+  void load_matrix(const Mat4& m);
+  void mult_matrix(const Mat4& m);  // current = current · m
+  void push_matrix();
+  void pop_matrix();
+  void translate(float x, float y, float z);
+  void rotate(float angle_deg, float x, float y, float z);
+  void scale(float x, float y, float z);
+  void frustum(float left, float right, float bottom, float top, float near, float far);
+  void ortho(float left, float right, float bottom, float top, float near, float far);
+  const Mat4& matrix(MatrixMode mode) const;
+  int stack_depth(MatrixMode mode) const;
+
+  // --- immediate mode (§2.6) ---
+  void begin(Mode mode);  // InvalidArgument inside begin/end
+  void end();             // InvalidArgument outside begin/end; draws what was given
+  void vertex(float x, float y, float z = 0.f, float w = 1.f);
+  void normal(float x, float y, float z);
+  void colour(float r, float g, float b, float a = 1.f);
+  void tex_coord(float s, float t = 0.f, float r = 0.f, float q = 1.f);
+
+  // --- arrays (§2.8) ---
+  void draw_arrays(Mode mode, const VertexArrays& arrays, Index first, Index count);
+  void draw_elements(Mode mode, const VertexArrays& arrays, std::span<const std::uint32_t> indices);
+  // The same with interleaved vertices (glInterleavedArrays); the fastest path.
+  void draw_vertices(Mode mode, std::span<const Vertex> vertices);
+  void draw_vertices(Mode mode, std::span<const Vertex> vertices,
+                     std::span<const std::uint32_t> indices);
+
+  // --- enables ---
+  void enable(Cap cap) { set(cap, true); }
+  void disable(Cap cap) { set(cap, false); }
+  void set(Cap cap, bool on);
+  bool is_enabled(Cap cap) const;
+
+  // --- lighting (§2.14) ---
+  // Light i in [0, 8). Position and spot direction are transformed by the current modelview.
+  void light_ambient(int i, const Vec4& c);
+  void light_diffuse(int i, const Vec4& c);
+  void light_specular(int i, const Vec4& c);
+  void light_position(int i, const Vec4& p);
+  void light_spot(int i, const Vec3& direction, float exponent, float cutoff_deg);
+  void light_attenuation(int i, float constant, float linear, float quadratic);
+  const Light& light(int i) const;
+  void material_ambient(Face f, const Vec4& c);
+  void material_diffuse(Face f, const Vec4& c);
+  void material_specular(Face f, const Vec4& c);
+  void material_emission(Face f, const Vec4& c);
+  void material_shininess(Face f, float s);  // [0, 128]
+  const Material& material(Face f) const;    // Front or Back
+  void light_model_ambient(const Vec4& c);
+  void light_model_local_viewer(bool on);
+  void light_model_two_side(bool on);
+  void colour_material(Face f, ColourMaterial mode);
+  void shade_model(ShadeModel m);
+
+  // --- texturing (§3.8), one unit ---
+  // The texture used while Texture2D is enabled; GL's completeness rule applies: a sampler
+  // that asks for mipmaps with a texture that lacks them disables texturing, as in GL.
+  void bind_texture(std::shared_ptr<const pipeline::Texture2D> texture,
+                    const pipeline::Sampler& sampler);
+  void tex_env(TexEnv mode);
+
+  // --- rasterisation and fragment state (§3, §4) ---
+  void polygon_mode(pipeline::PolygonMode mode);
+  void line_width(float w);  // > 0
+  void point_size(float s);  // > 0
+  void cull_face(Face f);
+  void front_face(pipeline::FrontFace f);
+  void depth_func(pipeline::CompareFunc f);
+  void depth_mask(bool write);
+  void blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst);
+  void polygon_offset(float factor, float units);
+  void viewport(Index x, Index y, Index width, Index height);
+  void scissor(Index x, Index y, Index width, Index height);
+  void clear_colour(float r, float g, float b, float a);
+  void clear_depth(float z);
+  void clear(bool colour, bool depth);  // glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+
+  // The pipeline state a draw of `mode` would use now (for tests and tools).
+  pipeline::DrawState draw_state(Mode mode) const;
+
+ private:
+  struct State;
+  MatrixStack& current_stack();
+  void draw(Mode mode, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
+            bool indexed);
+  void check_outside_begin(const char* op) const;
+  Light& light_ref(int i, const char* op);
+
+  pipeline::Framebuffer fb_;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace vc::gl

@@ -1,0 +1,217 @@
+#pragma once
+// The built-in programs of the fixed-function layer (as Mesa's ffvertex_prog.c turns GL state
+// into a vertex program): GL state becomes Uniforms, and the few choices that would otherwise
+// be per-fragment branches are template arguments, picked once per draw by a DrawKey.
+//
+//   VertexLit<kFlat, kTwoSided, kTex>: GL_FLAT / GL_SMOOTH. Lighting (or the current colour
+//     when lighting is off) per vertex; colours interpolated, or taken from the provoking
+//     vertex when flat (the pipeline's flat_mask); the fragment picks the front or back colour
+//     and applies the texture environment.
+//   PixelLit<kSpecular, kTex>: the Phong and Blinn–Phong extensions. The vertex shader passes
+//     eye-space position and normal; the fragment shader runs the same lighting equation.
+//     Only used with lighting on (unlit Phong is unlit Smooth, and is drawn as such).
+
+#include <cstdint>
+#include <span>
+
+#include "vc/gl/context.hpp"
+#include "vc/gl/lighting.hpp"
+#include "vc/gl/vertex.hpp"
+#include "vc/math/mat.hpp"
+#include "vc/pipeline/draw.hpp"
+#include "vc/pipeline/framebuffer.hpp"
+#include "vc/pipeline/program.hpp"
+#include "vc/pipeline/sampler.hpp"
+#include "vc/pipeline/state.hpp"
+
+namespace vc::gl::detail {
+
+using math::Mat3;
+using math::Vec2;
+
+enum class TexMode { None, Modulate, Replace, Decal };
+
+struct Uniforms {
+  Mat4 modelview, mvp, texture;
+  Mat3 normal_matrix;
+  bool normalize = false;
+  bool lighting = false;
+  bool two_side = false;
+  bool texture_matrix_identity = true;
+  LightModelTerms light_model;
+  Material material[2];  // front, back
+  // Colour material as a per-component mix (1 = take the vertex colour), so that it costs no
+  // branch: ambient' = mix(ambient, colour, cm_ambient) ...
+  float cm_ambient[2] = {0.f, 0.f}, cm_diffuse[2] = {0.f, 0.f}, cm_specular[2] = {0.f, 0.f},
+        cm_emission[2] = {0.f, 0.f};
+  const pipeline::Texture2D* texture_image = nullptr;
+  pipeline::Sampler sampler;
+};
+
+inline Material material_for(const Uniforms& u, int face, const Vec4& colour) {
+  Material m = u.material[face];
+  // mix(a, b, 0) is a exactly and mix(a, b, 1) is b exactly: a·(1 - t) + b·t.
+  auto mix = [](const Vec4& a, const Vec4& b, float t) { return a * (1.f - t) + b * t; };
+  m.ambient = mix(m.ambient, colour, u.cm_ambient[face]);
+  m.diffuse = mix(m.diffuse, colour, u.cm_diffuse[face]);
+  m.specular = mix(m.specular, colour, u.cm_specular[face]);
+  m.emission = mix(m.emission, colour, u.cm_emission[face]);
+  return m;
+}
+
+inline Vec3 eye_normal(const Uniforms& u, const Vec3& n) {
+  const Vec3 e = u.normal_matrix * n;
+  if (!u.normalize) return e;
+  const float len = math::length(e);
+  return len > 0.f ? e / len : e;
+}
+
+inline Vec2 tex_st(const Uniforms& u, const Vec4& tc) {
+  if (u.texture_matrix_identity) return {tc.x / tc.w, tc.y / tc.w};
+  const Vec4 t = u.texture * tc;
+  return {t.x / t.w, t.y / t.w};
+}
+
+// GL 1.x texture environment for an RGBA texture (§3.13, table 3.22): cf fragment colour,
+// ct texel.
+template <TexMode kTex>
+inline Vec4 tex_env(const Vec4& cf, const Vec4& ct) {
+  if constexpr (kTex == TexMode::Modulate) {
+    return cf * ct;
+  } else if constexpr (kTex == TexMode::Replace) {
+    return ct;
+  } else if constexpr (kTex == TexMode::Decal) {
+    return Vec4(cf.xyz() * (1.f - ct.w) + ct.xyz() * ct.w, cf.w);
+  } else {
+    return cf;
+  }
+}
+
+template <bool kTwoSided, bool kTex>
+struct LitVaryings {
+  Vec4 front;
+};
+template <>
+struct LitVaryings<true, false> {
+  Vec4 front, back;
+};
+template <>
+struct LitVaryings<false, true> {
+  Vec4 front;
+  Vec2 st;
+};
+template <>
+struct LitVaryings<true, true> {
+  Vec4 front, back;
+  Vec2 st;
+};
+
+template <bool kFlat, bool kTwoSided, TexMode kTex>
+struct VertexLit {
+  using Uniforms = detail::Uniforms;
+  using Varyings = LitVaryings<kTwoSided, kTex != TexMode::None>;
+  static constexpr bool may_discard = false;
+  static constexpr bool writes_depth = false;
+  // The colours are floats 0..3 (front) and 4..7 (back).
+  static constexpr std::uint64_t flat_mask = kFlat ? (kTwoSided ? 0xffu : 0xfu) : 0u;
+
+  Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const {
+    if (u.lighting) {
+      const Vec3 p = (u.modelview * in.position).xyz();  // GL divides by w; w = 1 in practice
+      const Vec3 n = eye_normal(u, in.normal);
+      out.front = light_colour(u.light_model, material_for(u, 0, in.colour), p, n);
+      if constexpr (kTwoSided)
+        out.back = light_colour(u.light_model, material_for(u, 1, in.colour), p, -n);
+    } else {
+      out.front = math::clamp(in.colour, 0.f, 1.f);
+      if constexpr (kTwoSided) out.back = out.front;
+    }
+    if constexpr (kTex != TexMode::None) out.st = tex_st(u, in.texcoord);
+    return u.mvp * in.position;
+  }
+
+  bool fragment(const Varyings& in, pipeline::FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    Vec4 c = in.front;
+    if constexpr (kTwoSided) c = ctx.front_facing ? in.front : in.back;
+    if constexpr (kTex != TexMode::None) {
+      const Vec4 t = pipeline::sample(*u.texture_image, u.sampler, in.st, ctx.dx(&Varyings::st),
+                                      ctx.dy(&Varyings::st));
+      c = tex_env<kTex>(c, t);
+    }
+    colour = c;
+    return true;
+  }
+};
+
+template <bool kTex>
+struct PixelVaryings {
+  Vec3 p, n;
+  Vec4 colour;
+};
+template <>
+struct PixelVaryings<true> {
+  Vec3 p, n;
+  Vec4 colour;
+  Vec2 st;
+};
+
+template <Specular kSpecular, TexMode kTex>
+struct PixelLit {
+  using Uniforms = detail::Uniforms;
+  using Varyings = PixelVaryings<kTex != TexMode::None>;
+  static constexpr bool may_discard = false;
+  static constexpr bool writes_depth = false;
+
+  Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const {
+    out.p = (u.modelview * in.position).xyz();
+    out.n = u.normal_matrix * in.normal;
+    out.colour = in.colour;
+    if constexpr (kTex != TexMode::None) out.st = tex_st(u, in.texcoord);
+    return u.mvp * in.position;
+  }
+
+  bool fragment(const Varyings& in, pipeline::FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    // Interpolated normals lose their length: per-pixel lighting always renormalises.
+    const float len = math::length(in.n);
+    const Vec3 n = len > 0.f ? in.n / len : in.n;
+    // Two-sided lighting lights back faces with the back material and the reversed normal.
+    const bool back = u.two_side && !ctx.front_facing;
+    Vec4 c = light_colour<kSpecular>(u.light_model, material_for(u, back ? 1 : 0, in.colour), in.p,
+                                     back ? -n : n);
+    if constexpr (kTex != TexMode::None) {
+      const Vec4 t = pipeline::sample(*u.texture_image, u.sampler, in.st, ctx.dx(&Varyings::st),
+                                      ctx.dy(&Varyings::st));
+      c = tex_env<kTex>(c, t);
+    }
+    colour = c;
+    return true;
+  }
+};
+
+// One draw, handed from Context to the file that instantiates the program.
+struct DrawCall {
+  pipeline::Framebuffer& fb;
+  const pipeline::DrawState& state;
+  std::span<const Vertex> vertices;
+  std::span<const std::uint32_t> indices;
+  bool indexed;
+  const Uniforms& uniforms;
+};
+
+// Each is defined in its own file so that the program instantiations compile in parallel.
+void draw_vertex_lit(const DrawCall& call, bool flat, TexMode tex);
+void draw_vertex_lit_two_sided(const DrawCall& call, bool flat, TexMode tex);
+void draw_pixel_lit(const DrawCall& call, Specular specular, TexMode tex);
+
+template <class P>
+void run_program(const DrawCall& c) {
+  const P program{};
+  if (c.indexed)
+    pipeline::draw_indexed(c.fb, c.state, program, c.vertices, c.indices, c.uniforms);
+  else
+    pipeline::draw(c.fb, c.state, program, c.vertices, c.uniforms);
+}
+
+}  // namespace vc::gl::detail
