@@ -13,6 +13,8 @@
 //   x_c + 1/2 lies in [x_start, x_end) — the end point's diamond is not exited, so it is not
 //   drawn, and line strips draw each shared vertex once — at row floor(y(x_c + 1/2)). Wide
 //   lines (width w) draw w pixels per column centred on that row (§14.5.2.1, non-antialiased).
+//   Known deviation from the exact diamond test: where an x-major segment of a strip meets a
+//   y-major one, the joint pixel can be produced by both segments.
 
 #include <cmath>
 #include <cstdlib>

@@ -1,0 +1,203 @@
+// Texture storage and sampling against a scalar reference written from the GL specification
+// (OpenGL 4.5 §8.14–8.15) in double precision, for every wrap mode, both filters and every
+// mipmap mode, at random coordinates and levels of detail.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "programs.hpp"
+#include "vc/pipeline/sampler.hpp"
+#include "vc/pipeline/texture.hpp"
+
+namespace vc::pipeline::test {
+namespace {
+
+// ---- The reference.
+struct RefTexel {
+  double c[4];
+};
+
+int ref_wrap(long i, long n, Wrap w) {
+  switch (w) {
+    case Wrap::Repeat:
+      return int(((i % n) + n) % n);
+    case Wrap::ClampToEdge:
+      return int(std::min(std::max(i, 0L), n - 1));
+    case Wrap::ClampToBorder:
+      return i < 0 || i >= n ? -1 : int(i);
+    case Wrap::MirroredRepeat: {
+      // mirror(a) = a >= 0 ? a : -(1 + a); i' = (n - 1) - mirror((i mod 2n) - n)
+      const long m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      const long a = m - n;
+      return int((n - 1) - (a >= 0 ? a : -(1 + a)));
+    }
+  }
+  return 0;
+}
+
+RefTexel ref_texel(const Texture2D& t, const Sampler& s, int level, long i, long j) {
+  const int x = ref_wrap(i, t.width(level), s.wrap_s), y = ref_wrap(j, t.height(level), s.wrap_t);
+  if (x < 0 || y < 0)
+    return {{s.border_colour.x, s.border_colour.y, s.border_colour.z, s.border_colour.w}};
+  const Vec4 v = t.fetch(level, x, y);
+  return {{v.x, v.y, v.z, v.w}};
+}
+
+RefTexel ref_filter(const Texture2D& t, const Sampler& s, int level, double u_n, double v_n,
+                    Filter f) {
+  const double u = u_n * t.width(level), v = v_n * t.height(level);
+  if (f == Filter::Nearest) return ref_texel(t, s, level, long(std::floor(u)), long(std::floor(v)));
+  const long i0 = long(std::floor(u - 0.5)), j0 = long(std::floor(v - 0.5));
+  const double a = (u - 0.5) - std::floor(u - 0.5), b = (v - 0.5) - std::floor(v - 0.5);
+  const RefTexel t00 = ref_texel(t, s, level, i0, j0), t10 = ref_texel(t, s, level, i0 + 1, j0);
+  const RefTexel t01 = ref_texel(t, s, level, i0, j0 + 1),
+                 t11 = ref_texel(t, s, level, i0 + 1, j0 + 1);
+  RefTexel r;
+  for (int c = 0; c < 4; ++c)
+    r.c[c] = (1 - a) * (1 - b) * t00.c[c] + a * (1 - b) * t10.c[c] + (1 - a) * b * t01.c[c] +
+             a * b * t11.c[c];
+  return r;
+}
+
+RefTexel ref_sample(const Texture2D& t, const Sampler& s, double u, double v, double lod) {
+  double lambda = std::min(std::max(lod + s.lod_bias, double(s.min_lod)), double(s.max_lod));
+  const double c = (s.mag_filter == Filter::Linear && s.min_filter == Filter::Nearest &&
+                    s.mipmap != MipmapMode::None)
+                       ? 0.5
+                       : 0.0;
+  if (lambda <= c) return ref_filter(t, s, 0, u, v, s.mag_filter);
+  if (s.mipmap == MipmapMode::None) return ref_filter(t, s, 0, u, v, s.min_filter);
+  const int q = t.levels() - 1;
+  if (s.mipmap == MipmapMode::Nearest) {
+    const int d = lambda <= 0.5 ? 0 : std::min(int(std::ceil(lambda + 0.5)) - 1, q);
+    return ref_filter(t, s, d, u, v, s.min_filter);
+  }
+  if (lambda >= q) return ref_filter(t, s, q, u, v, s.min_filter);
+  const int d1 = int(std::floor(lambda));
+  const double f = lambda - d1;
+  const RefTexel a = ref_filter(t, s, d1, u, v, s.min_filter),
+                 b = ref_filter(t, s, d1 + 1, u, v, s.min_filter);
+  RefTexel r;
+  for (int k = 0; k < 4; ++k) r.c[k] = (1 - f) * a.c[k] + f * b.c[k];
+  return r;
+}
+
+Texture2D random_texture(TextureFormat fmt, Index w, Index h, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  const int c = texture_channels(fmt);
+  if (fmt == TextureFormat::R32F || fmt == TextureFormat::RGBA32F) {
+    Image<f32> img(w, h, c);
+    std::uniform_real_distribution<float> d(-1.f, 2.f);
+    for (Index y = 0; y < h; ++y)
+      for (Index x = 0; x < w * c; ++x) img.row(y)[x] = d(rng);
+    Texture2D t = Texture2D::from_image(img.cview());
+    t.generate_mipmaps();
+    return t;
+  }
+  Image<u8> img(w, h, c);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w * c; ++x) img.row(y)[x] = u8(rng() & 255);
+  Texture2D t = Texture2D::from_image(img.cview());
+  t.generate_mipmaps();
+  return t;
+}
+
+TEST(Texture, SamplingMatchesReferenceForEveryMode) {
+  const Wrap wraps[4] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat,
+                         Wrap::ClampToBorder};
+  const Filter filters[2] = {Filter::Nearest, Filter::Linear};
+  const MipmapMode mips[3] = {MipmapMode::None, MipmapMode::Nearest, MipmapMode::Linear};
+  const TextureFormat fmts[5] = {TextureFormat::R8, TextureFormat::RG8, TextureFormat::RGBA8,
+                                 TextureFormat::R32F, TextureFormat::RGBA32F};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-2.5, 3.5), lod(-2.0, 8.0);
+  int checks = 0;
+  for (TextureFormat fmt : fmts) {
+    const Texture2D tex = random_texture(fmt, 37, 20, 3 + int(fmt));  // odd, non-square
+    for (Wrap ws : wraps)
+      for (Wrap wt : wraps)
+        for (Filter mag : filters)
+          for (Filter min : filters)
+            for (MipmapMode mip : mips) {
+              Sampler s;
+              s.wrap_s = ws;
+              s.wrap_t = wt;
+              s.mag_filter = mag;
+              s.min_filter = min;
+              s.mipmap = mip;
+              s.border_colour = Vec4(0.25f, 0.5f, 0.75f, 1.f);
+              s.lod_bias = 0.25f;
+              s.max_lod = 4.5f;
+              for (int i = 0; i < 40; ++i) {
+                // Coordinates on a 1/4096 grid keep the float and double floor() in step.
+                const float u = float(std::round(coord(rng) * 4096) / 4096);
+                const float v = float(std::round(coord(rng) * 4096) / 4096);
+                const float l = float(lod(rng));
+                const Vec4 got = sample_lod(tex, s, Vec2(u, v), l);
+                const RefTexel want = ref_sample(tex, s, u, v, l);
+                for (int c = 0; c < 4; ++c)
+                  ASSERT_NEAR(got[c], want.c[c], 2e-5)  // float vs double weights
+                      << "fmt " << int(fmt) << " wrap " << int(ws) << "," << int(wt) << " mag "
+                      << int(mag) << " min " << int(min) << " mip " << int(mip) << " at " << u
+                      << "," << v << " lod " << l << " c " << c;
+                ++checks;
+              }
+            }
+  }
+  EXPECT_EQ(checks, 5 * 16 * 4 * 3 * 40);
+}
+
+TEST(Texture, LevelOfDetailFromDerivatives) {
+  const Texture2D t(TextureFormat::RGBA8, 256, 128);
+  // One texel per pixel along x: rho = 1, lambda = 0.
+  EXPECT_FLOAT_EQ(texture_lod(t, Vec2(1.f / 256, 0), Vec2(0, 1.f / 128)), 0.f);
+  // Four texels per pixel in y dominates: lambda = 2.
+  EXPECT_FLOAT_EQ(texture_lod(t, Vec2(1.f / 256, 0), Vec2(0, 4.f / 128)), 2.f);
+  // Diagonal: |(3, 4)| = 5 texels.
+  EXPECT_NEAR(texture_lod(t, Vec2(3.f / 256, 4.f / 128), Vec2(0, 0)), std::log2(5.f), 1e-6f);
+}
+
+TEST(Texture, MipmapChainSizesAndBoxFilter) {
+  Image<u8> img(5, 3, 1);
+  for (Index y = 0; y < 3; ++y)
+    for (Index x = 0; x < 5; ++x) img.at(x, y) = u8(10 * (y * 5 + x));
+  Texture2D t = Texture2D::from_image(img.cview());
+  t.generate_mipmaps();
+  ASSERT_EQ(t.levels(), 3);  // 5×3, 2×1, 1×1
+  EXPECT_EQ(t.width(1), 2);
+  EXPECT_EQ(t.height(1), 1);
+  EXPECT_EQ(t.width(2), 1);
+  // Level 1 texel 0 averages (0,0),(1,0),(0,1),(1,1): (0 + 10 + 50 + 60) / 4 = 30.
+  EXPECT_NEAR(t.fetch(1, 0, 0).x * 255.f, 30.f, 1e-3f);
+}
+
+TEST(Texture, FormatsExpandLikeGl) {
+  Image<u8> rg(1, 1, 2);
+  rg.at(0, 0, 0) = 51;
+  rg.at(0, 0, 1) = 102;
+  const Texture2D t = Texture2D::from_image(rg.cview());
+  EXPECT_EQ(t.format(), TextureFormat::RG8);
+  const Vec4 c = t.fetch(0, 0, 0);
+  EXPECT_FLOAT_EQ(c.x, 0.2f);
+  EXPECT_FLOAT_EQ(c.y, 0.4f);
+  EXPECT_EQ(c.z, 0.f);
+  EXPECT_EQ(c.w, 1.f);
+}
+
+TEST(Texture, BadSizesThrow) {
+  EXPECT_THROW(Texture2D(TextureFormat::RGBA8, 0, 4), Error);
+  EXPECT_THROW(Texture2D(TextureFormat::RGBA8, 4, -1), Error);
+  EXPECT_THROW(Texture2D(TextureFormat::RGBA8, 100000, 4), Error);
+  EXPECT_THROW(Texture2D(TextureFormat::RGBA32F, 16384, 16384), Error);  // 4 GiB > limit
+  Texture2D t(TextureFormat::R8, 4, 4);
+  std::vector<u8> small(3);
+  EXPECT_THROW(t.set_level(0, small.data(), small.size()), Error);
+  EXPECT_THROW(t.set_level(5, small.data(), small.size()), Error);
+  Image<u8> empty;
+  EXPECT_THROW(Texture2D::from_image(empty.cview()), Error);
+}
+
+}  // namespace
+}  // namespace vc::pipeline::test
