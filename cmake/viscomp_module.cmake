@@ -3,6 +3,11 @@
 # dynamic-dispatch kernels: they re-include themselves, so their folder is on the path.
 set(VC_MODULES "" CACHE INTERNAL "")
 set(VC_WARNINGS -Wall -Wextra -Wpedantic)
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++'s std::string for correct code (GCC bug
+# 105329); it is a false positive in the standard library, not in ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND VC_WARNINGS -Wno-restrict)
+endif()
 
 function(vc_module name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

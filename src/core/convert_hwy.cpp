@@ -33,7 +33,6 @@ void ConvertU8F32(const u8* HWY_RESTRICT src, f32* HWY_RESTRICT dst, Index n, fl
 void ConvertF32U8(const f32* HWY_RESTRICT src, u8* HWY_RESTRICT dst, Index n, float scale,
                   float offset) {
   const hn::ScalableTag<float> df;
-  const hn::Rebind<int32_t, decltype(df)> di;
   const hn::Rebind<uint8_t, decltype(df)> du8;
   const Index lanes = Index(hn::Lanes(df));
   const auto vs = hn::Set(df, scale);
