@@ -6,8 +6,11 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
+#include "vc/imgproc/box.hpp"
+#include "vc/imgproc/gaussian.hpp"
 #include "vc/imgproc/histogram.hpp"
 
 namespace vc::imgproc {
@@ -167,6 +170,61 @@ int triangle_threshold(ImageView<const u8> src) {
   }
   --t;
   return flipped ? n - 1 - t : t;
+}
+
+}  // namespace vc::imgproc
+
+// ---- adaptive threshold: the local mean from box.hpp / gaussian.hpp ----
+
+namespace vc::imgproc {
+
+void adaptive_threshold(ImageView<const u8> src, ImageView<u8> dst, double max_value,
+                        AdaptiveMethod method, ThresholdMode mode, int block, double c) {
+  constexpr std::string_view op = "adaptive_threshold";
+  detail::check_not_empty(op, src);
+  detail::check_channels(op, src, 1, 1);
+  check_same_shape(op, src, dst);
+  check_arg(src.data() != dst.data(), op, "dst", "must not be the source (not in place)");
+  check_arg(block >= 3 && block % 2 == 1 && block <= 255, op, "block", "must be odd, 3..255");
+  detail::check_finite(op, "c", c);
+  detail::check_finite(op, "max_value", max_value);
+  check_arg(mode == ThresholdMode::Binary || mode == ThresholdMode::BinaryInverse, op, "mode",
+            "must be binary or inverse");
+  // The local mean, rounded to u8, with replicated borders (as cv::adaptiveThreshold).
+  Image<u8> mean(src.width(), src.height(), 1);
+  if (method == AdaptiveMethod::Mean)
+    box_filter<u8, u8>(src, mean.view(), block, block, true, Border::Replicate);
+  else {
+    // OpenCV blurs a float copy and rounds the result to u8 (not its fixed-point u8 path).
+    Image<f32> f = convert_to<f32, u8>(src);
+    Image<f32> g(src.width(), src.height(), 1);
+    gaussian_blur<f32>(f.cview(), g.view(), GaussianParams{0, block, 0, 0, Border::Replicate});
+    convert<f32, u8>(g.cview(), mean.view());
+  }
+  const bool binary = mode == ThresholdMode::Binary;
+  const int delta = binary ? int(std::ceil(c)) : int(std::floor(c));
+  const u8 on = saturate<u8>(max_value);
+  // Table over src - mean + 255 in 0..510.
+  u8 tab[511];
+  for (int i = 0; i < 511; ++i) {
+    const bool above = i - 255 > -delta;
+    tab[i] = (binary ? above : !above) ? on : u8(0);
+  }
+  parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const u8* s = src.row(y);
+      const u8* m = mean.row(y);
+      u8* d = dst.row(y);
+      for (Index x = 0; x < src.width(); ++x) d[x] = tab[int(s[x]) - int(m[x]) + 255];
+    }
+  });
+}
+
+Image<u8> adaptive_threshold(ImageView<const u8> src, double max_value, AdaptiveMethod method,
+                             ThresholdMode mode, int block, double c) {
+  Image<u8> out(src.width(), src.height(), 1);
+  adaptive_threshold(src, out.view(), max_value, method, mode, block, c);
+  return out;
 }
 
 }  // namespace vc::imgproc

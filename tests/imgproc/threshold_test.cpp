@@ -106,3 +106,29 @@ TEST(Threshold, BadInputThrows) {
   EXPECT_THROW(threshold<u8>(ImageView<const u8>(), 1, 255), Error);
   EXPECT_FALSE(parse_threshold_mode("sideways"));
 }
+
+TEST(Threshold, AdaptiveEqualsOpenCv) {
+  for (unsigned seed : {1u, 2u}) {
+    auto a = smooth_image(257, 191, 1, seed, 12.0);
+    for (int block : {3, 5, 11, 31})
+      for (double c : {-3.5, 0.0, 2.0, 7.2})
+        for (auto mode : {ThresholdMode::Binary, ThresholdMode::BinaryInverse})
+          for (auto method : {AdaptiveMethod::Mean, AdaptiveMethod::Gaussian}) {
+            auto ours = adaptive_threshold(a.cview(), 200, method, mode, block, c);
+            cv::Mat theirs;
+            cv::adaptiveThreshold(as_mat(a), theirs, 200,
+                                  method == AdaptiveMethod::Mean ? cv::ADAPTIVE_THRESH_MEAN_C
+                                                                 : cv::ADAPTIVE_THRESH_GAUSSIAN_C,
+                                  cv_type(mode), block, c);
+            ASSERT_EQ(cv::norm(as_mat(ours), theirs, cv::NORM_INF), 0)
+                << "block " << block << " c " << c << " mode " << to_string(mode) << " method "
+                << int(method);
+          }
+  }
+  auto a = random_image<u8>(20, 20, 1, 3);
+  EXPECT_THROW(
+      adaptive_threshold(a.cview(), 255, AdaptiveMethod::Mean, ThresholdMode::Binary, 4, 0), Error);
+  EXPECT_THROW(
+      adaptive_threshold(a.cview(), 255, AdaptiveMethod::Mean, ThresholdMode::Truncate, 5, 0),
+      Error);
+}
