@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -34,17 +35,23 @@ Image<S> copy_if_aliased(ImageView<const S>& src, const void* dst) {
   return c;
 }
 
-}  // namespace
+// saturate<D>(v) for |v| < 2^51 without a library call, so the output loop vectorises:
+// adding and subtracting 1.5·2^52 rounds to an integer with ties to even (the FPU's mode).
+template <PixelType D>
+inline D round_saturate(double v) {
+  if constexpr (std::is_same_v<D, f32>) {
+    return f32(v);
+  } else {
+    constexpr double lo = double(std::numeric_limits<D>::min());
+    constexpr double hi = double(std::numeric_limits<D>::max());
+    v = v < lo ? lo : v > hi ? hi : v;
+    return D((v + 0x1.8p52) - 0x1.8p52);
+  }
+}
 
-template <PixelType S, PixelType D>
-void box_filter(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, bool normalise,
-                Border border, double border_value) {
-  const char* op = "box_filter";
-  check_box(kw, kh, op);
-  check_same_shape(op, src, dst);
-  if (src.empty()) return;
-  Image<S> keep = copy_if_aliased(src, dst.data());
-  using A = Acc<S>;
+template <class A, PixelType S, PixelType D>
+void box_running(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, bool normalise,
+                 Border border, double border_value) {
   const Index width = src.width(), height = src.height();
   const int ch = src.channels();
   const Index n = width * ch;
@@ -98,9 +105,34 @@ void box_filter(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, bo
         for (Index i = 0; i < n; ++i) col[std::size_t(i)] += old[i];
       }
       D* d = dst.row(y);
-      for (Index i = 0; i < n; ++i) d[i] = saturate<D>(double(col[std::size_t(i)]) * scale);
+      const A* cs = col.data();
+      for (Index i = 0; i < n; ++i) d[i] = round_saturate<D>(double(cs[i]) * scale);
     }
   });
+}
+
+}  // namespace
+
+template <PixelType S, PixelType D>
+void box_filter(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, bool normalise,
+                Border border, double border_value) {
+  const char* op = "box_filter";
+  check_box(kw, kh, op);
+  check_same_shape(op, src, dst);
+  check_arg(std::isfinite(border_value), op, "border_value", "must be finite");
+  if (src.empty()) return;
+  Image<S> keep = copy_if_aliased(src, dst.data());
+  // 32-bit sums when the window cannot overflow them (the common u8 case), else 64-bit/double.
+  const double max_abs =
+      std::max({std::abs(border_value), std::abs(double(std::numeric_limits<S>::max())),
+                std::abs(double(std::numeric_limits<S>::lowest()))});
+  if constexpr (std::is_integral_v<S>) {
+    if (max_abs * double(kw) * double(kh) < 2147483647.0) {
+      box_running<std::int32_t, S, D>(src, dst, kw, kh, normalise, border, border_value);
+      return;
+    }
+  }
+  box_running<Acc<S>, S, D>(src, dst, kw, kh, normalise, border, border_value);
 }
 
 template <PixelType S, PixelType D>

@@ -1,0 +1,149 @@
+// viscomp vs OpenCV 4 for the filters, gradients, edges and template matching of imgproc2:
+// each operation on the same grey u8 picture, 1920×1080 and 4096×4096, at 1 and 2 threads
+// (vc::set_threads / cv::setNumThreads), median of several runs, both times and ours/peer.
+// A program, not a test. Run alone on a quiet machine:  imgproc2_bench [--quick] [--runs N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/canny.hpp"
+#include "vc/imgproc/filter.hpp"
+#include "vc/imgproc/gradient.hpp"
+#include "vc/imgproc/template_match.hpp"
+
+using namespace vc;
+using namespace vc::imgproc;
+
+namespace {
+
+double median_ms(const std::function<void()>& fn, int runs) {
+  fn();  // warm-up
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    fn();
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// A picture with structure (gradients, discs, text-like bars) plus noise, deterministic.
+Image<u8> picture(Index w, Index h) {
+  Image<u8> img(w, h, 1);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> noise(-12, 12);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x) {
+      int v = int(60 + 120 * x / w);
+      const Index cx = x % 256 - 128, cy = y % 256 - 128;
+      if (cx * cx + cy * cy < 60 * 60) v = 220;
+      if ((x / 16 + y / 64) % 7 == 0) v = 30;
+      v += noise(rng);
+      img.at(x, y) = u8(std::clamp(v, 0, 255));
+    }
+  return img;
+}
+
+struct Row {
+  std::string name;
+  std::function<void()> ours, peer;
+  int runs;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int base_runs = 9;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      base_runs = std::max(1, std::atoi(argv[++i]));
+  }
+  if (quick) base_runs = 3;
+  std::printf("%-26s %-10s %3s %10s %10s %7s\n", "operation", "size", "thr", "ours_ms", "opencv_ms",
+              "ratio");
+  const std::vector<std::pair<Index, Index>> sizes =
+      quick ? std::vector<std::pair<Index, Index>>{{1920, 1080}}
+            : std::vector<std::pair<Index, Index>>{{1920, 1080}, {4096, 4096}};
+  for (auto [w, h] : sizes) {
+    Image<u8> src = picture(w, h);
+    cv::Mat m(int(h), int(w), CV_8UC1, src.data(), size_t(src.stride_bytes()));
+    Image<u8> dst8(w, h, 1);
+    Image<s16> dst16(w, h, 1);
+    cv::Mat cdst;
+    const Index tw = 24, th = 24;
+    Image<u8> tpl(tw, th, 1);
+    for (Index y = 0; y < th; ++y)
+      for (Index x = 0; x < tw; ++x) tpl.at(x, y) = src.at(x + w / 3, y + h / 3);
+    cv::Mat ctpl(int(th), int(tw), CV_8UC1, tpl.data(), size_t(tpl.stride_bytes()));
+    Kernel k3(3, 3, {0.05f, 0.1f, 0.05f, 0.1f, 0.4f, 0.1f, 0.05f, 0.1f, 0.05f});
+    k3.values[0] = 0.06f;  // not separable: the 2D path
+    Kernel k7(7, 7, std::vector<float>(49, 1.f / 49));
+    k7.values[3] = 0.03f;
+    cv::Mat ck3(3, 3, CV_32F, k3.values.data()), ck7(7, 7, CV_32F, k7.values.data());
+    const std::vector<float> sx = {1, 4, 6, 4, 1}, sy = {-1, -2, 0, 2, 1};
+    cv::Mat csx(sx), csy(sy);
+    const int slow = std::max(1, base_runs / 3);
+    std::vector<Row> rows = {
+        {"filter2D 3x3", [&] { correlate<u8, u8>(src.view(), dst8.view(), k3); },
+         [&] { cv::filter2D(m, cdst, CV_8U, ck3); }, base_runs},
+        {"filter2D 7x7", [&] { correlate<u8, u8>(src.view(), dst8.view(), k7); },
+         [&] { cv::filter2D(m, cdst, CV_8U, ck7); }, base_runs},
+        {"sepFilter2D 5x5 ->s16",
+         [&] { separable_filter<u8, s16>(src.view(), dst16.view(), sx, sy); },
+         [&] { cv::sepFilter2D(m, cdst, CV_16S, csx, csy); }, base_runs},
+        {"GaussianBlur 5x5",
+         [&] {
+           gaussian_blur<u8>(src.view(), dst8.view(), GaussianParams{0, 5});
+         },
+         [&] { cv::GaussianBlur(m, cdst, cv::Size(5, 5), 0); }, base_runs},
+        {"GaussianBlur sigma 3",
+         [&] { gaussian_blur<u8>(src.view(), dst8.view(), GaussianParams{3.0}); },
+         [&] { cv::GaussianBlur(m, cdst, cv::Size(0, 0), 3.0); }, base_runs},
+        {"blur 5x5", [&] { box_filter<u8, u8>(src.view(), dst8.view(), 5, 5); },
+         [&] { cv::blur(m, cdst, cv::Size(5, 5)); }, base_runs},
+        {"medianBlur 3", [&] { median_blur<u8>(src.view(), dst8.view(), 3); },
+         [&] { cv::medianBlur(m, cdst, 3); }, base_runs},
+        {"medianBlur 5", [&] { median_blur<u8>(src.view(), dst8.view(), 5); },
+         [&] { cv::medianBlur(m, cdst, 5); }, base_runs},
+        {"bilateralFilter 9,75,75", [&] { (void)bilateral_filter(src.view(), 9, 75, 75); },
+         [&] { cv::bilateralFilter(m, cdst, 9, 75, 75); }, slow},
+        {"Sobel dx 3 ->s16", [&] { sobel<u8, s16>(src.view(), dst16.view(), 1, 0, 3); },
+         [&] { cv::Sobel(m, cdst, CV_16S, 1, 0, 3); }, base_runs},
+        {"Scharr dx ->s16", [&] { sobel<u8, s16>(src.view(), dst16.view(), 1, 0, -1); },
+         [&] { cv::Scharr(m, cdst, CV_16S, 1, 0); }, base_runs},
+        {"Laplacian 3 ->s16", [&] { laplacian<u8, s16>(src.view(), dst16.view(), 3); },
+         [&] { cv::Laplacian(m, cdst, CV_16S, 3); }, base_runs},
+        {"Canny 50,150", [&] { (void)canny(src.view(), 50, 150); },
+         [&] { cv::Canny(m, cdst, 50, 150); }, base_runs},
+        {"matchTemplate 24 ccoeff_n",
+         [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::CCoeffNormed); },
+         [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_CCOEFF_NORMED); }, slow},
+        {"matchTemplate 24 sqdiff",
+         [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::SqDiff); },
+         [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_SQDIFF); }, slow},
+    };
+    for (int t : {1, 2}) {
+      vc::set_threads(t);
+      cv::setNumThreads(t);
+      for (const Row& r : rows) {
+        const double a = median_ms(r.ours, r.runs), b = median_ms(r.peer, r.runs);
+        std::printf("%-26s %4ldx%-5ld %3d %10.3f %10.3f %7.2f\n", r.name.c_str(), long(w), long(h),
+                    t, a, b, a / b);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
