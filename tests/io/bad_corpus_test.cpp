@@ -13,15 +13,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A fresh corpus per test: ctest runs the tests of this file as parallel processes, and a
+// shared folder would be replaced under a running test's feet.
 fs::path corpus_dir() {
-  static const fs::path dir = [] {
-    const fs::path out = fs::path(VC_BINARY_DIR) / "io_bad_corpus";
-    const std::string cmd = "bash '" VC_TEST_DATA_DIR "/../../scripts/make-bad-corpus.sh' '" +
-                            out.string() + "' 2>/dev/null";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    return out;
-  }();
-  return dir;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path out = fs::path(VC_BINARY_DIR) / "io_bad_corpus" / info->name();
+  const std::string cmd = "bash '" VC_TEST_DATA_DIR "/../../scripts/make-bad-corpus.sh' '" +
+                          out.string() + "' 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return out;
 }
 
 std::vector<fs::path> files_in(const fs::path& dir) {
