@@ -86,7 +86,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/viscompConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viscompConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/viscompConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/viscomp)
-list(TRANSFORM VC_MODULES REPLACE "^vc_" "-lvc_" OUTPUT_VARIABLE VC_PC_LIBS)
+# Static libraries link users before what they use: vc_scene ... vc_core.
+set(VC_PC_MODULES ${VC_MODULES})
+list(REVERSE VC_PC_MODULES)
+list(TRANSFORM VC_PC_MODULES REPLACE "^vc_" "-lvc_" OUTPUT_VARIABLE VC_PC_LIBS)
 list(JOIN VC_PC_LIBS " " VC_PC_LIBS)
 configure_file(cmake/viscomp.pc.in ${CMAKE_CURRENT_BINARY_DIR}/viscomp.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/viscomp.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

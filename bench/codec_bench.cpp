@@ -1,0 +1,162 @@
+// Codec and conversion speed against OpenCV, measured in the same run: PNG and JPEG decode and
+// encode (ours: libspng / libjpeg-turbo through vc::io; OpenCV: imdecode / imencode) and the
+// u8 <-> f32 conversion (vc::convert vs Mat::convertTo), on a 1920x1080 RGB picture with
+// photo-like content, at 1 and 2 threads. Prints the median of several runs of each and the
+// ratio ours / OpenCV (below 1: ours is faster).
+//
+//   codec_bench [--runs N]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vc/core/convert.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/core/saturate.hpp"
+#include "vc/io/image_io.hpp"
+#include "vc/raster/draw.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Smooth shading, hard-edged shapes and a little sensor noise: what a codec sees in a photo
+// (pure noise would be incompressible, pure gradients trivially compressible).
+vc::Image<vc::u8> photo_like(vc::Index w, vc::Index h) {
+  vc::Image<vc::u8> img(w, h, 3);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.f, 3.f);
+  for (vc::Index y = 0; y < h; ++y)
+    for (vc::Index x = 0; x < w; ++x) {
+      const double u = double(x) / double(w), v = double(y) / double(h);
+      const double sky = 0.5 + 0.5 * std::cos(std::numbers::pi * v);
+      const double base[3] = {90 + 120 * sky * u + 20 * std::sin(9 * u + 4 * v),
+                              110 + 100 * sky + 25 * std::sin(7 * v - 3 * u),
+                              140 + 90 * sky * (1 - u) + 15 * std::cos(11 * u * v)};
+      for (int c = 0; c < 3; ++c)
+        img.at(x, y, c) = vc::saturate<vc::u8>(base[c] + double(noise(rng)));
+    }
+  std::uniform_int_distribution<vc::Index> px(0, w - 1), py(0, h - 1), pr(10, 120);
+  std::uniform_real_distribution<double> col(0, 255);
+  for (int i = 0; i < 60; ++i)
+    vc::raster::fill_circle(img.view(), {px(rng), py(rng)}, pr(rng),
+                            {col(rng), col(rng), col(rng)});
+  for (int i = 0; i < 30; ++i) {
+    std::vector<vc::raster::Contour> poly(1);
+    const double cx = double(px(rng)), cy = double(py(rng));
+    for (int k = 0; k < 7; ++k)
+      poly[0].push_back({cx + 150 * std::cos(k * 0.9 + i), cy + 110 * std::sin(k * 1.3 + i)});
+    vc::raster::fill_polygon(img.view(), poly, vc::raster::FillRule::EvenOdd,
+                             {col(rng), col(rng), col(rng)});
+  }
+  // Mild texture over the shapes so they are not flat.
+  for (vc::Index y = 0; y < h; ++y)
+    for (vc::Index x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c)
+        img.at(x, y, c) = vc::saturate<vc::u8>(int(img.at(x, y, c)) + int(noise(rng) * 0.5f));
+  return img;
+}
+
+template <class F>
+double median_ms(int runs, F&& fn) {
+  fn();  // warm-up
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = Clock::now();
+    fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+}
+
+void row(const std::string& op, int threads, double ours, double theirs) {
+  std::printf("%-22s %7d %10.3f %10.3f %7.2f\n", op.c_str(), threads, ours, theirs, ours / theirs);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 9;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+  }
+  const vc::Index w = 1920, h = 1080;
+  vc::AnyImage photo(photo_like(w, h));
+  const vc::Image<vc::u8>& px = photo.get<vc::u8>();
+  // OpenCV sees the same bytes (it calls them BGR; the work is the same).
+  cv::Mat mat(int(h), int(w), CV_8UC3, const_cast<vc::u8*>(px.data()), size_t(px.stride_bytes()));
+
+  vc::io::WriteOptions png_opts;
+  png_opts.png_compression = 6;
+  vc::io::WriteOptions jpg_opts;
+  jpg_opts.quality = 95;
+  const std::vector<int> cv_png{cv::IMWRITE_PNG_COMPRESSION, 6};
+  const std::vector<int> cv_jpg{cv::IMWRITE_JPEG_QUALITY, 95};
+
+  const auto png = vc::io::encode_image(photo, vc::io::ImageFormat::Png, png_opts);
+  const auto jpg = vc::io::encode_image(photo, vc::io::ImageFormat::Jpeg, jpg_opts);
+  std::vector<uchar> cv_png_bytes, cv_jpg_bytes;
+  cv::imencode(".png", mat, cv_png_bytes, cv_png);
+  cv::imencode(".jpg", mat, cv_jpg_bytes, cv_jpg);
+
+  std::printf("codec_bench: %lldx%lld RGB u8, median of %d runs, SIMD target %s\n", (long long)w,
+              (long long)h, runs, vc::simd_target_name());
+  std::printf("sizes: PNG level 6 ours %zu B, OpenCV %zu B; JPEG q95 ours %zu B, OpenCV %zu B\n",
+              png.size(), cv_png_bytes.size(), jpg.size(), cv_jpg_bytes.size());
+  std::printf("decoders read the same bytes (ours' encoding); encoders use the same settings\n\n");
+  std::printf("%-22s %7s %10s %10s %7s\n", "op", "threads", "ours_ms", "opencv_ms", "ratio");
+
+  const std::vector<uchar> png_u(reinterpret_cast<const uchar*>(png.data()),
+                                 reinterpret_cast<const uchar*>(png.data()) + png.size());
+  const std::vector<uchar> jpg_u(reinterpret_cast<const uchar*>(jpg.data()),
+                                 reinterpret_cast<const uchar*>(jpg.data()) + jpg.size());
+  vc::Image<vc::f32> f(w, h, 3);
+  vc::Image<vc::u8> back(w, h, 3);
+  cv::Mat cv_f, cv_back;
+  vc::convert<vc::u8, vc::f32>(px.cview(), f.view(), 1.f / 255.f);
+  mat.convertTo(cv_f, CV_32F, 1.0 / 255.0);
+
+  for (int threads : {1, 2}) {
+    vc::set_threads(threads);
+    cv::setNumThreads(threads);
+    row("png_decode", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(png, "bench.png"); }),
+        median_ms(runs, [&] { (void)cv::imdecode(png_u, cv::IMREAD_UNCHANGED); }));
+    row("png_encode", threads,
+        median_ms(runs,
+                  [&] { (void)vc::io::encode_image(photo, vc::io::ImageFormat::Png, png_opts); }),
+        median_ms(runs, [&] {
+          std::vector<uchar> b;
+          cv::imencode(".png", mat, b, cv_png);
+        }));
+    row("jpeg_decode", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(jpg, "bench.jpg"); }),
+        median_ms(runs, [&] { (void)cv::imdecode(jpg_u, cv::IMREAD_UNCHANGED); }));
+    row("jpeg_encode", threads,
+        median_ms(runs,
+                  [&] { (void)vc::io::encode_image(photo, vc::io::ImageFormat::Jpeg, jpg_opts); }),
+        median_ms(runs, [&] {
+          std::vector<uchar> b;
+          cv::imencode(".jpg", mat, b, cv_jpg);
+        }));
+    // Conversions write into existing buffers on both sides (no allocation timed).
+    row("convert_u8_f32", threads,
+        median_ms(3 * runs,
+                  [&] { vc::convert<vc::u8, vc::f32>(px.cview(), f.view(), 1.f / 255.f); }),
+        median_ms(3 * runs, [&] { mat.convertTo(cv_f, CV_32F, 1.0 / 255.0); }));
+    row("convert_f32_u8", threads,
+        median_ms(3 * runs, [&] { vc::convert<vc::f32, vc::u8>(f.cview(), back.view(), 255.f); }),
+        median_ms(3 * runs, [&] { cv_f.convertTo(cv_back, CV_8U, 255.0); }));
+  }
+  return 0;
+}

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The installed package works for a user: install a build into a temporary prefix, then
+#  1. configure, build and run tests/consumer (find_package(viscomp) + vc::vc) against it;
+#  2. compile and run a program with `pkg-config --cflags --libs viscomp`.
+#   scripts/check-consumer.sh [BUILD_DIR]     (default build/release, the `make` build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake --preset release >/dev/null
+  build=build/release
+fi
+cmake --build "$build" -j "$(nproc)" >/dev/null
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix="$tmp/prefix"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+echo "consumer: installed $build into $prefix"
+
+cmake -S tests/consumer -B "$tmp/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$tmp/build" >/dev/null
+"$tmp/build/app" "$tmp/out.png"
+
+libdir=$(ls -d "$prefix"/lib/pkgconfig "$prefix"/lib*/pkgconfig "$prefix"/lib/*/pkgconfig 2>/dev/null | head -1)
+[ -n "$libdir" ] || { echo "consumer: no pkgconfig folder installed" >&2; exit 1; }
+export PKG_CONFIG_PATH="$libdir"
+# The .pc file was written for the configured prefix; point it at the temporary one.
+flags=$(pkg-config --define-variable=prefix="$prefix" --cflags --libs viscomp)
+c++ -O1 tests/consumer/pkgconfig_main.cpp $flags -o "$tmp/pkgconfig_app"
+"$tmp/pkgconfig_app"
+echo "consumer: ok"
