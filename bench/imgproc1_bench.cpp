@@ -1,0 +1,207 @@
+// imgproc1 benchmark: point ops, histograms, thresholds, colour and geometry against OpenCV
+// in the same run, on 1920×1080 grey and RGB and 4096×4096 grey, at 1 and 2 threads; plus
+// a STREAM-style copy bandwidth. Prints one table row per case: the medians of both and
+// the ratio ours/OpenCV (< 1: we are faster).
+//   imgproc1_bench [--runs N] [--filter SUBSTRING]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/clahe.hpp"
+#include "vc/imgproc/colour.hpp"
+#include "vc/imgproc/equalize.hpp"
+#include "vc/imgproc/geometry.hpp"
+#include "vc/imgproc/histogram.hpp"
+#include "vc/imgproc/lut.hpp"
+#include "vc/imgproc/point_ops.hpp"
+#include "vc/imgproc/resize.hpp"
+#include "vc/imgproc/threshold.hpp"
+#include "vc/imgproc/warp.hpp"
+
+using namespace vc;
+using namespace vc::imgproc;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+int g_runs = 7;
+
+double median_ms(const std::function<void()>& f) {
+  f();  // warm-up
+  std::vector<double> ms;
+  for (int i = 0; i < g_runs; ++i) {
+    const auto t0 = Clock::now();
+    f();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+cv::Mat as_mat(ImageView<u8> v) {
+  return cv::Mat(int(v.height()), int(v.width()), CV_8UC(v.channels()), v.data(),
+                 std::size_t(v.stride_bytes()));
+}
+
+Image<u8> picture(Index w, Index h, int ch) {
+  Image<u8> img(w, h, ch);
+  std::mt19937 rng(1);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w * ch; ++x)
+      img.row(y)[x] = u8((x / ch * 255 / w + y * 255 / h) / 2 + (rng() & 31));
+  return img;
+}
+
+void stream_copy() {
+  const std::size_t n = std::size_t(256) << 20;
+  std::vector<char> a(n, 1), b(n, 0);
+  const double ms = median_ms([&] { std::memcpy(b.data(), a.data(), n); });
+  // STREAM counts the bytes read plus the bytes written.
+  std::printf("STREAM-style copy (memcpy 256 MiB): %.1f GB/s (read + write), %.2f ms\n\n",
+              2.0 * double(n) / (ms * 1e6), ms);
+}
+
+struct Case {
+  std::string name;
+  std::function<void()> ours, theirs;
+  double bytes = 0;  // bytes read + written by one call, for point ops
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string filter;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--runs") g_runs = std::max(1, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--filter") filter = argv[i + 1];
+  }
+  std::printf("imgproc1 benchmark: median of %d runs, ours vs OpenCV %s\n", g_runs, CV_VERSION);
+  stream_copy();
+  std::printf("%-34s %-10s %3s %10s %10s %7s %9s\n", "op", "image", "thr", "ours_ms", "cv_ms",
+              "ratio", "ours_GB/s");
+  struct Sz {
+    const char* name;
+    Index w, h;
+    int ch;
+  } sizes[] = {
+      {"1080p-grey", 1920, 1080, 1}, {"1080p-rgb", 1920, 1080, 3}, {"4k2-grey", 4096, 4096, 1}};
+  for (const auto& sz : sizes) {
+    Image<u8> src = picture(sz.w, sz.h, sz.ch);
+    Image<u8> dst(sz.w, sz.h, sz.ch);
+    Image<u8> half(sz.w / 2, sz.h / 2, sz.ch), big(sz.w * 3 / 2, sz.h * 3 / 2, sz.ch);
+    Image<u8> grey(sz.w, sz.h, 1);
+    cv::Mat s = as_mat(src.view()), d = as_mat(dst.view()), cvout;
+    std::vector<u8> table(256);
+    for (int i = 0; i < 256; ++i) table[std::size_t(i)] = u8(255 - i);
+    const cv::Mat cvtable(1, 256, CV_8U, table.data());
+    const double px_bytes = double(sz.w) * double(sz.h) * sz.ch * 2;
+    const auto rot = rotation_matrix(sz.w / 2.0, sz.h / 2.0, 17.0);
+    cv::Mat cvrot(2, 3, CV_64F);
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 3; ++c) cvrot.at<double>(r, c) = rot(r, c);
+    std::vector<Case> cases = {
+        {"lut (table look-up)",
+         [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); },
+         [&] { cv::LUT(s, cvtable, d); }, px_bytes},
+        {"negate", [&] { negate<u8>(src.cview(), dst.view()); }, [&] { cv::bitwise_not(s, d); },
+         px_bytes},
+        {"contrast gain 1.5 bias -20", [&] { contrast<u8>(src.cview(), dst.view(), 1.5, -20); },
+         [&] { s.convertTo(d, CV_8U, 1.5, -20); }, px_bytes},
+        {"threshold binary 128", [&] { threshold<u8>(src.cview(), dst.view(), 128, 255); },
+         [&] { cv::threshold(s, d, 128, 255, cv::THRESH_BINARY); }, px_bytes},
+        {"histogram 256 bins", [&] { (void)histogram<u8>(src.cview(), 256); },
+         [&] {
+           const int chs[] = {0};
+           const int bins[] = {256};
+           const float r[] = {0, 256};
+           const float* rs[] = {r};
+           cv::calcHist(&s, 1, chs, cv::Mat(), cvout, 1, bins, rs);
+         }},
+        {"flip horizontal", [&] { flip<u8>(src.cview(), dst.view(), FlipMode::Horizontal); },
+         [&] { cv::flip(s, d, 1); }, px_bytes},
+        {"resize linear 1/2", [&] { resize<u8>(src.cview(), half.view(), Interpolation::Linear); },
+         [&] {
+           cv::resize(s, cvout, cv::Size(int(sz.w / 2), int(sz.h / 2)), 0, 0, cv::INTER_LINEAR);
+         }},
+        {"resize linear 1.5x", [&] { resize<u8>(src.cview(), big.view(), Interpolation::Linear); },
+         [&] {
+           cv::resize(s, cvout, cv::Size(int(sz.w * 3 / 2), int(sz.h * 3 / 2)), 0, 0,
+                      cv::INTER_LINEAR);
+         }},
+        {"resize cubic 1.5x", [&] { resize<u8>(src.cview(), big.view(), Interpolation::Cubic); },
+         [&] {
+           cv::resize(s, cvout, cv::Size(int(sz.w * 3 / 2), int(sz.h * 3 / 2)), 0, 0,
+                      cv::INTER_CUBIC);
+         }},
+        {"resize area 1/2", [&] { resize<u8>(src.cview(), half.view(), Interpolation::Area); },
+         [&] {
+           cv::resize(s, cvout, cv::Size(int(sz.w / 2), int(sz.h / 2)), 0, 0, cv::INTER_AREA);
+         }},
+        {"warp_affine rotate 17 linear", [&] { warp_affine<u8>(src.cview(), dst.view(), rot); },
+         [&] { cv::warpAffine(s, d, cvrot, s.size()); }},
+    };
+    if (sz.ch == 1) {
+      cases.push_back({"equalize_hist", [&] { equalize_hist<u8>(src.cview(), dst.view()); },
+                       [&] { cv::equalizeHist(s, d); }});
+      cases.push_back({"clahe clip 2 tiles 8",
+                       [&] {
+                         clahe(src.cview(), dst.view(), {2.0, 8, 8});
+                       },
+                       [&] { cv::createCLAHE(2.0, cv::Size(8, 8))->apply(s, d); }});
+      cases.push_back({"otsu threshold (choose T)", [&] { (void)otsu_threshold(src.cview()); },
+                       [&] { cv::threshold(s, cvout, 0, 255, cv::THRESH_OTSU); }});
+      cases.push_back({"adaptive mean block 11",
+                       [&] {
+                         adaptive_threshold(src.cview(), dst.view(), 255, AdaptiveMethod::Mean,
+                                            ThresholdMode::Binary, 11, 2);
+                       },
+                       [&] {
+                         cv::adaptiveThreshold(s, d, 255, cv::ADAPTIVE_THRESH_MEAN_C,
+                                               cv::THRESH_BINARY, 11, 2);
+                       }});
+    } else {
+      cases.push_back({"rgb -> grey",
+                       [&] {
+                         convert_colour<u8>(src.cview(), grey.view(), ColourSpace::Rgb,
+                                            ColourSpace::Grey);
+                       },
+                       [&] { cv::cvtColor(s, cvout, cv::COLOR_RGB2GRAY); }});
+      cases.push_back(
+          {"rgb -> hsv",
+           [&] { convert_colour<u8>(src.cview(), dst.view(), ColourSpace::Rgb, ColourSpace::Hsv); },
+           [&] { cv::cvtColor(s, cvout, cv::COLOR_RGB2HSV); }});
+      cases.push_back({"rgb -> ycrcb",
+                       [&] {
+                         convert_colour<u8>(src.cview(), dst.view(), ColourSpace::Rgb,
+                                            ColourSpace::YCrCb);
+                       },
+                       [&] { cv::cvtColor(s, cvout, cv::COLOR_RGB2YCrCb); }});
+      cases.push_back(
+          {"rgb -> lab",
+           [&] { convert_colour<u8>(src.cview(), dst.view(), ColourSpace::Rgb, ColourSpace::Lab); },
+           [&] { cv::cvtColor(s, cvout, cv::COLOR_RGB2Lab); }});
+    }
+    for (const auto& c : cases) {
+      if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;
+      for (int t : {1, 2}) {
+        set_threads(t);
+        cv::setNumThreads(t);
+        const double ours = median_ms(c.ours), theirs = median_ms(c.theirs);
+        char gbs[32] = "";
+        if (c.bytes > 0) std::snprintf(gbs, sizeof gbs, "%9.1f", c.bytes / (ours * 1e6));
+        std::printf("%-34s %-10s %3d %10.3f %10.3f %7.2f %9s\n", c.name.c_str(), sz.name, t, ours,
+                    theirs, ours / theirs, gbs);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
