@@ -2,14 +2,17 @@
 # stdout, threads and --bench.
 source "$(dirname "$0")/testlib.bash"
 
-# Grey: Y = (4899 R + 9617 G + 1868 B + 8192) >> 14, as cv::cvtColor(RGB2GRAY) for u8:
-#   (255,0,0) -> 76, (0,255,0) -> 150, (0,0,255) -> 29, (200,100,50) -> 124, (1,2,3) -> 2,
-#   (255,255,255) -> 255.
-printf 'P3\n6 1\n255\n255 0 0  0 255 0  0 0 255  200 100 50  1 2 3  255 255 255\n' >"$T/c.ppm"
+# Grey: Y = 0.299 R + 0.587 G + 0.114 B as cv::cvtColor(RGB2GRAY) computes it for u8, in
+# 15-bit fixed point: (9798 R + 19235 G + 3735 B + 16384) >> 15. The last four colours are
+# where the 14-bit weights (4899, 9617, 1868) would give a different value; the expected
+# numbers were checked against OpenCV 4.6.
+#   (255,0,0) -> 76, (0,255,0) -> 150, (0,0,255) -> 29, (255,255,255) -> 255,
+#   (0,77,143) -> 61, (3,203,39) -> 125, (4,0,143) -> 17, (0,84,221) -> 74
+printf 'P3\n8 1\n255\n255 0 0  0 255 0  0 0 255  255 255 255  0 77 143  3 203 39  4 0 143  0 84 221\n' >"$T/c.ppm"
 expect_exit 0 convert "$T/c.ppm" "$T/g.pgm" --grey
-tail -c 6 "$T/g.pgm" | od -An -tu1 | tr -s ' ' >"$T/got"
-echo " 76 150 29 124 2 255" >"$T/want"
-diff "$T/want" "$T/got" >&2 || fail "grey values differ from OpenCV's fixed-point weights"
+tail -c 8 "$T/g.pgm" | od -An -tu1 | tr -s ' ' >"$T/got"
+echo " 76 150 29 255 61 125 17 74" >"$T/want"
+diff "$T/want" "$T/got" >&2 || fail "grey values differ from OpenCV's cvtColor"
 
 # A real picture: the demo's test card.
 expect_exit 0 demo --only Core --out "$T/demo"

@@ -3,10 +3,12 @@
 
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include "command.hpp"
-#include "grey.hpp"
 #include "vc/core/convert.hpp"
+#include "vc/core/error.hpp"
+#include "vc/imgproc/colour.hpp"
 
 namespace vc::cli {
 namespace {
@@ -19,6 +21,25 @@ struct ConvertOptions {
   std::string format;
   CommonOptions common;
 };
+
+// Grey: vc::imgproc::rgb_to_grey (BT.601 weights, cvtColor's fixed point) for RGB(A); a grey
+// image stays as it is and grey + alpha loses the alpha.
+AnyImage to_grey(const AnyImage& image) {
+  return image.visit([](const auto& img) -> AnyImage {
+    using T = typename std::decay_t<decltype(img)>::value_type;
+    if (img.channels() >= 3) {
+      if constexpr (std::is_same_v<T, s16>) {
+        throw Error(ErrorCode::Unsupported, "convert", "--grey", "s16 images have no grey");
+      } else {
+        return imgproc::rgb_to_grey<T>(img.cview());
+      }
+    }
+    Image<T> out(img.width(), img.height(), 1);
+    for (Index y = 0; y < img.height(); ++y)
+      for (Index x = 0; x < img.width(); ++x) out.at(x, y) = img.at(x, y, 0);
+    return out;
+  });
+}
 
 // 16 -> 8 bits maps 65535 to 255 (divide by 257, rounded); 8 -> 16 multiplies by 257.
 AnyImage to_depth(AnyImage image, int bits) {
