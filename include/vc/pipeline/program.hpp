@@ -61,9 +61,12 @@ template <class P>
 constexpr int varying_floats() {
   using V = typename P::Varyings;
   static_assert(std::is_trivially_copyable_v<V>, "Varyings must be trivially copyable");
-  if constexpr (std::is_empty_v<V>) return 0;
-  static_assert(sizeof(V) % sizeof(float) == 0, "Varyings must hold floats only");
-  return int(sizeof(V) / sizeof(float));
+  if constexpr (std::is_empty_v<V>) {
+    return 0;
+  } else {
+    static_assert(sizeof(V) % sizeof(float) == 0, "Varyings must hold floats only");
+    return int(sizeof(V) / sizeof(float));
+  }
 }
 }  // namespace detail
 
