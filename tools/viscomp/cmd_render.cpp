@@ -1,0 +1,191 @@
+// viscomp render MODEL|SHAPE -o OUT.png: one mesh through vc::gl (fixed-function OpenGL 1.x on
+// the software pipeline), with gluLookAt/gluPerspective cameras, GL lights and materials.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "command.hpp"
+#include "render_model.hpp"
+#include "vc/core/error.hpp"
+#include "vc/io/mesh_io.hpp"
+#include "vc/shapes/shapes.hpp"
+
+namespace vc::cli {
+namespace {
+
+struct RenderOptions {
+  std::string model, out, size = "800x600", background, eye, center, up, depth_out;
+  std::string ambient, diffuse, specular, global_ambient, shading = "gouraud";
+  std::vector<std::string> lights, light_colours;
+  std::optional<float> fov, near, far, ortho, shininess;
+  bool no_lighting = false, wireframe = false, no_cull = false;
+  int samples = 1;
+  CommonOptions common;
+};
+
+// "a,b,c" -> n floats, else UsageError naming the option.
+std::vector<float> floats(const std::string& text, std::size_t n, const char* option) {
+  std::vector<float> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stof(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw UsageError(fmt::format("{}: '{}' is not a number", option, item));
+    }
+    if (!std::isfinite(v.back())) throw UsageError(fmt::format("{}: must be finite", option));
+  }
+  if (v.size() != n)
+    throw UsageError(
+        fmt::format("{}: expected {} comma-separated numbers, got '{}'", option, n, text));
+  return v;
+}
+std::optional<math::Vec3> vec3(const std::string& t, const char* option) {
+  if (t.empty()) return std::nullopt;
+  const auto v = floats(t, 3, option);
+  return math::Vec3(v[0], v[1], v[2]);
+}
+std::optional<math::Vec4> colour4(const std::string& t, const char* option) {
+  const auto v = vec3(t, option);
+  if (!v) return std::nullopt;
+  return math::Vec4(*v, 1.f);
+}
+
+mesh::PolygonMesh load_model(const std::string& name) {
+  for (std::string_view s : shapes::shape_names())
+    if (name == s) return shapes::solid_by_name(name);
+  std::string ext = std::filesystem::path(name).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".json")
+    throw Error(ErrorCode::Unsupported, "render", name, "scene files are not supported yet");
+  if (ext != ".obj" && ext != ".ply" && ext != ".stl" && !std::filesystem::exists(name))
+    throw UsageError(fmt::format("'{}' is neither a built-in shape ({}) nor a mesh file", name,
+                                 fmt::join(shapes::shape_names(), ", ")));
+  return io::read_mesh(name).mesh;
+}
+
+RenderSettings settings(const RenderOptions& o) {
+  RenderSettings s;
+  long w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(o.size.c_str(), "%ld%c%ld%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 ||
+      h < 1 || w > 16384 || h > 16384)
+    throw UsageError("--size: expected WxH with 1 <= W, H <= 16384, got '" + o.size + "'");
+  s.width = w;
+  s.height = h;
+  if (auto b = vec3(o.background, "--background")) s.background = *b;
+  s.eye = vec3(o.eye, "--eye");
+  s.center = vec3(o.center, "--center");
+  s.up = vec3(o.up, "--up");
+  if (o.fov) {
+    if (!(*o.fov > 0.f && *o.fov < 180.f)) throw UsageError("--fov: must be in (0, 180)");
+    s.fov_deg = *o.fov;
+  }
+  s.near = o.near;
+  s.far = o.far;
+  if (o.ortho && !(*o.ortho > 0.f)) throw UsageError("--ortho: must be > 0");
+  s.ortho_half_height = o.ortho;
+  if (o.lights.size() > 8) throw UsageError("--light: at most 8 lights");
+  // --light-colour applies to the --light before it: CLI11 keeps each list in order, so the
+  // k-th colour belongs to the light it followed (see the parse callback below).
+  for (const std::string& l : o.lights) {
+    const auto v = floats(l, 4, "--light");
+    s.lights.push_back({math::Vec4(v[0], v[1], v[2], v[3]), math::Vec3(1.f)});
+  }
+  s.ambient = colour4(o.ambient, "--ambient");
+  s.diffuse = colour4(o.diffuse, "--diffuse");
+  s.specular = colour4(o.specular, "--specular");
+  s.global_ambient = colour4(o.global_ambient, "--global-ambient");
+  if (o.shininess && !(*o.shininess >= 0.f && *o.shininess <= 128.f))
+    throw UsageError("--shininess: must be in [0, 128] (GL's range)");
+  s.shininess = o.shininess;
+  s.shading = o.shading == "flat"    ? gl::ShadeModel::Flat
+              : o.shading == "phong" ? gl::ShadeModel::Phong
+              : o.shading == "blinn" ? gl::ShadeModel::BlinnPhong
+                                     : gl::ShadeModel::Smooth;
+  s.lighting = !o.no_lighting;
+  s.wireframe = o.wireframe;
+  s.cull = !o.no_cull;
+  s.samples = o.samples;
+  return s;
+}
+
+const bool registered = register_command(
+    {"render",
+     "Render a mesh file (OBJ, PLY, STL) or a built-in shape with fixed-function OpenGL 1.x "
+     "lighting",
+     "viscomp render teapot -o teapot.png --shading phong --specular 1,1,1 --shininess 40",
+     [](CLI::App& app) -> Runner {
+       auto o = std::make_shared<RenderOptions>();
+       app.add_option("MODEL", o->model,
+                      "Mesh file (.obj .ply .stl) or shape: teapot sphere torus cube cone "
+                      "cylinder tetrahedron octahedron dodecahedron icosahedron")
+           ->required();
+       app.add_option("-o,--output", o->out, "Output image (PNG unless the extension says)")
+           ->required();
+       app.add_option("--size", o->size, "WxH in pixels (default 800x600)");
+       app.add_option("--background", o->background, "r,g,b in 0..1 (default 0,0,0)");
+       app.add_option("--eye", o->eye, "gluLookAt eye x,y,z (default: framed automatically)");
+       app.add_option("--center", o->center, "gluLookAt centre x,y,z (default: the model's)");
+       app.add_option("--up", o->up, "gluLookAt up x,y,z (default 0,1,0)");
+       app.add_option("--fov", o->fov, "gluPerspective fovy in degrees (default 45)");
+       app.add_option("--near", o->near, "near plane distance (default: from the model)");
+       app.add_option("--far", o->far, "far plane distance (default: from the model)");
+       app.add_option("--ortho", o->ortho, "orthographic with this half-height instead");
+       CLI::Option* light_opt =
+           app.add_option("--light", o->lights,
+                          "light x,y,z,w in world space (w = 0: directional); repeatable, up to 8");
+       CLI::Option* colour_opt =
+           app.add_option("--light-colour,--light-color", o->light_colours,
+                          "r,g,b: diffuse and specular of the --light before it (default white)");
+       app.add_option("--ambient", o->ambient, "material ambient r,g,b (GL: 0.2,0.2,0.2)");
+       app.add_option("--diffuse", o->diffuse, "material diffuse r,g,b (GL: 0.8,0.8,0.8)");
+       app.add_option("--specular", o->specular, "material specular r,g,b (GL: 0,0,0)");
+       app.add_option("--shininess", o->shininess, "material shininess 0..128 (GL: 0)");
+       app.add_option("--global-ambient", o->global_ambient,
+                      "light model ambient r,g,b (GL: 0.2,0.2,0.2)");
+       app.add_option("--shading", o->shading,
+                      "flat | gouraud (GL_SMOOTH, default) | phong | blinn (per pixel)")
+           ->check(CLI::IsMember({"flat", "gouraud", "phong", "blinn"}));
+       app.add_flag("--no-lighting", o->no_lighting, "no lighting: the --diffuse colour");
+       app.add_flag("--wireframe", o->wireframe, "glPolygonMode(GL_LINE)");
+       app.add_flag("--no-cull", o->no_cull, "do not cull back faces");
+       app.add_option("--samples", o->samples, "supersampling: 1, 4, 9 or 16 samples per pixel")
+           ->check(CLI::IsMember({1, 4, 9, 16}));
+       app.add_option("--depth-out", o->depth_out, "also write the depth buffer as a picture");
+       add_common_options(app, o->common);
+       CLI::App* parsed = &app;
+       return [o, parsed, light_opt, colour_opt] {
+         apply_common_options(o->common);
+         RenderSettings s = settings(*o);
+         // Pair each --light-colour with the --light given before it.
+         int light = -1;
+         std::size_t colour = 0;
+         for (const CLI::Option* opt : parsed->parse_order()) {
+           if (opt == light_opt) {
+             ++light;
+           } else if (opt == colour_opt) {
+             if (light < 0) throw UsageError("--light-colour must follow a --light");
+             s.lights[std::size_t(light)].colour =
+                 *vec3(o->light_colours.at(colour++), "--light-colour");
+           }
+         }
+         const mesh::PolygonMesh model = load_model(o->model);
+         const GlMesh m = gl_mesh(model, s.shading == gl::ShadeModel::Flat);
+         ModelRenderer r(m, s);
+         run_timed(
+             "render", o->common, [&] { r.draw(); },
+             fmt::format("triangles={}", m.triangle_count()));
+         write_output(o->out, AnyImage(r.colour()));
+         if (!o->depth_out.empty()) write_output(o->depth_out, AnyImage(r.depth_picture()));
+       };
+     }});
+
+}  // namespace
+}  // namespace vc::cli
