@@ -104,7 +104,8 @@ Scene small_triangles_scene() {
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       const float x = -1.f + 2.f * float(i) / nx, y = -1.f + 2.f * float(j) / ny;
-      s.vertices.push_back({{x, y, 0.f}, {0, 0, 1}, {}, Vec4(float(i % 7) / 7, float(j % 5) / 5, 0.5f, 1)});
+      s.vertices.push_back(
+          {{x, y, 0.f}, {0, 0, 1}, {}, Vec4(float(i % 7) / 7, float(j % 5) / 5, 0.5f, 1)});
     }
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -239,7 +240,8 @@ double time_frames(int frames, F&& frame) {
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     frame();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   return median(ms);
 }
@@ -263,9 +265,12 @@ double run_ours(const Scene& s, const Texture2D& tex, int threads, int frames) {
   return time_frames(frames, [&] {
     fb.clear_colour({0, 0, 0, 1});
     fb.clear_depth(1.f);
-    if (s.lit) draw_indexed(fb, st, LitProgram{}, v, idx, u);
-    else if (s.textured) draw_indexed(fb, st, TexProgram{}, v, idx, u);
-    else draw_indexed(fb, st, ColourProgram{}, v, idx, u);
+    if (s.lit)
+      draw_indexed(fb, st, LitProgram{}, v, idx, u);
+    else if (s.textured)
+      draw_indexed(fb, st, TexProgram{}, v, idx, u);
+    else
+      draw_indexed(fb, st, ColourProgram{}, v, idx, u);
   });
 }
 
@@ -316,8 +321,8 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
   GLuint vbo[2];
   gen_buffers(2, vbo);
   bind_buffer(GL_ARRAY_BUFFER, vbo[0]);
-  buffer_data(GL_ARRAY_BUFFER, GLsizeiptr(s.vertices.size() * sizeof(MeshVertex)), s.vertices.data(),
-              GL_STATIC_DRAW);
+  buffer_data(GL_ARRAY_BUFFER, GLsizeiptr(s.vertices.size() * sizeof(MeshVertex)),
+              s.vertices.data(), GL_STATIC_DRAW);
   bind_buffer(GL_ELEMENT_ARRAY_BUFFER, vbo[1]);
   buffer_data(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.indices.size() * 4), s.indices.data(),
               GL_STATIC_DRAW);
@@ -351,7 +356,8 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
       for (Index y = 0; y < tex.height(l); ++y)
         for (Index x = 0; x < tex.width(l); ++x) {
           const Vec4 c = tex.fetch(l, x, y);
-          for (int k = 0; k < 4; ++k) t[std::size_t((y * tex.width(l) + x) * 4 + k)] = unorm8_from_float(c[k]);
+          for (int k = 0; k < 4; ++k)
+            t[std::size_t((y * tex.width(l) + x) * 4 + k)] = unorm8_from_float(c[k]);
         }
       glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA8, GLsizei(tex.width(l)), GLsizei(tex.height(l)), 0,
                    GL_RGBA, GL_UNSIGNED_BYTE, t.data());
@@ -403,22 +409,26 @@ int main(int argc, char** argv) {
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--frames" && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--softpipe") softpipe = true;
-    else if (a == "--scene" && i + 1 < argc) only = argv[++i];
+    if (a == "--frames" && i + 1 < argc)
+      frames = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--softpipe")
+      softpipe = true;
+    else if (a == "--scene" && i + 1 < argc)
+      only = argv[++i];
     else {
       std::fprintf(stderr, "usage: pipeline_bench [--frames N] [--softpipe] [--scene NAME]\n");
       return 2;
     }
   }
   const Texture2D tex = make_texture();
-  std::vector<std::function<Scene()>> scenes = {
-      sphere_scene, small_triangles_scene, [] { return quads_scene("fill", true, false); },
-      [] { return textured_scene(MipmapMode::None); },
-      [] { return textured_scene(MipmapMode::Linear); },
-      [] { return quads_scene("blend", false, true); }};
-  std::printf("%-20s %7s %10s %12s %8s%s\n", "scene", "threads", "ours ms", "llvmpipe ms",
-              "ratio", softpipe ? "  softpipe ms   ratio" : "");
+  std::vector<std::function<Scene()>> scenes = {sphere_scene,
+                                                small_triangles_scene,
+                                                [] { return quads_scene("fill", true, false); },
+                                                [] { return textured_scene(MipmapMode::None); },
+                                                [] { return textured_scene(MipmapMode::Linear); },
+                                                [] { return quads_scene("blend", false, true); }};
+  std::printf("%-20s %7s %10s %12s %8s%s\n", "scene", "threads", "ours ms", "llvmpipe ms", "ratio",
+              softpipe ? "  softpipe ms   ratio" : "");
   for (auto& make : scenes) {
     const Scene s = make();
     if (!only.empty() && s.name != only) continue;

@@ -26,9 +26,9 @@ Image<u8> depth_view(const Framebuffer& fb) {
 }
 
 Image<u8> overdraw_heat_map(const Framebuffer& fb) {
-  static constexpr u8 kPalette[9][3] = {{0, 0, 0},     {0, 0, 110},   {0, 60, 255},
-                                        {0, 220, 255}, {0, 200, 0},   {255, 240, 0},
-                                        {255, 140, 0}, {230, 0, 0},   {255, 255, 255}};
+  static constexpr u8 kPalette[9][3] = {{0, 0, 0},     {0, 0, 110}, {0, 60, 255},
+                                        {0, 220, 255}, {0, 200, 0}, {255, 240, 0},
+                                        {255, 140, 0}, {230, 0, 0}, {255, 255, 255}};
   const Image<u16> c = fb.read_overdraw();
   Image<u8> out(c.width(), c.height(), 3);
   for (Index y = 0; y < c.height(); ++y)

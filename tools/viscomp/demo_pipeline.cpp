@@ -94,8 +94,8 @@ struct LitProgram {
     const float spec = std::pow(std::max(0.f, dot(n, h)), 40.f);
     Vec3 albedo = u.albedo;
     if (u.texture)
-      albedo = sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st))
-                   .xyz();
+      albedo =
+          sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st)).xyz();
     const Vec3 c = albedo * (0.15f + 0.85f * diffuse) + Vec3(0.5f * spec);
     colour = Vec4(c, 1.f);
     return true;
@@ -155,7 +155,8 @@ void make(DemoGallery& g) {
   DrawState s;
   s.viewport = {0, 0, float(W), float(H), 0, 1};
   s.depth_test = true;
-  LitProgram::Uniforms u{proj * view, normalize(Vec3(0.5f, 0.8f, 0.6f)), eye, {0.8f, 0.3f, 0.2f}};
+  LitProgram::Uniforms u{
+      proj * view, normalize(Vec3(0.5f, 0.8f, 0.6f)), eye, {0.8f, 0.3f, 0.2f}, nullptr, {}};
   // Floor first (textured, trilinear), then the sphere.
   LitProgram::Uniforms uf = u;
   uf.texture = &checker;

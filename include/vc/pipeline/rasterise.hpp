@@ -169,7 +169,7 @@ class TileRasteriser {
       if (!depth_stencil(pix, z)) return;
     }
     V quad[4];
-    if constexpr (N > 0) std::memcpy(&quad[0], v, sizeof(V));
+    if constexpr (N > 0) std::memcpy(static_cast<void*>(&quad[0]), v, sizeof(V));
     quad[1] = quad[2] = quad[3] = quad[0];
     shade(quad, 0, x, y, z, iw, front);
   }
@@ -245,7 +245,7 @@ class TileRasteriser {
         const float p1 = q1 / s, p2 = q2 / s;
         float out[N];
         for (int i = 0; i < N; ++i) out[i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
-        std::memcpy(&quad[k], out, sizeof(V));
+        std::memcpy(static_cast<void*>(&quad[k]), out, sizeof(V));
       }
     }
     for (int k = 0; k < 4; ++k)
