@@ -323,8 +323,8 @@ MeshFile decode_ply(std::span<const std::byte> data, std::string_view name,
       }
       r.end_record();
       if (is_vertex) {
-        const math::Vec3 pos(float(vals[std::size_t(ix)]), float(vals[std::size_t(iy)]),
-                             float(vals[std::size_t(iz)]));
+        const math::Vec3 pos{float(vals[std::size_t(ix)]), float(vals[std::size_t(iy)]),
+                             float(vals[std::size_t(iz)])};
         if (!math::all_finite(pos)) r.fail("a vertex position is not finite");
         m.positions.push_back(pos);
         if (inx >= 0 && iny >= 0 && inz >= 0)
