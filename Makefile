@@ -4,6 +4,7 @@ PRESET ?= release
 BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
 WERROR ?= OFF
+BENCH ?= ON
 VISCOMP := $(BUILD)/tools/viscomp/viscomp
 
 .PHONY: all deps configure build demo test asan fuzz bench consumer clean format
@@ -14,7 +15,7 @@ deps:
 	@scripts/install-deps.sh
 
 configure: deps
-	@cmake --preset $(PRESET) -DVC_WERROR=$(WERROR) > /dev/null
+	@cmake --preset $(PRESET) -DVC_WERROR=$(WERROR) -DVC_BUILD_BENCH=$(BENCH) > /dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -27,12 +28,13 @@ test: build
 	@scripts/run-tests.sh $(BUILD)
 
 asan:
-	@$(MAKE) --no-print-directory test PRESET=asan
+	@$(MAKE) --no-print-directory test PRESET=asan BENCH=OFF
 
 fuzz:
 	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)
 
-bench: build
+bench:
+	@$(MAKE) --no-print-directory build BENCH=ON
 	@scripts/run-bench.sh $(BUILD)
 
 consumer:
