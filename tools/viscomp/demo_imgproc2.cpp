@@ -2,10 +2,10 @@
 #include <fmt/format.h>
 
 #include "demo.hpp"
-#include "grey.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/saturate.hpp"
 #include "vc/imgproc/canny.hpp"
+#include "vc/imgproc/colour.hpp"
 #include "vc/imgproc/edges.hpp"
 #include "vc/imgproc/filter.hpp"
 #include "vc/imgproc/gradient.hpp"
@@ -19,8 +19,8 @@ namespace {
 
 void pictures(DemoGallery& g) {
   using namespace imgproc;
-  AnyImage card_rgb(demo_test_card());
-  const Image<u8> grey = std::move(to_grey(card_rgb).get<u8>());
+  const Image<u8> card_rgb = demo_test_card();
+  const Image<u8> grey = rgb_to_grey<u8>(card_rgb.view());
   const auto v = grey.view();
   g.add("Gaussian blur, sigma 2 (bit-exact with OpenCV)", "ip2_gaussian.png",
         AnyImage(gaussian_blur<u8>(v, 2.0)));
