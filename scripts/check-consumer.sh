@@ -22,7 +22,7 @@ cmake -S tests/consumer -B "$tmp/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build "$tmp/build" >/dev/null
 "$tmp/build/app" "$tmp/out.png"
 
-libdir=$(ls -d "$prefix"/lib/pkgconfig "$prefix"/lib*/pkgconfig "$prefix"/lib/*/pkgconfig 2>/dev/null | head -1)
+libdir=$( (ls -d "$prefix"/lib/pkgconfig "$prefix"/lib*/pkgconfig "$prefix"/lib/*/pkgconfig 2>/dev/null || true) | head -1)
 [ -n "$libdir" ] || { echo "consumer: no pkgconfig folder installed" >&2; exit 1; }
 export PKG_CONFIG_PATH="$libdir"
 # The .pc file was written for the configured prefix; point it at the temporary one.
