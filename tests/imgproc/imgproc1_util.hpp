@@ -6,11 +6,25 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "vc/core/image.hpp"
+#include "vc/imgproc/interpolation.hpp"
 
 namespace vc::test1 {
+
+// OpenCV's flag for each of our interpolations.
+inline int cv_interp(imgproc::Interpolation i) {
+  switch (i) {
+    case imgproc::Interpolation::Nearest: return cv::INTER_NEAREST;
+    case imgproc::Interpolation::Linear: return cv::INTER_LINEAR;
+    case imgproc::Interpolation::Cubic: return cv::INTER_CUBIC;
+    case imgproc::Interpolation::Lanczos4: return cv::INTER_LANCZOS4;
+    case imgproc::Interpolation::Area: return cv::INTER_AREA;
+  }
+  return cv::INTER_LINEAR;
+}
 
 template <class T>
 constexpr int cv_depth() {

@@ -11,23 +11,10 @@
 using namespace vc;
 using namespace vc::imgproc;
 using vc::test1::as_mat;
+using vc::test1::cv_interp;
 using vc::test1::random_image;
 
 namespace {
-int cv_interp(Interpolation i) {
-  switch (i) {
-    case Interpolation::Nearest:
-      return cv::INTER_NEAREST;
-    case Interpolation::Linear:
-      return cv::INTER_LINEAR;
-    case Interpolation::Cubic:
-      return cv::INTER_CUBIC;
-    case Interpolation::Lanczos4:
-      return cv::INTER_LANCZOS4;
-    default:
-      return cv::INTER_AREA;
-  }
-}
 int cv_border(Border b) {
   switch (b) {
     case Border::Constant:
