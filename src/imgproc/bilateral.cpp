@@ -2,16 +2,32 @@
 // indexed by the (integer) colour distance.
 #include "vc/imgproc/bilateral.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "bilateral_kernels.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
 
 namespace vc::imgproc {
 
-Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_colour,
-                           double sigma_space, Border border) {
+namespace {
+
+// The weight tables both paths share: colour weights by integer distance, and the taps of
+// the disc (offsets and spatial weights) in row-major order.
+struct BilateralPlan {
+  int radius = 0;
+  std::vector<float> colour_w;
+  struct Tap {
+    Index dx, dy;
+    float w;
+  };
+  std::vector<Tap> taps;
+};
+
+BilateralPlan plan_bilateral(ImageView<const u8> src, int diameter, double sigma_colour,
+                             double sigma_space) {
   const char* op = "bilateral_filter";
   check_arg(src.channels() == 1 || src.channels() == 3, op, "src", "must have 1 or 3 channels");
   check_arg(std::isfinite(sigma_colour) && std::isfinite(sigma_space), op, "sigma",
@@ -19,24 +35,31 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
   check_arg(diameter <= 255, op, "diameter", "must be at most 255");
   if (sigma_colour <= 0) sigma_colour = 1;
   if (sigma_space <= 0) sigma_space = 1;
-  const int radius = diameter <= 0 ? int(std::nearbyint(sigma_space * 1.5))
-                                   : diameter / 2;  // cvRound: half to even
-  check_arg(radius <= 127, op, "sigma_space", "gives a radius above 127");
+  BilateralPlan pl;
+  pl.radius = diameter <= 0 ? int(std::nearbyint(sigma_space * 1.5))
+                            : diameter / 2;  // cvRound: half to even
+  check_arg(pl.radius <= 127, op, "sigma_space", "gives a radius above 127");
   const int ch = src.channels();
   const double gc = -0.5 / (sigma_colour * sigma_colour), gs = -0.5 / (sigma_space * sigma_space);
-  std::vector<float> colour_w(static_cast<std::size_t>(ch * 256));
-  for (int i = 0; i < ch * 256; ++i) colour_w[std::size_t(i)] = float(std::exp(i * i * gc));
-  struct Tap {
-    Index dx, dy;
-    float w;
-  };
-  std::vector<Tap> taps;
-  for (int j = -radius; j <= radius; ++j)
-    for (int i = -radius; i <= radius; ++i) {
+  pl.colour_w.resize(static_cast<std::size_t>(ch * 256));
+  for (int i = 0; i < ch * 256; ++i) pl.colour_w[std::size_t(i)] = float(std::exp(i * i * gc));
+  for (int j = -pl.radius; j <= pl.radius; ++j)
+    for (int i = -pl.radius; i <= pl.radius; ++i) {
       const double r = std::sqrt(double(i * i + j * j));
-      if (r > radius) continue;
-      taps.push_back({i, j, float(std::exp(r * r * gs))});
+      if (r > pl.radius) continue;
+      pl.taps.push_back({i, j, float(std::exp(r * r * gs))});
     }
+  return pl;
+}
+
+}  // namespace
+
+Image<u8> bilateral_filter_reference(ImageView<const u8> src, int diameter, double sigma_colour,
+                                     double sigma_space, Border border) {
+  const BilateralPlan pl = plan_bilateral(src, diameter, sigma_colour, sigma_space);
+  const int radius = pl.radius, ch = src.channels();
+  const std::vector<float>& colour_w = pl.colour_w;
+  const auto& taps = pl.taps;
   Image<u8> dst(src.width(), src.height(), ch);
   const Index w = src.width(), h = src.height();
   parallel_rows(h, w * Index(taps.size()), [&](Index y0, Index y1) {
@@ -45,7 +68,7 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
         const u8* p = &src.at(x, y);
         float sum[3] = {0, 0, 0}, wsum = 0;
         const bool inside = x >= radius && y >= radius && x + radius < w && y + radius < h;
-        for (const Tap& t : taps) {
+        for (const BilateralPlan::Tap& t : taps) {
           const u8* q;
           if (inside) {
             q = &src.at(x + t.dx, y + t.dy);
@@ -64,6 +87,42 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
         u8* d = &dst.at(x, y);
         for (int c = 0; c < ch; ++c) d[c] = saturate<u8>(sum[c] / wsum);
       }
+  });
+  return dst;
+}
+
+// Grey with a non-Constant border: a bordered copy of the image (so every tap is one offset)
+// and the SIMD row kernel; otherwise the reference (Constant drops the outside taps).
+Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_colour,
+                           double sigma_space, Border border) {
+  const BilateralPlan pl = plan_bilateral(src, diameter, sigma_colour, sigma_space);
+  if (src.channels() != 1 || border == Border::Constant || src.empty())
+    return bilateral_filter_reference(src, diameter, sigma_colour, sigma_space, border);
+  const Index w = src.width(), h = src.height(), r = pl.radius;
+  Image<u8> padded(w + 2 * r, h + 2 * r, 1);
+  parallel_rows(h + 2 * r, w + 2 * r, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const u8* s = src.row(border_index(y - r, h, border));
+      u8* d = padded.row(y);
+      for (Index x = 0; x < r; ++x) {
+        d[x] = s[border_index(x - r, w, border)];
+        d[r + w + x] = s[border_index(w + x, w, border)];
+      }
+      std::copy(s, s + w, d + r);
+    }
+  });
+  const Index stride = padded.view().stride_bytes();  // u8: bytes are elements
+  std::vector<Index> offsets;
+  std::vector<float> space_w;
+  for (const auto& t : pl.taps) {
+    offsets.push_back(t.dy * stride + t.dx);
+    space_w.push_back(t.w);
+  }
+  Image<u8> dst(w, h, 1);
+  parallel_rows(h, w * Index(pl.taps.size()), [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y)
+      detail::bilateral_row_grey_simd(padded.row(y + r) + r, dst.row(y), w, offsets.data(),
+                                      space_w.data(), int(offsets.size()), pl.colour_w.data());
   });
   return dst;
 }

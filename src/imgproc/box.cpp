@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
+#include "box_kernels.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
 
@@ -111,6 +113,69 @@ void box_running(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, b
   });
 }
 
+// The u8 → u8 fast path: u16 column sums slid down the band a vector at a time, then kw
+// shifted loads per output vector and a fixed-point division (s · mul + bias) >> shift.
+// Taken only when it provably gives the reference's bytes: the window fits u16 sums and
+// the division is checked against round_saturate(s · scale) for every reachable sum s.
+struct BoxU8Plan {
+  std::uint32_t mul = 1, bias = 0;
+  int shift = 0;
+};
+
+std::optional<BoxU8Plan> plan_box_u8(Index kw, Index kh, bool normalise, Border border,
+                                     double border_value) {
+  if (kw > 15 || kh * 255 > 65535 || kw * kh * 255 > 65535) return std::nullopt;
+  if (border == Border::Constant &&
+      !(border_value >= 0 && border_value <= 255 && border_value == std::floor(border_value)))
+    return std::nullopt;
+  BoxU8Plan p;
+  const Index area = kw * kh;
+  const double scale = normalise ? 1.0 / double(area) : 1.0;
+  if (normalise && area > 1) {
+    p.shift = 22;
+    p.mul = std::uint32_t(std::llround(double(1 << 22) / double(area)));
+    p.bias = 1u << 21;
+  }
+  for (std::uint32_t s = 0; s <= std::uint32_t(255 * area); ++s)
+    if (std::min<std::uint32_t>(255, (s * p.mul + p.bias) >> p.shift) !=
+        round_saturate<u8>(double(s) * scale))
+      return std::nullopt;
+  return p;
+}
+
+void box_u8_fast(ImageView<const u8> src, ImageView<u8> dst, Index kw, Index kh, Border border,
+                 double border_value, const BoxU8Plan& p) {
+  const Index width = src.width(), height = src.height();
+  const int ch = src.channels();
+  const Index n = width * ch, ax = kw / 2, ay = kh / 2;
+  const u8 bval = u8(border_value);
+  const Index grain = std::max({Index(16), 2 * kh, (Index(1) << 16) / n});
+  parallel_for(0, height, grain, [&](Index y0, Index y1) {
+    std::vector<std::uint16_t> col(static_cast<std::size_t>((width + kw - 1) * ch), 0);
+    std::vector<u8> constant_row(static_cast<std::size_t>(n), bval);
+    std::uint16_t* mid = col.data() + ax * ch;  // column sums of the image columns
+    auto row_at = [&](Index r) {
+      const Index sr = border_index(r, height, border);
+      return sr < 0 ? constant_row.data() : src.row(sr);
+    };
+    for (Index t = 0; t < kh; ++t)
+      detail::box_col_update_simd(mid, row_at(y0 - ay + t), nullptr, n);
+    for (Index y = y0; y < y1; ++y) {
+      if (y > y0) detail::box_col_update_simd(mid, row_at(y - ay + kh - 1), row_at(y - ay - 1), n);
+      // Border columns: a column outside the image is the sum of the mapped column.
+      for (Index j = 0; j < width + kw - 1; ++j) {
+        if (j >= ax && j < ax + width) {
+          j = ax + width - 1;
+          continue;
+        }
+        const Index sc = border_index(j - ax, width, border);
+        for (int c = 0; c < ch; ++c)
+          col[std::size_t(j * ch + c)] = sc < 0 ? std::uint16_t(bval * kh) : mid[sc * ch + c];
+      }
+      detail::box_row_u8_simd(col.data(), dst.row(y), n, ch, kw, p.mul, p.bias, p.shift);
+    }
+  });
+}
 }  // namespace
 
 template <PixelType S, PixelType D>
@@ -126,6 +191,12 @@ void box_filter(ImageView<const S> src, ImageView<D> dst, Index kw, Index kh, bo
   const double max_abs =
       std::max({std::abs(border_value), std::abs(double(std::numeric_limits<S>::max())),
                 std::abs(double(std::numeric_limits<S>::lowest()))});
+  if constexpr (std::is_same_v<S, u8> && std::is_same_v<D, u8>) {
+    if (auto plan = plan_box_u8(kw, kh, normalise, border, border_value)) {
+      box_u8_fast(src, dst, kw, kh, border, border_value, *plan);
+      return;
+    }
+  }
   if constexpr (std::is_integral_v<S>) {
     if (max_abs * double(kw) * double(kh) < 2147483647.0) {
       box_running<std::int32_t, S, D>(src, dst, kw, kh, normalise, border, border_value);

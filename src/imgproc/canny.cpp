@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "vc/core/parallel.hpp"
@@ -37,8 +39,8 @@ Thresholds thresholds(double low, double high, bool l2, const char* op) {
 }
 
 // dx, dy: width × height × channels s16. Returns the final 255/0 image.
-Image<u8> canny_from_derivatives(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
-                                 bool l2) {
+Image<u8> canny_from_derivatives_reference(ImageView<const s16> dx, ImageView<const s16> dy,
+                                           Thresholds t, bool l2) {
   const Index w = dx.width(), h = dx.height();
   const int ch = dx.channels();
   // Magnitude (and the derivatives of the chosen channel) with a one-pixel zero frame.
@@ -121,6 +123,113 @@ Image<u8> canny_from_derivatives(ImageView<const s16> dx, ImageView<const s16> d
   return edges;
 }
 
+// Non-maximum suppression of one pixel: OpenCV's fixed-point sector test (tan 22.5° in Q15).
+// mp, ma, mn: magnitude rows above, at and below (index x valid from -1 to w).
+constexpr int kTg22 = int(0.4142135623730950488016887242097 * (1 << 15) + 0.5);
+template <class M>
+inline bool nms_keep(const M* mp, const M* ma, const M* mn, Index x, int xs, int ys) {
+  const M m = ma[x];
+  const Mag ax = std::abs(xs), ay = Mag(std::abs(ys)) << 15;
+  const Mag tg22x = ax * kTg22;
+  if (ay < tg22x) return m > ma[x - 1] && m >= ma[x + 1];
+  const Mag tg67x = tg22x + (ax << 16);  // 64 bits: see the reference
+  if (ay > tg67x) return m > mp[x] && m >= mn[x];
+  const Index s = (xs ^ ys) < 0 ? -1 : 1;
+  return m > mp[x - s] && m > mn[x + s];
+}
+
+// One channel, in fixed row bands: each band computes the magnitudes of its rows and the
+// rows either side into a ring of three (zero outside the image), suppresses non-maxima into
+// the shared map and collects its strong pixels; the hysteresis then grows from all seeds
+// (the grown set does not depend on the seeds' order, so any thread count gives the same map).
+template <class M>
+Image<u8> canny_grey_banded(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
+                            bool l2) {
+  const Index w = dx.width(), h = dx.height(), mw = w + 2;
+  std::vector<u8> map(static_cast<std::size_t>(mw * (h + 2)));
+  std::fill(map.begin(), map.begin() + mw, kNone);
+  std::fill(map.end() - mw, map.end(), kNone);
+  std::mutex seeds_mutex;
+  std::vector<std::pair<Index, std::vector<Index>>> seeds;  // (band start, strong pixels)
+  const Index grain = std::max<Index>(8, (Index(1) << 15) / w);
+  parallel_for(0, h, grain, [&](Index y0, Index y1) {
+    std::vector<M> ring(static_cast<std::size_t>(3 * mw), 0);
+    auto slot = [&](Index y) { return ring.data() + ((y + 3) % 3) * mw + 1; };
+    auto mag_row = [&](Index y) {
+      M* m = slot(y);
+      if (y < 0 || y >= h) {
+        std::fill(m, m + w, M(0));
+        return;
+      }
+      const s16* a = dx.row(y);
+      const s16* b = dy.row(y);
+      if (l2)
+        for (Index x = 0; x < w; ++x) m[x] = M(a[x]) * a[x] + M(b[x]) * b[x];
+      else
+        for (Index x = 0; x < w; ++x) m[x] = M(std::abs(int(a[x])) + std::abs(int(b[x])));
+    };
+    std::vector<Index> strong;
+    mag_row(y0 - 1);
+    mag_row(y0);
+    for (Index y = y0; y < y1; ++y) {
+      mag_row(y + 1);
+      const M* mp = slot(y - 1);
+      const M* ma = slot(y);
+      const M* mn = slot(y + 1);
+      const s16* a = dx.row(y);
+      const s16* b = dy.row(y);
+      u8* out = map.data() + (y + 1) * mw;
+      out[0] = out[w + 1] = kNone;
+      ++out;
+      for (Index x = 0; x < w; ++x) {
+        out[x] = kNone;
+        if (ma[x] <= t.low || !nms_keep(mp, ma, mn, x, a[x], b[x])) continue;
+        if (ma[x] > t.high) {
+          out[x] = kEdge;
+          strong.push_back((y + 1) * mw + x + 1);
+        } else {
+          out[x] = kWeak;
+        }
+      }
+    }
+    const std::lock_guard<std::mutex> lock(seeds_mutex);
+    seeds.emplace_back(y0, std::move(strong));
+  });
+  std::sort(seeds.begin(), seeds.end(),
+            [](const auto& p, const auto& q) { return p.first < q.first; });
+  std::vector<Index> stack;
+  for (auto& [y0, s] : seeds) stack.insert(stack.end(), s.begin(), s.end());
+  const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
+  while (!stack.empty()) {
+    const Index i = stack.back();
+    stack.pop_back();
+    for (Index d : nb)
+      if (map[std::size_t(i + d)] == kWeak) {
+        map[std::size_t(i + d)] = kEdge;
+        stack.push_back(i + d);
+      }
+  }
+  Image<u8> edges(w, h, 1);
+  parallel_rows(h, w, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const u8* m = map.data() + (y + 1) * mw + 1;
+      u8* e = edges.row(y);
+      for (Index x = 0; x < w; ++x) e[x] = m[x] == kEdge ? 255 : 0;
+    }
+  });
+  return edges;
+}
+
+// 32-bit magnitudes when they cannot overflow (L1 always; L2 when 2 · max_abs² < 2^31, with
+// max_abs bounding |dx| and |dy|), else 64-bit. Multi-channel input: the reference.
+Image<u8> canny_from_derivatives(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
+                                 bool l2, int max_abs) {
+  if (dx.channels() != 1) return canny_from_derivatives_reference(dx, dy, t, l2);
+  if (!l2 || 2.0 * double(max_abs) * double(max_abs) < 2147483647.0)
+    return canny_grey_banded<std::int32_t>(dx, dy, t, l2);
+  return canny_grey_banded<Mag>(dx, dy, t, l2);
+}
+
 }  // namespace
 
 Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOptions& o) {
@@ -133,7 +242,22 @@ Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOpt
   d.border = Border::Replicate;
   Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
   Image<s16> dy = sobel<s16, u8>(src, 0, 1, o.aperture, d);
-  return canny_from_derivatives(dx.view(), dy.view(), t, o.l2);
+  // |Sobel| of u8 is at most 255 · Σ|w|: 1020 (aperture 3), 12240 (5); 7 saturates s16.
+  const int max_abs = o.aperture == 3 ? 1020 : o.aperture == 5 ? 12240 : 32768;
+  return canny_from_derivatives(dx.view(), dy.view(), t, o.l2, max_abs);
+}
+
+Image<u8> canny_reference(ImageView<const u8> src, double low, double high, const CannyOptions& o) {
+  const char* op = "canny";
+  check_arg(o.aperture == 3 || o.aperture == 5 || o.aperture == 7, op, "aperture",
+            "must be 3, 5 or 7");
+  const Thresholds t = thresholds(low, high, o.l2, op);
+  check_arg(!src.empty(), op, "src", "must not be empty");
+  DerivOptions d;
+  d.border = Border::Replicate;
+  Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
+  Image<s16> dy = sobel<s16, u8>(src, 0, 1, o.aperture, d);
+  return canny_from_derivatives_reference(dx.view(), dy.view(), t, o.l2);
 }
 
 Image<u8> canny(ImageView<const s16> dx, ImageView<const s16> dy, double low, double high,
@@ -141,7 +265,7 @@ Image<u8> canny(ImageView<const s16> dx, ImageView<const s16> dy, double low, do
   const char* op = "canny";
   check_same_shape(op, dx, dy);
   check_arg(!dx.empty(), op, "dx", "must not be empty");
-  return canny_from_derivatives(dx, dy, thresholds(low, high, l2, op), l2);
+  return canny_from_derivatives(dx, dy, thresholds(low, high, l2, op), l2, 32768);
 }
 
 }  // namespace vc::imgproc

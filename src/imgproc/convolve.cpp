@@ -40,7 +40,6 @@ void correlate_direct(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
   const Index grain = std::max({Index(16), 4 * kh, (Index(1) << 16) / std::max(n, Index(1))});
   parallel_for(0, height, grain, [&](Index y0, Index y1) {
     std::vector<float> ring(static_cast<std::size_t>(pad_len * kh));
-    std::vector<float> conv(static_cast<std::size_t>(n));
     std::vector<float> acc(static_cast<std::size_t>(n));
     auto pad_row = [&](Index r, float* pad) {
       const Index sr = border_index(r, height, o.border);
@@ -48,23 +47,32 @@ void correlate_direct(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
         std::fill(pad, pad + pad_len, bval);
         return;
       }
+      // The image columns straight into place, then only the border columns by the map.
       const S* s = src.row(sr);
+      float* mid = pad + ax * ch;
       if constexpr (std::is_same_v<S, u8>)
-        detail::u8_to_f32_simd(s, conv.data(), n);
+        detail::u8_to_f32_simd(s, mid, n);
       else
-        for (Index i = 0; i < n; ++i) conv[std::size_t(i)] = float(s[i]);
+        for (Index i = 0; i < n; ++i) mid[i] = float(s[i]);
       for (Index j = 0; j < width + kw - 1; ++j) {
+        if (j == ax) j = ax + width;
+        if (j >= width + kw - 1) break;
         const Index sc = col_map[std::size_t(j)];
-        for (int c = 0; c < ch; ++c)
-          pad[j * ch + c] = sc < 0 ? bval : conv[std::size_t(sc * ch + c)];
+        for (int c = 0; c < ch; ++c) pad[j * ch + c] = sc < 0 ? bval : mid[sc * ch + c];
       }
     };
     const Index shift = kh * (1 + (ay + kh) / kh);
     auto slot = [&](Index r) { return ring.data() + ((r + shift) % kh) * pad_len; };
     for (Index t = 0; t < kh - 1; ++t) pad_row(y0 - ay + t, slot(y0 - ay + t));
     const float one_scale[1] = {scale};
+    std::vector<const float*> rows(static_cast<std::size_t>(kh));
     for (Index y = y0; y < y1; ++y) {
       pad_row(y - ay + kh - 1, slot(y - ay + kh - 1));
+      if (kw * kh <= 49) {  // small kernels: every tap in registers, one pass per row
+        for (Index j = 0; j < kh; ++j) rows[std::size_t(j)] = slot(y - ay + j);
+        detail::fir2d_simd(rows.data(), dst.row(y), n, ch, k.values.data(), kw, kh, scale, delta);
+        continue;
+      }
       std::fill(acc.begin(), acc.end(), 0.f);
       for (Index j = 0; j < kh; ++j)
         detail::fir_row_acc_simd(slot(y - ay + j), acc.data(), n, ch,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "integer_filter.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
@@ -14,6 +15,27 @@
 #include "vc/imgproc/separable.hpp"
 
 namespace vc::imgproc {
+
+namespace {
+
+// The exact 16-bit integer path (integer_filter.hpp) for u8 → s16/u8 with unit scale and no
+// delta, the common case (Canny's Sobel among them); false when it does not apply.
+template <PixelType S, PixelType D>
+bool try_integer_path(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
+                      const DerivOptions& o) {
+  if constexpr (std::is_same_v<S, u8> && (std::is_same_v<D, s16> || std::is_same_v<D, u8>)) {
+    if (o.scale != 1 || o.delta != 0 || src.empty() ||
+        static_cast<const void*>(src.data()) == static_cast<const void*>(dst.data()) ||
+        !detail::is_small_integer_kernel(k))
+      return false;
+    detail::correlate_small_integer<D>(src, dst, k, o.border);
+    return true;
+  } else {
+    return false;
+  }
+}
+
+}  // namespace
 
 template <PixelType S, PixelType D>
 void sobel(ImageView<const S> src, ImageView<D> dst, int dx, int dy, int ksize,
@@ -31,6 +53,9 @@ void sobel(ImageView<const S> src, ImageView<D> dst, int dx, int dy, int ksize,
               "derivative order must be smaller than ksize");
   }
   SeparableKernel k = derivative_kernels(dx, dy, ksize);
+  if (src.width() == dst.width() && src.height() == dst.height() &&
+      try_integer_path(src, dst, outer_kernel(k.x, k.y), o))
+    return;
   // As OpenCV: the scale goes on the smoothing kernel (dx == 0: the row kernel smooths).
   if (o.scale != 1) {
     auto& s = dx == 0 ? k.x : k.y;
@@ -51,6 +76,7 @@ void laplacian(ImageView<const S> src, ImageView<D> dst, int ksize, const DerivO
   if (ksize <= 3) {
     Kernel k = ksize == 1 ? Kernel(3, 3, {0, 1, 0, 1, -4, 1, 0, 1, 0})
                           : Kernel(3, 3, {2, 0, 2, 0, -8, 0, 2, 0, 2});
+    if (try_integer_path(src, dst, k, o)) return;
     for (float& v : k.values) v = float(v * o.scale);
     FilterOptions fo;
     fo.border = o.border;
@@ -60,6 +86,12 @@ void laplacian(ImageView<const S> src, ImageView<D> dst, int ksize, const DerivO
     return;
   }
   const SeparableKernel kd = derivative_kernels(2, 0, ksize);  // kd.x: d², kd.y: smoothing
+  if (ksize == 5) {  // d²/dx² + d²/dy² as one integer 5×5 kernel (exact: integer sums)
+    Kernel k = outer_kernel(kd.x, kd.y);
+    const Kernel ky = outer_kernel(kd.y, kd.x);
+    for (std::size_t i = 0; i < k.values.size(); ++i) k.values[i] += ky.values[i];
+    if (try_integer_path(src, dst, k, o)) return;
+  }
   SeparableOptions so;
   so.border = o.border;
   Image<f32> d2x = separable_filter<f32, S>(src, kd.x, kd.y, so);
@@ -159,7 +191,8 @@ Image<f32> gradient_direction(ImageView<const T> gx, ImageView<const T> gy) {
   template Image<D> prewitt<D, S>(ImageView<const S>, int, int, const DerivOptions&);
 #define VC_GRAD_FROM(S)                                                                            \
   VC_GRAD(S, u8)                                                                                   \
-  VC_GRAD(S, u16) VC_GRAD(S, s16) VC_GRAD(S, f32) template Image<f32> laplacian_of_gaussian<S>(    \
+  VC_GRAD(S, u16)                                                                                  \
+  VC_GRAD(S, s16) VC_GRAD(S, f32) template Image<f32> laplacian_of_gaussian<S>(                    \
       ImageView<const S>, double, int, Border);                                                    \
   template Image<f32> difference_of_gaussians<S>(ImageView<const S>, double, double, Border);      \
   template Image<f32> gradient_magnitude<S>(ImageView<const S>, ImageView<const S>, GradientNorm); \

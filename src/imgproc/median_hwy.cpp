@@ -1,3 +1,5 @@
+// Vector median: straight-line selection networks for 3×3 and 5×5 (median_networks_inl.hpp),
+// forgetful selection otherwise.
 // Vector median by forgetful selection (Paeth, Graphics Gems, 1990): keep n/2 + 2 candidates,
 // repeatedly drop the smallest and largest (neither can be the median) and take in the next
 // value; min/max on vectors, so every lane is an independent pixel. Exact: only min and max.
@@ -48,6 +50,8 @@ HWY_INLINE V forgetful_median(V* vals, int n) {
   }
 }
 
+#include "median_networks_inl.hpp"
+
 template <class T>
 void MedianRow(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step, int k) {
   const hn::ScalableTag<T> d;
@@ -60,7 +64,11 @@ void MedianRow(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step, i
     int c = 0;
     for (int j = 0; j < k; ++j)
       for (int t = 0; t < k; ++t) vals[c++] = hn::LoadU(d, rows[j] + i + t * step);
-    hn::StoreU(forgetful_median(vals, cnt), d, out + i);
+    // Straight-line networks keep the values in registers; forgetful selection for others.
+    const V m = k == 3   ? median9_network(vals)
+                : k == 5 ? median25_network(vals)
+                         : forgetful_median(vals, cnt);
+    hn::StoreU(m, d, out + i);
   }
   for (; i < n; ++i) {
     T vals[25];

@@ -5,6 +5,9 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <limits>
+#include <type_traits>
+
 #include "separable_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -96,6 +99,61 @@ void FirColInt(const float* const* rows, T* HWY_RESTRICT out, Index n, const flo
   }
 }
 
+// The direct 2D filter fused: acc = Σ_j Σ_t k[j·kw + t] · rows[j][i + t·step] added one tap
+// at a time from 0 (rows outer, taps inner, as the reference), then scale · acc + delta.
+template <class DF>
+HWY_INLINE hn::Vec<DF> Sum2D(DF df, const float* const* rows, Index i, Index step, const float* k,
+                             Index kw, Index kh, float scale, float delta) {
+  auto acc = hn::Zero(df);
+  for (Index j = 0; j < kh; ++j)
+    for (Index t = 0; t < kw; ++t)
+      acc =
+          hn::Add(acc, hn::Mul(hn::Set(df, k[j * kw + t]), hn::LoadU(df, rows[j] + i + t * step)));
+  return hn::Add(hn::Mul(hn::Set(df, scale), acc), hn::Set(df, delta));
+}
+
+template <class T>
+void Fir2D(const float* const* rows, T* HWY_RESTRICT out, Index n, Index step, const float* k,
+           Index kw, Index kh, float scale, float delta) {
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<T, decltype(df)> dt;
+  const Index L = Index(hn::Lanes(df));
+  Index i = 0;
+  for (; i + L <= n; i += L) {
+    const auto v = Sum2D(df, rows, i, step, k, kw, kh, scale, delta);
+    if constexpr (std::is_same_v<T, float>) {
+      hn::StoreU(v, df, out + i);
+    } else {
+      const float lo = float(std::numeric_limits<T>::lowest());
+      const float hi = float(std::numeric_limits<T>::max());
+      hn::StoreU(hn::DemoteTo(dt, ToInt(df, v, lo, hi)), dt, out + i);
+    }
+  }
+  for (; i < n; ++i) {
+    float acc = 0;
+    for (Index j = 0; j < kh; ++j)
+      for (Index t = 0; t < kw; ++t) acc = acc + k[j * kw + t] * rows[j][i + t * step];
+    out[i] = saturate<T>(scale * acc + delta);
+  }
+}
+
+void Fir2DU8(const float* const* r, u8* o, Index n, Index s, const float* k, Index kw, Index kh,
+             float sc, float d) {
+  Fir2D<uint8_t>(r, o, n, s, k, kw, kh, sc, d);
+}
+void Fir2DS16(const float* const* r, s16* o, Index n, Index s, const float* k, Index kw, Index kh,
+              float sc, float d) {
+  Fir2D<int16_t>(r, o, n, s, k, kw, kh, sc, d);
+}
+void Fir2DU16(const float* const* r, u16* o, Index n, Index s, const float* k, Index kw, Index kh,
+              float sc, float d) {
+  Fir2D<uint16_t>(r, o, n, s, k, kw, kh, sc, d);
+}
+void Fir2DF32(const float* const* r, f32* o, Index n, Index s, const float* k, Index kw, Index kh,
+              float sc, float d) {
+  Fir2D<float>(r, o, n, s, k, kw, kh, sc, d);
+}
+
 void FirColU8(const float* const* rows, u8* out, Index n, const float* k, Index taps, float delta) {
   FirColInt<uint8_t>(rows, out, n, k, taps, delta, 0.f, 255.f);
 }
@@ -166,6 +224,26 @@ void fir_col_simd(const float* const* rows, u16* out, Index n, const float* k, I
 void fir_col_simd(const float* const* rows, f32* out, Index n, const float* k, Index taps,
                   float delta) {
   HWY_DYNAMIC_DISPATCH(FirColF32)(rows, out, n, k, taps, delta);
+}
+HWY_EXPORT(Fir2DU8);
+HWY_EXPORT(Fir2DS16);
+HWY_EXPORT(Fir2DU16);
+HWY_EXPORT(Fir2DF32);
+void fir2d_simd(const float* const* r, u8* o, Index n, Index s, const float* k, Index kw, Index kh,
+                float sc, float d) {
+  HWY_DYNAMIC_DISPATCH(Fir2DU8)(r, o, n, s, k, kw, kh, sc, d);
+}
+void fir2d_simd(const float* const* r, s16* o, Index n, Index s, const float* k, Index kw, Index kh,
+                float sc, float d) {
+  HWY_DYNAMIC_DISPATCH(Fir2DS16)(r, o, n, s, k, kw, kh, sc, d);
+}
+void fir2d_simd(const float* const* r, u16* o, Index n, Index s, const float* k, Index kw, Index kh,
+                float sc, float d) {
+  HWY_DYNAMIC_DISPATCH(Fir2DU16)(r, o, n, s, k, kw, kh, sc, d);
+}
+void fir2d_simd(const float* const* r, f32* o, Index n, Index s, const float* k, Index kw, Index kh,
+                float sc, float d) {
+  HWY_DYNAMIC_DISPATCH(Fir2DF32)(r, o, n, s, k, kw, kh, sc, d);
 }
 void u8_to_f32_simd(const u8* src, float* dst, Index n) {
   HWY_DYNAMIC_DISPATCH(U8ToF32)(src, dst, n);

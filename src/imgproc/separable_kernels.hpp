@@ -49,6 +49,17 @@ void fir_col_simd(const float* const* rows, u16* out, Index n, const float* k, I
                   float delta);
 void fir_col_simd(const float* const* rows, f32* out, Index n, const float* k, Index taps,
                   float delta);
+// The direct 2D filter in one pass (kernels up to 7 × 7): rows[j] is padded row j,
+// out[i] = saturate<D>(scale · acc + delta), acc = 0 + k[0]·rows[0][i] + k[1]·rows[0][i + step]
+// + … (kernel rows outer, taps inner, one tap at a time: the reference's order).
+void fir2d_simd(const float* const* rows, u8* out, Index n, Index step, const float* k, Index kw,
+                Index kh, float scale, float delta);
+void fir2d_simd(const float* const* rows, s16* out, Index n, Index step, const float* k, Index kw,
+                Index kh, float scale, float delta);
+void fir2d_simd(const float* const* rows, u16* out, Index n, Index step, const float* k, Index kw,
+                Index kh, float scale, float delta);
+void fir2d_simd(const float* const* rows, f32* out, Index n, Index step, const float* k, Index kw,
+                Index kh, float scale, float delta);
 // u8 -> f32 element conversion.
 void u8_to_f32_simd(const u8* src, float* dst, Index n);
 

@@ -74,5 +74,36 @@ TEST(Box, BadArguments) {
   EXPECT_THROW((box_filter<u8, u8>(src.view(), 3, -1)), vc::Error);
 }
 
+// The u8 -> u8 fast path (u16 column sums, fixed-point division) against the direct
+// reference: byte-equal on odd widths, sub-views (strides that are not the width), 1-4
+// channels, every border (Constant with a value), windows square or not, odd or even, at
+// 1 and 2 threads; kw > 15 takes the general path and must agree too.
+TEST(Box, U8FastPathEqualsReference) {
+  const std::vector<std::pair<Index, Index>> windows = {{3, 3}, {5, 5},  {4, 6},  {1, 7},
+                                                        {7, 1}, {15, 3}, {17, 5}, {2, 2}};
+  for (int ch : {1, 2, 3, 4}) {
+    Image<u8> big = random_image<u8>(61, 40, ch, 70u + unsigned(ch));
+    ImageView<const u8> src = big.view().sub({3, 2, 53, 31});  // odd width, inner stride
+    for (Border b :
+         {Border::Constant, Border::Replicate, Border::Reflect, Border::Reflect101, Border::Wrap})
+      for (auto [kw, kh] : windows) {
+        Image<u8> ref(53, 31, ch);
+        box_filter_reference<u8, u8>(src, ref.view(), kw, kh, true, b, 9);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          Image<u8> fast(53, 31, ch);
+          box_filter<u8, u8>(src, fast.view(), kw, kh, true, b, 9);
+          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+              << ch << " " << to_string(b) << " " << kw << "x" << kh << " t" << t;
+        }
+        Image<u8> ref_sum(53, 31, ch), fast_sum(53, 31, ch);  // unnormalised: saturating sums
+        box_filter_reference<u8, u8>(src, ref_sum.view(), kw, kh, false, b, 9);
+        box_filter<u8, u8>(src, fast_sum.view(), kw, kh, false, b, 9);
+        EXPECT_TRUE(vc::test::same_pixels<u8>(ref_sum.view(), fast_sum.view())) << kw;
+      }
+  }
+  set_threads(0);
+}
+
 }  // namespace
 }  // namespace vc::imgproc

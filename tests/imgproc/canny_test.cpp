@@ -74,6 +74,29 @@ TEST(Canny, NoiseImageAndThreadCounts) {
   EXPECT_EQ(compare<u8>(a.view(), theirs).count, 0);
 }
 
+// The banded path (three-row magnitude ring per band, 32-bit magnitudes, per-band seeds)
+// against the plain reference: equal bytes for every aperture and norm, on a sub-view of odd
+// width, at 1 and 2 threads, including thresholds that make long hysteresis chains.
+TEST(Canny, BandedEqualsReference) {
+  Image<u8> scene = vc::test::test_scene(233, 151, 7);
+  Image<u8> blurred = gaussian_blur<u8>(scene.view(), 1.0);
+  ImageView<const u8> src = blurred.view().sub({3, 2, 221, 143});
+  for (int ap : {3, 5, 7})
+    for (bool l2 : {false, true})
+      for (auto [lo, hi] : {std::pair{10.0, 30.0}, {50.0, 150.0}, {400.0, 2000.0}}) {
+        const double s = ap == 3 ? 1 : ap == 5 ? 8 : 40;
+        const CannyOptions o{ap, l2};
+        Image<u8> ref = canny_reference(src, lo * s, hi * s, o);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          Image<u8> fast = canny(src, lo * s, hi * s, o);
+          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+              << ap << " " << l2 << " " << lo << " t" << t;
+        }
+      }
+  set_threads(0);
+}
+
 TEST(Canny, BadArguments) {
   Image<u8> src(8, 8, 1);
   EXPECT_THROW(canny(src.view(), 1, 2, CannyOptions{4, false}), vc::Error);

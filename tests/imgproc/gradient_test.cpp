@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "filter_test_util.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/convolve.hpp"
 #include "vc/imgproc/kernel.hpp"
 
 namespace vc::imgproc {
@@ -132,6 +134,62 @@ TEST(Sobel, BadArguments) {
   EXPECT_THROW((sobel<s16, u8>(src.view(), 3, 0, 3)), vc::Error);
   EXPECT_THROW((scharr<s16, u8>(src.view(), 1, 1)), vc::Error);
   EXPECT_THROW((laplacian<s16, u8>(src.view(), 2)), vc::Error);
+}
+
+// The exact 16-bit integer path (u8 -> s16 / u8, unit scale) against the scalar f32
+// correlation reference with the same 2D kernel: byte-equal for Sobel 1/3/5, Scharr, Laplacian
+// 1/3/5, on a sub-view of odd width, 1-4 channels, every border, at 1 and 2 threads.
+TEST(Sobel, IntegerPathEqualsReference) {
+  for (int ch : {1, 2, 3, 4}) {
+    Image<u8> big = random_image<u8>(77, 31, ch, 120u + unsigned(ch));
+    ImageView<const u8> src = big.view().sub({4, 2, 67, 27});
+    for (Border b :
+         {Border::Constant, Border::Replicate, Border::Reflect, Border::Reflect101, Border::Wrap}) {
+      for (int t : {1, 2}) {
+        set_threads(t);
+        DerivOptions o;
+        o.border = b;
+        for (int ks : {1, 3, 5})
+          for (auto [dx, dy] : {std::pair{1, 0}, {0, 1}, {1, 1}, {2, 0}}) {
+            if (ks == 1 && dx + dy > 1) continue;
+            const SeparableKernel k = derivative_kernels(dx, dy, ks);
+            Image<s16> ref(67, 27, ch), fast(67, 27, ch);
+            correlate_reference<u8, s16>(src, ref.view(), outer_kernel(k.x, k.y), FilterOptions{b});
+            sobel<u8, s16>(src, fast.view(), dx, dy, ks, o);
+            EXPECT_TRUE(vc::test::same_pixels<s16>(ref.view(), fast.view()))
+                << ks << " " << dx << dy << " " << to_string(b);
+            Image<u8> ref8(67, 27, ch), fast8(67, 27, ch);  // u8 out saturates
+            correlate_reference<u8, u8>(src, ref8.view(), outer_kernel(k.x, k.y), FilterOptions{b});
+            sobel<u8, u8>(src, fast8.view(), dx, dy, ks, o);
+            EXPECT_TRUE(vc::test::same_pixels<u8>(ref8.view(), fast8.view())) << ks;
+          }
+        for (int dx : {0, 1}) {
+          Image<s16> ref(67, 27, ch), fast(67, 27, ch);
+          const Kernel k =
+              dx ? outer_kernel({-1, 0, 1}, {3, 10, 3}) : outer_kernel({3, 10, 3}, {-1, 0, 1});
+          correlate_reference<u8, s16>(src, ref.view(), k, FilterOptions{b});
+          sobel<u8, s16>(src, fast.view(), dx, 1 - dx, -1, o);
+          EXPECT_TRUE(vc::test::same_pixels<s16>(ref.view(), fast.view())) << "scharr";
+        }
+        for (int ks : {1, 3, 5}) {
+          Kernel k;
+          if (ks == 1) k = Kernel(3, 3, {0, 1, 0, 1, -4, 1, 0, 1, 0});
+          if (ks == 3) k = Kernel(3, 3, {2, 0, 2, 0, -8, 0, 2, 0, 2});
+          if (ks == 5) {
+            const SeparableKernel kd = derivative_kernels(2, 0, 5);
+            k = outer_kernel(kd.x, kd.y);
+            const Kernel ky = outer_kernel(kd.y, kd.x);
+            for (std::size_t i = 0; i < k.values.size(); ++i) k.values[i] += ky.values[i];
+          }
+          Image<s16> ref(67, 27, ch), fast(67, 27, ch);
+          correlate_reference<u8, s16>(src, ref.view(), k, FilterOptions{b});
+          laplacian<u8, s16>(src, fast.view(), ks, o);
+          EXPECT_TRUE(vc::test::same_pixels<s16>(ref.view(), fast.view())) << "laplacian " << ks;
+        }
+      }
+    }
+  }
+  set_threads(0);
 }
 
 }  // namespace

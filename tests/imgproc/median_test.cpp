@@ -62,5 +62,38 @@ TEST(Median, BadArguments) {
   EXPECT_THROW(median_blur<u8>(src.view(), 0), vc::Error);
 }
 
+// The straight-line 3x3 / 5x5 networks against nth_element: every type, 1-4 channels,
+// a sub-view of odd width (inner stride), at 1 and 2 threads; values with many ties.
+TEST(Median, NetworksEqualReferenceOnSubViews) {
+  for (int ch : {1, 2, 3, 4})
+    for (int k : {3, 5}) {
+      Image<u8> big = random_image<u8>(150, 33, ch, 90u + unsigned(ch));
+      ImageView<const u8> v = big.view().sub({5, 1, 139, 30});
+      Image<u8> ref(139, 30, ch);
+      median_blur_reference<u8>(v, ref.view(), k);
+      Image<f32> bigf = random_image<f32>(150, 33, ch, 95u + unsigned(ch), -3, 3);
+      ImageView<const f32> vf = bigf.view().sub({5, 1, 139, 30});
+      Image<f32> reff(139, 30, ch);
+      median_blur_reference<f32>(vf, reff.view(), k);
+      Image<u16> bigw = random_image<u16>(150, 33, ch, 97u + unsigned(ch), 0, 8);  // ties
+      ImageView<const u16> vw = bigw.view().sub({5, 1, 139, 30});
+      Image<u16> refw(139, 30, ch);
+      median_blur_reference<u16>(vw, refw.view(), k);
+      for (int t : {1, 2}) {
+        set_threads(t);
+        Image<u8> fast(139, 30, ch);
+        median_blur<u8>(v, fast.view(), k);
+        EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view())) << k << " " << ch;
+        Image<f32> fastf(139, 30, ch);
+        median_blur<f32>(vf, fastf.view(), k);
+        EXPECT_TRUE(vc::test::same_pixels<f32>(reff.view(), fastf.view())) << k << " " << ch;
+        Image<u16> fastw(139, 30, ch);
+        median_blur<u16>(vw, fastw.view(), k);
+        EXPECT_TRUE(vc::test::same_pixels<u16>(refw.view(), fastw.view())) << k << " " << ch;
+      }
+    }
+  set_threads(0);
+}
+
 }  // namespace
 }  // namespace vc::imgproc

@@ -25,4 +25,11 @@ Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOpt
 Image<u8> canny(ImageView<const s16> dx, ImageView<const s16> dy, double low, double high,
                 bool l2 = false);
 
+// The same stages written plainly (full-image magnitude in 64 bits, one NMS pass, one
+// hysteresis pass). canny() computes one-channel images in row bands (a three-row magnitude
+// ring per band, 32-bit magnitudes where they cannot overflow, strong seeds collected per
+// band) and gives the same bytes at any thread count; tests hold it to this reference.
+Image<u8> canny_reference(ImageView<const u8> src, double low, double high,
+                          const CannyOptions& options = {});
+
 }  // namespace vc::imgproc
