@@ -32,6 +32,7 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
     }
     return src.at(x, y, c);
   };
+  const int ch = src.channels();
   const Index tile_pixels = tw * th;
   const int clip = std::max(int(o.clip_limit * double(tile_pixels) / kBins), 1);
   const float lut_scale = float(kBins - 1) / float(tile_pixels);
@@ -39,9 +40,22 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
   parallel_for(0, Index(tx) * ty, 1, [&](Index t0, Index t1) {
     for (Index t = t0; t < t1; ++t) {
       const Index bx = t % tx, by = t / tx;
-      int hist[kBins] = {};
-      for (Index y = by * th; y < (by + 1) * th; ++y)
-        for (Index x = bx * tw; x < (bx + 1) * tw; ++x) ++hist[pixel(x, y)];
+      // Two interleaved sub-histograms (even and odd x) so that runs of equal values do
+      // not serialise on one counter; columns past the right edge come from the padding.
+      int hist[kBins] = {}, hist2[kBins] = {};
+      const Index x0 = bx * tw, x1 = (bx + 1) * tw, xin = std::min(x1, w);
+      for (Index y = by * th; y < (by + 1) * th; ++y) {
+        if (y >= h) {
+          for (Index x = x0; x < x1; ++x) ++hist[pixel(x, y)];
+          continue;
+        }
+        const u8* row = src.row(y) + c;
+        Index x = x0;
+        for (; x + 2 <= xin; x += 2) ++hist[row[x * ch]], ++hist2[row[(x + 1) * ch]];
+        for (; x < xin; ++x) ++hist[row[x * ch]];
+        for (; x < x1; ++x) ++hist[pixel(x, y)];
+      }
+      for (int i = 0; i < kBins; ++i) hist[i] += hist2[i];
       int clipped = 0;
       for (int& v : hist)
         if (v > clip) clipped += v - clip, v = clip;
@@ -71,7 +85,6 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
     x1s[std::size_t(x)] = std::max(t1, 0);
     x2s[std::size_t(x)] = std::min(t1 + 1, tx - 1);
   }
-  const int ch = src.channels();
   parallel_rows(h, w, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const float tyf = float(y) * inv_th - 0.5f;

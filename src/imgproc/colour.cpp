@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "colour_kernels.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
 
@@ -58,6 +59,13 @@ constexpr int descale(long long v, int bits) {
 
 // BT.601 luma weights.
 constexpr double kWr = 0.299, kWg = 0.587, kWb = 0.114;
+// The SIMD rows (colour_hwy.cpp) use the same fixed-point weights as the references here.
+static_assert(detail::kGreyR == fix(kWr, kGreyShift) && detail::kGreyG == fix(kWg, kGreyShift) &&
+              detail::kGreyB == (1 << kGreyShift) - detail::kGreyR - detail::kGreyG &&
+              detail::kGreyBits == kGreyShift);
+static_assert(detail::kYR == fix(kWr, kYuvShift) && detail::kYG == fix(kWg, kYuvShift) &&
+              detail::kYB == fix(kWb, kYuvShift) && detail::kCr == fix(0.713, kYuvShift) &&
+              detail::kCb == fix(0.564, kYuvShift) && detail::kYBits == kYuvShift);
 // sRGB primaries with the D65 white point (linear RGB -> XYZ), and the inverse.
 constexpr double kRgbToXyz[9] = {0.412453, 0.357580, 0.180423, 0.212671, 0.715160,
                                  0.072169, 0.019334, 0.119193, 0.950227};
@@ -284,8 +292,8 @@ inline double linear_to_srgb(double c) {
 inline double lab_f(double t) {
   return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116;
 }
-inline void rgb_to_lab_d(double r, double g, double b, double* lab) {
-  const double lr = srgb_to_linear(r), lg = srgb_to_linear(g), lb = srgb_to_linear(b);
+// Lab from linear RGB.
+inline void linear_rgb_to_lab_d(double lr, double lg, double lb, double* lab) {
   const double* m = kRgbToXyz;
   const double x = (m[0] * lr + m[1] * lg + m[2] * lb) / kWhiteX;
   const double y = m[3] * lr + m[4] * lg + m[5] * lb;
@@ -295,6 +303,16 @@ inline void rgb_to_lab_d(double r, double g, double b, double* lab) {
   lab[1] = 500 * (fx - fy);
   lab[2] = 200 * (fy - fz);
 }
+inline void rgb_to_lab_d(double r, double g, double b, double* lab) {
+  linear_rgb_to_lab_d(srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b), lab);
+}
+// srgb_to_linear(v / 255) for every u8 value: the same doubles as the formula, once.
+struct LinearTable {
+  double v[256];
+  LinearTable() {
+    for (int i = 0; i < 256; ++i) v[i] = srgb_to_linear(i / 255.0);
+  }
+};
 inline void lab_to_rgb_d(double l, double a, double b, double* rgb) {
   double y, fy;
   if (l <= 8) {
@@ -314,7 +332,8 @@ template <class T>
 inline void rgb_to_lab_px(const T* s, T* d) {
   double lab[3];
   if constexpr (std::is_same_v<T, u8>) {
-    rgb_to_lab_d(s[0] / 255.0, s[1] / 255.0, s[2] / 255.0, lab);
+    static const LinearTable lin;
+    linear_rgb_to_lab_d(lin.v[s[0]], lin.v[s[1]], lin.v[s[2]], lab);
     d[0] = saturate<u8>(lab[0] * 255 / 100);
     d[1] = saturate<u8>(lab[1] + 128);
     d[2] = saturate<u8>(lab[2] + 128);
@@ -416,6 +435,25 @@ void convert_colour(ImageView<const T> src, ImageView<T> dst, ColourSpace from, 
     });
   };
   using S = ColourSpace;
+  if constexpr (std::is_same_v<T, u8>) {
+    // SIMD rows for the common u8 conversions (colour_hwy.cpp), same fixed point.
+    const bool grey = from == S::Rgb && to == S::Grey;
+    const bool ycrcb = from == S::Rgb && to == S::YCrCb && sc == 3;
+    const bool hsv = from == S::Rgb && to == S::Hsv && sc == 3;
+    if (grey || ycrcb || hsv) {
+      parallel_rows(src.height(), w, [&](Index y0, Index y1) {
+        for (Index y = y0; y < y1; ++y) {
+          if (grey)
+            detail::rgb_to_grey_u8_row(src.row(y), dst.row(y), w, sc);
+          else if (ycrcb)
+            detail::rgb_to_ycrcb_u8_row(src.row(y), dst.row(y), w);
+          else
+            detail::rgb_to_hsv_u8_row(src.row(y), dst.row(y), w);
+        }
+      });
+      return;
+    }
+  }
   if (!f) {
     run([&](const T* s, T* d) { std::copy_n(s, sc, d); });
   } else if (from == S::Rgb && to == S::Grey) {

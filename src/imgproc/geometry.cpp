@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "flip_kernels.hpp"
 #include "vc/core/parallel.hpp"
 
 namespace vc::imgproc {
@@ -25,10 +26,20 @@ void flip(ImageView<const T> src, ImageView<T> dst, FlipMode mode) {
         std::copy_n(s, w * ch, d);
         continue;
       }
-      for (Index x = 0; x < w; ++x)
-        for (int c = 0; c < ch; ++c) d[x * ch + c] = s[(w - 1 - x) * ch + c];
+      detail::mirror_row(s, d, w, ch * int(sizeof(T)));
     }
   });
+}
+
+template <class T>
+void detail::flip_reference(ImageView<const T> src, ImageView<T> dst, FlipMode mode) {
+  check_same_shape("flip", src, dst);
+  const Index w = src.width(), h = src.height();
+  const bool mirror = mode != FlipMode::Vertical, upside = mode != FlipMode::Horizontal;
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x)
+      for (int c = 0; c < src.channels(); ++c)
+        dst.at(x, y, c) = src.at(mirror ? w - 1 - x : x, upside ? h - 1 - y : y, c);
 }
 template <class T>
 Image<T> flip(ImageView<const T> src, FlipMode mode) {
@@ -117,11 +128,12 @@ Image<T> translate(ImageView<const T> src, double dx, double dy, const WarpOptio
   return warp_affine<T>(src, translation_matrix(dx, dy), wo);
 }
 
-#define VC_INSTANTIATE_GEOM(T)                                                        \
-  template void flip<T>(ImageView<const T>, ImageView<T>, FlipMode);                  \
-  template Image<T> flip<T>(ImageView<const T>, FlipMode);                            \
-  template Image<T> rotate<T>(ImageView<const T>, double, const RotateOptions&);      \
-  template Image<T> shear<T>(ImageView<const T>, double, double, const WarpOptions&); \
+#define VC_INSTANTIATE_GEOM(T)                                                         \
+  template void flip<T>(ImageView<const T>, ImageView<T>, FlipMode);                   \
+  template Image<T> flip<T>(ImageView<const T>, FlipMode);                             \
+  template void detail::flip_reference<T>(ImageView<const T>, ImageView<T>, FlipMode); \
+  template Image<T> rotate<T>(ImageView<const T>, double, const RotateOptions&);       \
+  template Image<T> shear<T>(ImageView<const T>, double, double, const WarpOptions&);  \
   template Image<T> translate<T>(ImageView<const T>, double, double, const WarpOptions&);
 VC_INSTANTIATE_GEOM(u8)
 VC_INSTANTIATE_GEOM(u16)

@@ -42,11 +42,60 @@ inline int bin_of(const Binning& g, T v) {
   return std::clamp(i, 0, g.bins - 1);
 }
 
+// u8: counts per value in `kLanes` interleaved sub-histograms of 32-bit counters (element
+// i of a row goes to lane i mod kLanes, whose channel is lane mod ch): consecutive equal
+// values then increment different counters, which breaks the store-to-load dependency
+// that serialises a single histogram. kLanes is a multiple of ch. Counters are flushed to
+// the 64-bit result before they could overflow, and values are mapped to bins at the end.
+template <int kLanes>
+void count_u8_lanes(ImageView<const u8> src, const Binning& g, Index y0, Index y1,
+                    std::vector<std::vector<std::uint64_t>>& counts) {
+  const int ch = src.channels();
+  const Index n = src.row_elements();
+  std::vector<std::uint32_t> lanes(256 * std::size_t{kLanes}, 0);
+  std::vector<std::uint64_t> per_value(std::size_t(ch) * 256, 0);
+  auto flush = [&] {
+    for (int l = 0; l < kLanes; ++l)
+      for (int v = 0; v < 256; ++v) {
+        per_value[std::size_t(l % ch) * 256 + std::size_t(v)] += lanes[std::size_t(l) * 256 + v];
+        lanes[std::size_t(l) * 256 + v] = 0;
+      }
+  };
+  Index pending = 0;
+  for (Index y = y0; y < y1; ++y) {
+    const u8* s = src.row(y);
+    std::uint32_t* h = lanes.data();
+    Index i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+      for (int l = 0; l < kLanes; ++l) ++h[l * 256 + s[i + l]];
+    for (int l = 0; i < n; ++i, ++l) ++h[l * 256 + s[i]];
+    pending += n / kLanes + 1;
+    if (pending > (Index(1) << 31)) flush(), pending = 0;
+  }
+  flush();
+  for (int c = 0; c < ch; ++c)
+    for (int v = 0; v < 256; ++v) {
+      const int b = bin_of<double>(g, double(v));
+      if (b >= 0) counts[std::size_t(c)][std::size_t(b)] += per_value[std::size_t(c) * 256 + v];
+    }
+}
+
 template <class T>
 void count_rows(ImageView<const T> src, const Binning& g, Index y0, Index y1,
                 std::vector<std::vector<std::uint64_t>>& counts) {
   const int ch = src.channels();
-  if constexpr (!std::is_same_v<T, f32>) {
+  if constexpr (std::is_same_v<T, u8>) {
+    switch (ch) {
+      case 1:
+        return count_u8_lanes<4>(src, g, y0, y1, counts);
+      case 2:
+        return count_u8_lanes<4>(src, g, y0, y1, counts);
+      case 3:
+        return count_u8_lanes<6>(src, g, y0, y1, counts);
+      default:
+        return count_u8_lanes<4>(src, g, y0, y1, counts);
+    }
+  } else if constexpr (!std::is_same_v<T, f32>) {
     // Integer images: bin every possible value once.
     std::vector<int> tab(std::size_t(full_scale<T>()) + 1);
     for (std::size_t v = 0; v < tab.size(); ++v) tab[v] = bin_of<double>(g, double(v));

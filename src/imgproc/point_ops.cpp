@@ -1,5 +1,8 @@
 // Point operations: each is a function F(v) on values in [0, M]; integer images evaluate F
 // once per possible value into a table (apply_lut), f32 images evaluate it per pixel.
+// Fast paths through the one row driver (point_rows.hpp) with SIMD row kernels
+// (point_hwy.cpp): negate of u8/u16, and brightness/contrast of u8 whenever the float
+// formula of the kernel reproduces the exact table for all 256 values (checked per call).
 #include "vc/imgproc/point_ops.hpp"
 
 #include <algorithm>
@@ -7,6 +10,8 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "point_kernels.hpp"
+#include "point_rows.hpp"
 #include "vc/core/saturate.hpp"
 #include "vc/imgproc/lut.hpp"
 
@@ -93,19 +98,57 @@ void point_reference(ImageView<const T> src, ImageView<T> dst,
 
 template <class T>
 void negate(ImageView<const T> src, ImageView<T> dst) {
-  run_point("negate", src, dst, [](double v) { return kMax<T> - v; });
+  if constexpr (std::is_same_v<T, f32>) {
+    run_point("negate", src, dst, [](double v) { return kMax<T> - v; });
+  } else {
+    // M - v is always in range: no table needed.
+    detail::check_not_empty("negate", src);
+    check_same_shape("negate", src, dst);
+    detail::for_each_span<T>(src, dst, [](const T* s, T* d, Index n) {
+      if constexpr (std::is_same_v<T, u8>)
+        detail::negate_u8_row(s, d, n);
+      else
+        detail::negate_u16_row(s, d, n);
+    });
+  }
+}
+
+// clip(gain × v + bias): the exact table for integer types, or for u8 the SIMD
+// multiply-add in float when it gives that same table (it does unless gain × v + bias lands
+// within float rounding of a .5 tie or the parameters are too large for float).
+template <class T>
+void scale_add(std::string_view op, ImageView<const T> src, ImageView<T> dst, double gain,
+               double bias) {
+  auto f = [=](double v) { return gain * v + bias; };
+  if constexpr (std::is_same_v<T, u8>) {
+    detail::check_not_empty(op, src);
+    check_same_shape(op, src, dst);
+    if (std::fabs(gain) <= 1e30 && std::fabs(bias) <= 1e30) {
+      const float gf = float(gain), bf = float(bias);
+      bool same = true;
+      for (int v = 0; v < 256 && same; ++v)
+        same = detail::scale_add_u8_value(u8(v), gf, bf) == clip_round<u8>(f(double(v)));
+      if (same) {
+        detail::for_each_span<u8>(src, dst, [=](const u8* s, u8* d, Index n) {
+          detail::scale_add_u8_row(s, d, n, gf, bf);
+        });
+        return;
+      }
+    }
+  }
+  run_point(op, src, dst, f);
 }
 template <class T>
 void brightness(ImageView<const T> src, ImageView<T> dst, double b) {
   detail::check_finite("brightness", "b", b);
-  run_point("brightness", src, dst, [b](double v) { return v + b; });
+  scale_add<T>("brightness", src, dst, 1.0, b);
 }
 template <class T>
 void contrast(ImageView<const T> src, ImageView<T> dst, double gain, double bias) {
   detail::check_finite("contrast", "gain", gain);
   detail::check_finite("contrast", "bias", bias);
   check_arg(gain >= 0, "contrast", "gain", "must be >= 0");
-  run_point("contrast", src, dst, [=](double v) { return gain * v + bias; });
+  scale_add<T>("contrast", src, dst, gain, bias);
 }
 template <class T>
 void gamma(ImageView<const T> src, ImageView<T> dst, double g) {

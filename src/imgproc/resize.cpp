@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "resize_kernels.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
 
@@ -65,7 +66,8 @@ Axis make_axis(Index src_n, Index dst_n, Interpolation interp, bool clamp_edges)
   return a;
 }
 
-// Horizontal pass of one source row into `out` (dst_w × ch values of W).
+// Horizontal pass of one source row into `out` (dst_w × ch values of W): out = sum over
+// taps t, in order, of s[x0 + t] × w[t], the source index clamped to the row.
 template <class T, class W>
 void horizontal(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
   const int k = ax.taps;
@@ -83,6 +85,66 @@ void horizontal(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) 
       }
       out[d * ch + c] = sum;
     }
+  }
+}
+
+// The same sums with the tap count and channel count known at compile time, so the tap
+// loop unrolls and the in-row case needs no clamping. Same order of additions.
+template <class T, class W, int K, int CH>
+void horizontal_fixed(const T* s, Index sw, const Axis& ax, Index dw, W* out) {
+  const Index* start = ax.start.data();
+  const W* wts;
+  if constexpr (std::is_same_v<W, int>)
+    wts = ax.wi.data();
+  else
+    wts = ax.wf.data();
+  for (Index d = 0; d < dw; ++d) {
+    const Index x0 = start[d];
+    const W* w = wts + d * K;
+    W* o = out + d * CH;
+    if (x0 >= 0 && x0 + K <= sw) {
+      const T* p = s + x0 * CH;
+      for (int c = 0; c < CH; ++c) {
+        W sum = 0;
+        for (int t = 0; t < K; ++t) sum += W(p[t * CH + c]) * w[t];
+        o[c] = sum;
+      }
+    } else {
+      for (int c = 0; c < CH; ++c) {
+        W sum = 0;
+        for (int t = 0; t < K; ++t)
+          sum += W(s[std::clamp<Index>(x0 + t, 0, sw - 1) * CH + c]) * w[t];
+        o[c] = sum;
+      }
+    }
+  }
+}
+
+template <class T, class W, int K>
+void horizontal_k(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
+  switch (ch) {
+    case 1:
+      return horizontal_fixed<T, W, K, 1>(s, sw, ax, dw, out);
+    case 2:
+      return horizontal_fixed<T, W, K, 2>(s, sw, ax, dw, out);
+    case 3:
+      return horizontal_fixed<T, W, K, 3>(s, sw, ax, dw, out);
+    default:
+      return horizontal_fixed<T, W, K, 4>(s, sw, ax, dw, out);
+  }
+}
+
+template <class T, class W>
+void horizontal_fast(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
+  switch (ax.taps) {
+    case 2:
+      return horizontal_k<T, W, 2>(s, sw, ch, ax, dw, out);
+    case 4:
+      return horizontal_k<T, W, 4>(s, sw, ch, ax, dw, out);
+    case 8:
+      return horizontal_k<T, W, 8>(s, sw, ch, ax, dw, out);
+    default:
+      return horizontal<T, W>(s, sw, ch, ax, dw, out);
   }
 }
 
@@ -150,7 +212,7 @@ void resize_separable(ImageView<const T> src, ImageView<T> dst, Interpolation in
     const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
     std::vector<W> buf(std::size_t((r1 - r0 + 1) * n));
     for (Index r = r0; r <= r1; ++r)
-      horizontal<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
+      horizontal_fast<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
     const W* rows[8];
     for (Index y = y0; y < y1; ++y) {
       for (int t = 0; t < k; ++t) {
@@ -190,6 +252,15 @@ template <class T>
 void resize_area_blocks(ImageView<const T> src, ImageView<T> dst, int fx, int fy) {
   const Index dw = dst.width(), dh = dst.height();
   const int ch = src.channels();
+  if constexpr (std::is_same_v<T, u8>) {
+    if (fx == 2 && fy == 2) {  // the common halving: SIMD rows, same rounding as below
+      parallel_rows(dh, dw * ch * 4, [&](Index y0, Index y1) {
+        for (Index y = y0; y < y1; ++y)
+          detail::area2x2_u8_row(src.row(2 * y), src.row(2 * y + 1), dst.row(y), dw, ch);
+      });
+      return;
+    }
+  }
   const float scale = 1.f / float(fx * fy);
   parallel_rows(dh, dw * ch * fx * fy, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {

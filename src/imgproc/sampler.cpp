@@ -146,6 +146,31 @@ void sample_kernel(ImageView<const T> src, T* dst, const int* xy, const int* alp
   }
 }
 
+// Bilinear u8 with the channel count known at compile time: pixels whose 2 × 2
+// neighbourhood lies inside the image are summed directly (the same integer sum as
+// sample_kernel, whose order does not matter), the others go through sample_kernel.
+template <int CH>
+void sample_linear_u8(ImageView<const u8> src, u8* dst, const int* xy, const int* alpha, Index n,
+                      const SampleParams& p, const Tables& tab) {
+  const Index w = src.width(), h = src.height(), stride = src.stride_bytes();
+  const int* wtab = tab.i.data();
+  constexpr int half = 1 << (kRemapCoefBits - 1);
+  for (Index x = 0; x < n; ++x, dst += CH) {
+    const Index sx = xy[2 * x], sy = xy[2 * x + 1];
+    if (sx >= 0 && sy >= 0 && sx + 2 <= w && sy + 2 <= h) {
+      const u8* r0 = src.row(sy) + sx * CH;
+      const u8* r1 = reinterpret_cast<const u8*>(reinterpret_cast<const char*>(r0) + stride);
+      const int* wi = wtab + std::size_t(alpha[x]) * 4;
+      for (int c = 0; c < CH; ++c) {
+        const int sum = r0[c] * wi[0] + r0[c + CH] * wi[1] + r1[c] * wi[2] + r1[c + CH] * wi[3];
+        dst[c] = saturate<u8>((sum + half) >> kRemapCoefBits);
+      }
+    } else {
+      sample_kernel<u8, 2>(src, dst, xy + 2 * x, alpha + x, 1, p, tab);
+    }
+  }
+}
+
 }  // namespace
 
 template <class T>
@@ -162,6 +187,19 @@ void sample_row(ImageView<const T> src, T* dst, const int* xy, const int* alpha,
       sample_kernel<T, 8>(src, dst, xy, alpha, n, p, tables(p.interp));
       break;
     default:
+      if constexpr (std::is_same_v<T, u8>) {
+        const Tables& tab = tables(Interpolation::Linear);
+        switch (src.channels()) {
+          case 1:
+            return sample_linear_u8<1>(src, dst, xy, alpha, n, p, tab);
+          case 2:
+            return sample_linear_u8<2>(src, dst, xy, alpha, n, p, tab);
+          case 3:
+            return sample_linear_u8<3>(src, dst, xy, alpha, n, p, tab);
+          default:
+            return sample_linear_u8<4>(src, dst, xy, alpha, n, p, tab);
+        }
+      }
       sample_kernel<T, 2>(src, dst, xy, alpha, n, p, tables(Interpolation::Linear));
   }
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "point_kernels.hpp"
+#include "point_rows.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
@@ -40,46 +42,80 @@ std::optional<ThresholdMode> parse_threshold_mode(std::string_view n) {
   return std::nullopt;
 }
 
+namespace {
+struct ThresholdArgs {
+  double th;  // integer types: floor(t) clamped to [-1, M]
+  double mx;
+};
 template <class T>
-void threshold(ImageView<const T> src, ImageView<T> dst, double t, double max_value,
-               ThresholdMode mode) {
+ThresholdArgs threshold_args(ImageView<const T> src, ImageView<T> dst, double t, double max_value) {
   detail::check_not_empty("threshold", src);
   check_same_shape("threshold", src, dst);
   detail::check_finite("threshold", "t", t);
   detail::check_finite("threshold", "max_value", max_value);
+  if constexpr (std::is_same_v<T, f32>)
+    return {double(f32(t)), double(f32(max_value))};
+  else
+    return {std::floor(std::clamp(t, -1.0, full_scale<T>())), double(saturate<T>(max_value))};
+}
+
+// The definition, one element at a time.
+template <class T>
+void threshold_rows(ImageView<const T> src, ImageView<T> dst, ThresholdArgs a, ThresholdMode mode) {
   using W = std::conditional_t<std::is_same_v<T, f32>, f32, long long>;
-  W th;
-  T mx;
-  if constexpr (std::is_same_v<T, f32>) {
-    th = f32(t);
-    mx = f32(max_value);
-  } else {
-    th = W(std::floor(std::clamp(t, -1.0, full_scale<T>())));
-    mx = saturate<T>(max_value);
-  }
+  const W th = W(a.th);
+  const T mx = T(a.mx);
   const Index n = src.row_elements();
-  parallel_rows(src.height(), n, [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const T* s = src.row(y);
-      T* d = dst.row(y);
-      switch (mode) {
-        case ThresholdMode::Binary:
-          for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? mx : T(0);
-          break;
-        case ThresholdMode::BinaryInverse:
-          for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(0) : mx;
-          break;
-        case ThresholdMode::Truncate:
-          for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(std::max<W>(th, 0)) : s[i];
-          break;
-        case ThresholdMode::ToZero:
-          for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? s[i] : T(0);
-          break;
-        case ThresholdMode::ToZeroInverse:
-          for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(0) : s[i];
-          break;
-      }
+  for (Index y = 0; y < src.height(); ++y) {
+    const T* s = src.row(y);
+    T* d = dst.row(y);
+    switch (mode) {
+      case ThresholdMode::Binary:
+        for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? mx : T(0);
+        break;
+      case ThresholdMode::BinaryInverse:
+        for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(0) : mx;
+        break;
+      case ThresholdMode::Truncate:
+        for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(std::max<W>(th, 0)) : s[i];
+        break;
+      case ThresholdMode::ToZero:
+        for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? s[i] : T(0);
+        break;
+      case ThresholdMode::ToZeroInverse:
+        for (Index i = 0; i < n; ++i) d[i] = W(s[i]) > th ? T(0) : s[i];
+        break;
     }
+  }
+}
+}  // namespace
+
+template <class T>
+void detail::threshold_reference(ImageView<const T> src, ImageView<T> dst, double t,
+                                 double max_value, ThresholdMode mode) {
+  threshold_rows<T>(src, dst, threshold_args(src, dst, t, max_value), mode);
+}
+
+template <class T>
+void threshold(ImageView<const T> src, ImageView<T> dst, double t, double max_value,
+               ThresholdMode mode) {
+  const ThresholdArgs a = threshold_args(src, dst, t, max_value);
+  const int m = int(mode);
+  // Integer t = -1 or t = M make the compare constant; the SIMD kernels take 0 <= t < M.
+  if (!std::is_same_v<T, f32> && (a.th < 0 || a.th >= full_scale<T>())) {
+    parallel_rows(src.height(), src.row_elements(), [&](Index y0, Index y1) {
+      threshold_rows<T>(src.sub({0, y0, src.width(), y1 - y0}),
+                        dst.sub({0, y0, dst.width(), y1 - y0}), a, mode);
+    });
+    return;
+  }
+  detail::for_each_span<T>(src, dst, [&](const T* s, T* d, Index n) {
+    if constexpr (std::is_same_v<T, u8>)
+      detail::threshold_u8_row(s, d, n, u8(a.th), u8(a.mx), m);
+    else if constexpr (std::is_same_v<T, u16>)
+      detail::threshold_u16_row(s, d, n, u16(a.th), u16(a.mx), m);
+    else
+      detail::threshold_f32_row(s, d, n, f32(a.th), f32(a.mx), m);
   });
 }
 
@@ -90,6 +126,12 @@ Image<T> threshold(ImageView<const T> src, double t, double max_value, Threshold
   return out;
 }
 
+template void detail::threshold_reference<u8>(ImageView<const u8>, ImageView<u8>, double, double,
+                                              ThresholdMode);
+template void detail::threshold_reference<u16>(ImageView<const u16>, ImageView<u16>, double, double,
+                                               ThresholdMode);
+template void detail::threshold_reference<f32>(ImageView<const f32>, ImageView<f32>, double, double,
+                                               ThresholdMode);
 template void threshold<u8>(ImageView<const u8>, ImageView<u8>, double, double, ThresholdMode);
 template void threshold<u16>(ImageView<const u16>, ImageView<u16>, double, double, ThresholdMode);
 template void threshold<f32>(ImageView<const f32>, ImageView<f32>, double, double, ThresholdMode);

@@ -3,25 +3,75 @@
 // of vc images for the OpenCV oracle (channels stay in RGB order; the tests use OpenCV's
 // RGB conversion codes or swap explicitly).
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <string>
 
 #include "vc/core/image.hpp"
+#include "vc/core/parallel.hpp"
 #include "vc/imgproc/interpolation.hpp"
 
 namespace vc::test1 {
 
+// Runs body once per Highway target compiled into this binary and runnable on this CPU,
+// with dynamic dispatch restricted to it (hwy::SetSupportedTargetsForTest), so every SIMD
+// kernel is held to its reference on SSE4, AVX2, AVX-512 and the scalar/EMU128 fallback.
+template <class F>
+void for_each_target(F&& body) {
+  const int64_t all = HWY_TARGETS & hwy::SupportedTargets();
+  ASSERT_NE(all, 0);
+  for (int64_t bits = all; bits != 0; bits &= bits - 1) {
+    const int64_t t = bits & -bits;
+    hwy::SetSupportedTargetsForTest(t);
+    SCOPED_TRACE(std::string("Highway target ") + hwy::TargetName(t));
+    body();
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+// Runs body at 1 and at 2 threads, then restores the default.
+template <class F>
+void for_each_thread_count(F&& body) {
+  for (int n : {1, 2}) {
+    set_threads(n);
+    SCOPED_TRACE("threads " + std::to_string(n));
+    body();
+  }
+  set_threads(0);
+}
+
+// Bit-for-bit equality of two views of the same shape; reports the first difference.
+template <class T>
+::testing::AssertionResult same_pixels(ImageView<const T> a, ImageView<const T> b) {
+  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels())
+    return ::testing::AssertionFailure() << "shapes differ";
+  for (Index y = 0; y < a.height(); ++y)
+    for (Index i = 0; i < a.row_elements(); ++i)
+      if (std::memcmp(&a.row(y)[i], &b.row(y)[i], sizeof(T)) != 0)
+        return ::testing::AssertionFailure()
+               << "element " << i << " of row " << y << ": " << double(a.row(y)[i]) << " vs "
+               << double(b.row(y)[i]);
+  return ::testing::AssertionSuccess();
+}
+
 // OpenCV's flag for each of our interpolations.
 inline int cv_interp(imgproc::Interpolation i) {
   switch (i) {
-    case imgproc::Interpolation::Nearest: return cv::INTER_NEAREST;
-    case imgproc::Interpolation::Linear: return cv::INTER_LINEAR;
-    case imgproc::Interpolation::Cubic: return cv::INTER_CUBIC;
-    case imgproc::Interpolation::Lanczos4: return cv::INTER_LANCZOS4;
-    case imgproc::Interpolation::Area: return cv::INTER_AREA;
+    case imgproc::Interpolation::Nearest:
+      return cv::INTER_NEAREST;
+    case imgproc::Interpolation::Linear:
+      return cv::INTER_LINEAR;
+    case imgproc::Interpolation::Cubic:
+      return cv::INTER_CUBIC;
+    case imgproc::Interpolation::Lanczos4:
+      return cv::INTER_LANCZOS4;
+    case imgproc::Interpolation::Area:
+      return cv::INTER_AREA;
   }
   return cv::INTER_LINEAR;
 }

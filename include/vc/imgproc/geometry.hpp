@@ -17,6 +17,11 @@ template <class T>
 void flip(ImageView<const T> src, ImageView<T> dst, FlipMode mode);
 template <class T>
 Image<T> flip(ImageView<const T> src, FlipMode mode);
+namespace detail {
+// The scalar reference of flip: dst(x, y) = src(w-1-x or x, h-1-y or y), one element at a time.
+template <class T>
+void flip_reference(ImageView<const T> src, ImageView<T> dst, FlipMode mode);
+}  // namespace detail
 
 // [1 0 dx; 0 1 dy; 0 0 1].
 math::Mat3d translation_matrix(double dx, double dy);

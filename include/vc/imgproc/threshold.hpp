@@ -28,6 +28,13 @@ template <class T>
 Image<T> threshold(ImageView<const T> src, double t, double max_value,
                    ThresholdMode mode = ThresholdMode::Binary);
 
+namespace detail {
+// The scalar reference of threshold(): the table above, one element at a time, one thread.
+template <class T>
+void threshold_reference(ImageView<const T> src, ImageView<T> dst, double t, double max_value,
+                         ThresholdMode mode = ThresholdMode::Binary);
+}  // namespace detail
+
 // The p-tile threshold (Doyle 1962) as the course gives it: the object is expected to
 // cover `fraction` (0 < fraction < 1) of the pixels and to be darker than the background;
 // accumulate the histogram from grey level 0 until the total exceeds fraction × N pixels:

@@ -1,0 +1,169 @@
+// SIMD row kernels of the point operations and fixed thresholds (point_kernels.hpp),
+// compiled for every Highway target and chosen at run time. Each loop handles whole
+// vectors and finishes the row with the scalar formula, so no load or store passes the
+// end of the row. Results are those of the scalar references, bit for bit.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "point_hwy.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "point_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace vc::imgproc::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <class T>
+void NegateRow(const T* s, T* d, Index n, T full) {
+  const hn::ScalableTag<T> dt;
+  const Index lanes = Index(hn::Lanes(dt));
+  const auto vfull = hn::Set(dt, full);
+  Index i = 0;
+  for (; i + lanes <= n; i += lanes) hn::StoreU(hn::Sub(vfull, hn::LoadU(dt, s + i)), dt, d + i);
+  for (; i < n; ++i) d[i] = T(full - s[i]);
+}
+void NegateU8(const u8* s, u8* d, Index n) {
+  NegateRow<u8>(s, d, n, 255);
+}
+void NegateU16(const u16* s, u16* d, Index n) {
+  NegateRow<u16>(s, d, n, 65535);
+}
+
+// Four float vectors per u8 vector: the u8 lanes are promoted a quarter at a time.
+void ScaleAddU8(const u8* s, u8* d, Index n, float gain, float bias) {
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<int32_t, decltype(df)> di;
+  const hn::Rebind<uint8_t, decltype(df)> du8;
+  const Index lanes = Index(hn::Lanes(df));
+  const auto vg = hn::Set(df, gain);
+  const auto vb = hn::Set(df, bias);
+  const auto lo = hn::Zero(df);
+  const auto hi = hn::Set(df, 255.f);
+  auto one = [&](Index i) {
+    auto v = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(du8, s + i)));
+    v = hn::Add(hn::Mul(v, vg), vb);  // unfused, as the scalar formula
+    v = hn::Min(hn::Max(v, lo), hi);
+    hn::StoreU(hn::DemoteTo(du8, hn::NearestInt(v)), du8, d + i);
+  };
+  Index i = 0;
+  for (; i + 4 * lanes <= n; i += 4 * lanes) {
+    one(i);
+    one(i + lanes);
+    one(i + 2 * lanes);
+    one(i + 3 * lanes);
+  }
+  for (; i + lanes <= n; i += lanes) one(i);
+  for (; i < n; ++i) d[i] = scale_add_u8_value(s[i], gain, bias);
+}
+
+template <class T>
+T threshold_value(T v, T t, T mx, int mode) {
+  const bool above = v > t;
+  switch (mode) {
+    case 0:
+      return above ? mx : T(0);
+    case 1:
+      return above ? T(0) : mx;
+    case 2:
+      return above ? T(std::max<T>(t, T(0))) : v;
+    case 3:
+      return above ? v : T(0);
+    default:
+      return above ? T(0) : v;
+  }
+}
+
+template <int kMode, class T>
+void ThresholdLoop(const T* s, T* d, Index n, T t, T mx) {
+  const hn::ScalableTag<T> dt;
+  const Index lanes = Index(hn::Lanes(dt));
+  const auto vt = hn::Set(dt, t);
+  const auto vm = hn::Set(dt, mx);
+  const auto vtrunc = hn::Set(dt, std::max<T>(t, T(0)));
+  Index i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const auto v = hn::LoadU(dt, s + i);
+    const auto above = hn::Gt(v, vt);
+    hn::Vec<decltype(dt)> r;
+    if constexpr (kMode == 0)
+      r = hn::IfThenElseZero(above, vm);
+    else if constexpr (kMode == 1)
+      r = hn::IfThenZeroElse(above, vm);
+    else if constexpr (kMode == 2)
+      r = hn::IfThenElse(above, vtrunc, v);
+    else if constexpr (kMode == 3)
+      r = hn::IfThenElseZero(above, v);
+    else
+      r = hn::IfThenZeroElse(above, v);
+    hn::StoreU(r, dt, d + i);
+  }
+  for (; i < n; ++i) d[i] = threshold_value<T>(s[i], t, mx, kMode);
+}
+
+template <class T>
+void ThresholdRow(const T* s, T* d, Index n, T t, T mx, int mode) {
+  switch (mode) {
+    case 0:
+      return ThresholdLoop<0>(s, d, n, t, mx);
+    case 1:
+      return ThresholdLoop<1>(s, d, n, t, mx);
+    case 2:
+      return ThresholdLoop<2>(s, d, n, t, mx);
+    case 3:
+      return ThresholdLoop<3>(s, d, n, t, mx);
+    default:
+      return ThresholdLoop<4>(s, d, n, t, mx);
+  }
+}
+void ThresholdU8(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode) {
+  ThresholdRow<u8>(s, d, n, t, mx, mode);
+}
+void ThresholdU16(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
+  ThresholdRow<u16>(s, d, n, t, mx, mode);
+}
+void ThresholdF32(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
+  ThresholdRow<f32>(s, d, n, t, mx, mode);
+}
+
+}  // namespace vc::imgproc::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vc::imgproc::detail {
+HWY_EXPORT(NegateU8);
+HWY_EXPORT(NegateU16);
+HWY_EXPORT(ScaleAddU8);
+HWY_EXPORT(ThresholdU8);
+HWY_EXPORT(ThresholdU16);
+HWY_EXPORT(ThresholdF32);
+
+u8 scale_add_u8_value(u8 v, float gain, float bias) {
+  float t = float(v) * gain;
+  t = t + bias;
+  t = std::min(std::max(t, 0.f), 255.f);
+  return u8(std::nearbyint(t));  // the default rounding mode: to nearest, ties to even
+}
+
+void negate_u8_row(const u8* s, u8* d, Index n) {
+  HWY_DYNAMIC_DISPATCH(NegateU8)(s, d, n);
+}
+void negate_u16_row(const u16* s, u16* d, Index n) {
+  HWY_DYNAMIC_DISPATCH(NegateU16)(s, d, n);
+}
+void scale_add_u8_row(const u8* s, u8* d, Index n, float gain, float bias) {
+  HWY_DYNAMIC_DISPATCH(ScaleAddU8)(s, d, n, gain, bias);
+}
+void threshold_u8_row(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode) {
+  HWY_DYNAMIC_DISPATCH(ThresholdU8)(s, d, n, t, mx, mode);
+}
+void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
+  HWY_DYNAMIC_DISPATCH(ThresholdU16)(s, d, n, t, mx, mode);
+}
+void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
+  HWY_DYNAMIC_DISPATCH(ThresholdF32)(s, d, n, t, mx, mode);
+}
+}  // namespace vc::imgproc::detail
+#endif

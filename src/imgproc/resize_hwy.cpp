@@ -1,0 +1,100 @@
+// SIMD row kernels of resize (resize_kernels.hpp), compiled for every Highway target and
+// chosen at run time. Same results as the scalar loops in resize.cpp, bit for bit.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "resize_hwy.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "resize_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace vc::imgproc::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <int CH>
+void Area2x2Scalar(const u8* a, const u8* b, u8* d, Index x0, Index dw) {
+  for (Index x = x0; x < dw; ++x)
+    for (int c = 0; c < CH; ++c) {
+      const Index i = 2 * x * CH + c;
+      d[x * CH + c] = u8((a[i] + a[i + CH] + b[i] + b[i + CH] + 2) >> 2);
+    }
+}
+
+#if HWY_TARGET != HWY_SCALAR
+// Sums of horizontally adjacent u8 lanes, as u16: each u16 lane holds one pair.
+template <class D8, class V8>
+HWY_INLINE auto PairSums(D8 d8, V8 v) {
+  const hn::Repartition<uint16_t, D8> d16;
+  (void)d8;
+  const auto w = hn::BitCast(d16, v);
+  return hn::Add(hn::And(w, hn::Set(d16, 0xFF)), hn::ShiftRight<8>(w));
+}
+// (pair sums of a + pair sums of b + 2) >> 2, as half as many u8 lanes.
+template <class D8, class V8>
+HWY_INLINE auto Average4(D8 d8, V8 a, V8 b) {
+  const hn::Repartition<uint16_t, D8> d16;
+  const hn::Repartition<int16_t, D8> di16;
+  const hn::Rebind<uint8_t, decltype(d16)> dh;
+  const auto s = hn::Add(hn::Add(PairSums(d8, a), PairSums(d8, b)), hn::Set(d16, 2));
+  return hn::DemoteTo(dh, hn::BitCast(di16, hn::ShiftRight<2>(s)));
+}
+#endif
+
+template <int CH>
+void Area2x2(const u8* a, const u8* b, u8* d, Index dw) {
+  Index x = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<uint8_t> d8;
+  const hn::Rebind<uint8_t, hn::Repartition<uint16_t, decltype(d8)>> dh;
+  const Index n = Index(hn::Lanes(d8));  // source pixels per step; n / 2 out
+  for (; 2 * x + n <= 2 * dw; x += n / 2) {
+    const Index i = 2 * x * CH;
+    if constexpr (CH == 1) {
+      hn::StoreU(Average4(d8, hn::LoadU(d8, a + i), hn::LoadU(d8, b + i)), dh, d + x);
+    } else if constexpr (CH == 2) {
+      hn::Vec<decltype(d8)> a0, a1, b0, b1;
+      hn::LoadInterleaved2(d8, a + i, a0, a1);
+      hn::LoadInterleaved2(d8, b + i, b0, b1);
+      hn::StoreInterleaved2(Average4(d8, a0, b0), Average4(d8, a1, b1), dh, d + x * CH);
+    } else if constexpr (CH == 3) {
+      hn::Vec<decltype(d8)> a0, a1, a2, b0, b1, b2;
+      hn::LoadInterleaved3(d8, a + i, a0, a1, a2);
+      hn::LoadInterleaved3(d8, b + i, b0, b1, b2);
+      hn::StoreInterleaved3(Average4(d8, a0, b0), Average4(d8, a1, b1), Average4(d8, a2, b2), dh,
+                            d + x * CH);
+    } else {
+      hn::Vec<decltype(d8)> a0, a1, a2, a3, b0, b1, b2, b3;
+      hn::LoadInterleaved4(d8, a + i, a0, a1, a2, a3);
+      hn::LoadInterleaved4(d8, b + i, b0, b1, b2, b3);
+      hn::StoreInterleaved4(Average4(d8, a0, b0), Average4(d8, a1, b1), Average4(d8, a2, b2),
+                            Average4(d8, a3, b3), dh, d + x * CH);
+    }
+  }
+#endif
+  Area2x2Scalar<CH>(a, b, d, x, dw);
+}
+
+void Area2x2U8(const u8* a, const u8* b, u8* d, Index dw, int ch) {
+  switch (ch) {
+    case 1:
+      return Area2x2<1>(a, b, d, dw);
+    case 2:
+      return Area2x2<2>(a, b, d, dw);
+    case 3:
+      return Area2x2<3>(a, b, d, dw);
+    default:
+      return Area2x2<4>(a, b, d, dw);
+  }
+}
+
+}  // namespace vc::imgproc::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vc::imgproc::detail {
+HWY_EXPORT(Area2x2U8);
+void area2x2_u8_row(const u8* a, const u8* b, u8* d, Index dw, int ch) {
+  HWY_DYNAMIC_DISPATCH(Area2x2U8)(a, b, d, dw, ch);
+}
+}  // namespace vc::imgproc::detail
+#endif

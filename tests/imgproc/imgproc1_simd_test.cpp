@@ -1,0 +1,148 @@
+// The SIMD and restructured fast paths of flip, 2 × 2 halving (resize area / linear at half
+// size), u8 RGB -> grey / YCrCb and the u8 histogram, held to their scalar references (or
+// to the definition written out here) bit for bit: on every Highway target, at 1 and 2
+// threads, on odd widths, 1–4 channels, and sub-views with strided rows.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "imgproc1_util.hpp"
+#include "vc/imgproc/colour.hpp"
+#include "vc/imgproc/geometry.hpp"
+#include "vc/imgproc/histogram.hpp"
+#include "vc/imgproc/resize.hpp"
+
+using namespace vc;
+using namespace vc::imgproc;
+using vc::test1::as_mat;
+using vc::test1::for_each_target;
+using vc::test1::for_each_thread_count;
+using vc::test1::random_image;
+using vc::test1::same_pixels;
+
+namespace {
+const Index kWidths[] = {1, 2, 15, 33, 64, 130, 257};
+
+template <class T>
+void check_flip(int ch) {
+  for (Index w : kWidths) {
+    auto img = random_image<T>(w + 3, 12, ch, unsigned(w * 7 + ch));
+    // A sub-view: odd start, strided rows.
+    const auto src = img.cview().sub({1, 1, w, 10});
+    for (auto mode : {FlipMode::Horizontal, FlipMode::Vertical, FlipMode::Both}) {
+      Image<T> a(w, 10, ch), b(w, 10, ch);
+      flip<T>(src, a.view(), mode);
+      vc::imgproc::detail::flip_reference<T>(src, b.view(), mode);
+      EXPECT_TRUE(same_pixels<T>(a.cview(), b.cview())) << w << " ch " << ch;
+    }
+  }
+}
+}  // namespace
+
+TEST(FlipSimd, EqualsReferenceOnEveryTargetTypeAndChannelCount) {
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (int ch = 1; ch <= 4; ++ch) {
+        check_flip<u8>(ch);
+        check_flip<u16>(ch);
+        check_flip<f32>(ch);
+      }
+    });
+  });
+}
+
+TEST(ResizeSimd, HalvingIsTheRounded2x2MeanAndEqualsOpenCv) {
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (int ch = 1; ch <= 4; ++ch)
+        for (Index dw : kWidths) {
+          auto img = random_image<u8>(2 * dw + 3, 14, ch, unsigned(dw + 31 * ch));
+          const auto src = img.cview().sub({1, 2, 2 * dw, 10});
+          for (auto interp : {Interpolation::Area, Interpolation::Linear}) {
+            Image<u8> out(dw, 5, ch);
+            resize<u8>(src, out.view(), interp);
+            // The definition: (a + b + c + d + 2) >> 2 over each 2 × 2 block.
+            for (Index y = 0; y < 5; ++y)
+              for (Index x = 0; x < dw; ++x)
+                for (int c = 0; c < ch; ++c) {
+                  const int sum = src.at(2 * x, 2 * y, c) + src.at(2 * x + 1, 2 * y, c) +
+                                  src.at(2 * x, 2 * y + 1, c) + src.at(2 * x + 1, 2 * y + 1, c);
+                  ASSERT_EQ(out.at(x, y, c), (sum + 2) >> 2)
+                      << x << "," << y << "," << c << " dw " << dw << " ch " << ch;
+                }
+            // OpenCV 4.6 halves 2-channel images by another path whose rounding differs by
+            // one on some pixels (the scalar code before the SIMD rows did too; the
+            // definition above holds for every channel count), so it is the oracle for 1, 3
+            // and 4 channels.
+            if (ch == 2) continue;
+            cv::Mat theirs;
+            cv::resize(as_mat(src), theirs, cv::Size(int(dw), 5), 0, 0,
+                       vc::test1::cv_interp(interp));
+            EXPECT_EQ(cv::norm(as_mat(out), theirs, cv::NORM_INF), 0)
+                << to_string(interp) << " dw " << dw << " ch " << ch;
+          }
+        }
+    });
+  });
+}
+
+TEST(ColourSimd, GreyYCrCbAndHsvEqualReferenceOnEveryTarget) {
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (Index w : kWidths)
+        for (int ch : {3, 4}) {
+          auto img = random_image<u8>(w + 2, 9, ch, unsigned(w * 3 + ch));
+          const auto src = img.cview().sub({1, 1, w, 7});
+          for (auto to : {ColourSpace::Grey, ColourSpace::YCrCb, ColourSpace::Hsv}) {
+            const int oc = to == ColourSpace::Grey ? 1 : 3;
+            Image<u8> a(w, 7, oc), b(w, 7, oc);
+            convert_colour<u8>(src, a.view(), ColourSpace::Rgb, to);
+            convert_colour_reference<u8>(src, b.view(), ColourSpace::Rgb, to);
+            EXPECT_TRUE(same_pixels<u8>(a.cview(), b.cview())) << w << " ch " << ch;
+          }
+        }
+    });
+  });
+}
+
+TEST(ColourSimd, GreyYCrCbAndHsvOfEveryColourEqualReferenceAndCvtColor) {
+  // All 2^24 colours, one per pixel of a 4096 × 4096 image: a u8 conversion is a function
+  // of the colour alone, so this proves the SIMD rows equal to the references (and the
+  // fixed point to cvtColor) everywhere, not only on random samples.
+  Image<u8> all(4096, 4096, 3);
+  for (Index y = 0; y < 4096; ++y)
+    for (Index x = 0; x < 4096; ++x) {
+      const std::uint32_t c = std::uint32_t(y * 4096 + x);
+      u8* p = all.row(y) + 3 * x;
+      p[0] = u8(c >> 16), p[1] = u8(c >> 8), p[2] = u8(c);
+    }
+  auto grey = rgb_to_grey<u8>(all.cview());
+  cv::Mat cv_grey, cv_ycrcb;
+  cv::cvtColor(as_mat(all), cv_grey, cv::COLOR_RGB2GRAY);
+  EXPECT_EQ(cv::norm(as_mat(grey), cv_grey, cv::NORM_INF), 0);
+  auto ycrcb = convert_colour<u8>(all.cview(), ColourSpace::Rgb, ColourSpace::YCrCb);
+  cv::cvtColor(as_mat(all), cv_ycrcb, cv::COLOR_RGB2YCrCb);
+  EXPECT_EQ(cv::norm(as_mat(ycrcb), cv_ycrcb, cv::NORM_INF), 0);
+  auto hsv = convert_colour<u8>(all.cview(), ColourSpace::Rgb, ColourSpace::Hsv);
+  Image<u8> hsv_ref(4096, 4096, 3);
+  convert_colour_reference<u8>(all.cview(), hsv_ref.view(), ColourSpace::Rgb, ColourSpace::Hsv);
+  EXPECT_TRUE(same_pixels<u8>(hsv.cview(), hsv_ref.cview()));
+  cv::Mat cv_hsv;
+  cv::cvtColor(as_mat(all), cv_hsv, cv::COLOR_RGB2HSV);
+  EXPECT_EQ(cv::norm(as_mat(hsv), cv_hsv, cv::NORM_INF), 0);
+}
+
+TEST(HistogramLanes, U8EqualsReferenceForEveryChannelCountAndBinning) {
+  for_each_thread_count([&] {
+    for (int ch = 1; ch <= 4; ++ch)
+      for (Index w : kWidths) {
+        auto img = random_image<u8>(w + 1, 40, ch, unsigned(w + ch));
+        const auto src = img.cview().sub({1, 3, w, 37});
+        for (auto [bins, lo, hi] : {std::tuple{256, 0.0, 0.0}, {50, 0.0, 0.0}, {7, 10.0, 200.5}}) {
+          const auto a = histogram<u8>(src, bins, lo, hi);
+          const auto b = histogram_reference<u8>(src, bins, lo, hi);
+          EXPECT_EQ(a.counts, b.counts) << "ch " << ch << " w " << w << " bins " << bins;
+        }
+      }
+  });
+}

@@ -1,0 +1,177 @@
+// The SIMD fast paths of the point operations and fixed thresholds held to their scalar
+// references bit for bit, on every Highway target, at 1 and 2 threads, on odd widths, 1–4
+// channels, contiguous images (one long row) and sub-views (strided rows); and the u8
+// multiply-add against cv::Mat::convertTo where both define the same rounding.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include "imgproc1_util.hpp"
+#include "vc/imgproc/point_ops.hpp"
+#include "vc/imgproc/threshold.hpp"
+
+using namespace vc;
+using namespace vc::imgproc;
+using vc::test1::as_mat;
+using vc::test1::for_each_target;
+using vc::test1::for_each_thread_count;
+using vc::test1::random_image;
+using vc::test1::same_pixels;
+
+namespace {
+
+// Views to run each kernel on: whole images (contiguous when the padding is zero), and
+// sub-views whose rows are strided and start at odd offsets.
+template <class T>
+struct Inputs {
+  std::vector<Image<T>> images;
+  std::vector<ImageView<const T>> views;
+};
+template <class T>
+Inputs<T> inputs(unsigned seed) {
+  Inputs<T> in;
+  const Index widths[] = {1, 7, 64, 131, 256};
+  for (int ch = 1; ch <= 4; ++ch)
+    for (Index w : widths) in.images.push_back(random_image<T>(w, 13, ch, seed++));
+  for (auto& img : in.images) {
+    in.views.push_back(img.cview());
+    if (img.width() > 2) in.views.push_back(img.cview().sub({1, 2, img.width() - 2, 9}));
+  }
+  return in;
+}
+
+template <class T, class Fast, class Ref>
+void expect_same(ImageView<const T> src, const Fast& fast, const Ref& ref) {
+  Image<T> a(src.width(), src.height(), src.channels()),
+      b(src.width(), src.height(), src.channels());
+  fast(src, a.view());
+  ref(src, b.view());
+  EXPECT_TRUE(same_pixels<T>(a.cview(), b.cview()))
+      << src.width() << "x" << src.height() << "x" << src.channels();
+}
+
+}  // namespace
+
+TEST(PointSimd, NegateEqualsReferenceOnEveryTarget) {
+  const auto u8s = inputs<u8>(10);
+  const auto u16s = inputs<u16>(20);
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : u8s.views)
+        expect_same<u8>(
+            v, [](auto s, auto d) { negate<u8>(s, d); },
+            [](auto s, auto d) {
+              vc::imgproc::detail::point_reference<u8>(s, d, [](double x) { return 255 - x; });
+            });
+      for (auto v : u16s.views)
+        expect_same<u16>(
+            v, [](auto s, auto d) { negate<u16>(s, d); },
+            [](auto s, auto d) {
+              vc::imgproc::detail::point_reference<u16>(s, d, [](double x) { return 65535 - x; });
+            });
+    });
+  });
+}
+
+TEST(PointSimd, ContrastAndBrightnessEqualReferenceOnEveryTarget) {
+  const auto u8s = inputs<u8>(30);
+  // Gains and biases exact in float, ones that are not (0.1, 1/3: the float formula is then
+  // checked against the exact table and the table used where they differ), ties (0.5),
+  // negative gains, a huge gain (1e31: beyond the float path) and zero.
+  const std::pair<double, double> params[] = {{1.5, -20}, {0.5, 0},     {0.1, 0},  {1.0 / 3, 0.5},
+                                              {2, -10},   {1.7, 12},    {0, 77.5}, {1e31, 0},
+                                              {1, -37.5}, {0.999, 0.25}};
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : u8s.views)
+        for (auto [g, b] : params)
+          expect_same<u8>(
+              v, [=](auto s, auto d) { contrast<u8>(s, d, g, b); },
+              [=](auto s, auto d) {
+                vc::imgproc::detail::point_reference<u8>(s, d, [=](double x) { return g * x + b; });
+              });
+      for (auto v : u8s.views)
+        expect_same<u8>(
+            v, [](auto s, auto d) { brightness<u8>(s, d, 41.5); },
+            [](auto s, auto d) {
+              vc::imgproc::detail::point_reference<u8>(s, d, [](double x) { return x + 41.5; });
+            });
+    });
+  });
+}
+
+TEST(PointSimd, ContrastEqualsOpenCvConvertTo) {
+  // convertTo rounds float(alpha) v + float(beta); with alpha and beta exact in float and
+  // alpha v exact too (few mantissa bits) that is our exact definition, so the results
+  // must be equal. (For alpha = 0.1 they differ at v = 5: OpenCV's 0.1f × 5 is above 0.5.)
+  auto img = random_image<u8>(1921, 37, 3, 5);
+  for (auto [g, b] : {std::pair{1.5, -20.0}, {0.75, 10.25}, {2.0, 0.0}, {0.5, 0.0}}) {
+    for_each_target([&] {
+      auto ours = contrast<u8>(img.cview(), g, b);
+      cv::Mat theirs;
+      as_mat(img).convertTo(theirs, CV_8U, g, b);
+      EXPECT_EQ(cv::norm(as_mat(ours), theirs, cv::NORM_INF), 0) << g << " " << b;
+    });
+  }
+}
+
+TEST(PointSimd, ThresholdEqualsReferenceOnEveryTarget) {
+  const auto u8s = inputs<u8>(40);
+  const auto u16s = inputs<u16>(50);
+  const auto f32s = inputs<f32>(60);
+  const ThresholdMode modes[] = {ThresholdMode::Binary, ThresholdMode::BinaryInverse,
+                                 ThresholdMode::Truncate, ThresholdMode::ToZero,
+                                 ThresholdMode::ToZeroInverse};
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto mode : modes) {
+        // Thresholds inside the range, at its ends (t = -1 and t = M: constant compare)
+        // and beyond them.
+        for (double t : {-5.0, -1.0, 0.0, 127.5, 128.0, 254.0, 255.0, 300.0})
+          for (auto v : u8s.views)
+            expect_same<u8>(
+                v, [=](auto s, auto d) { threshold<u8>(s, d, t, 200, mode); },
+                [=](auto s, auto d) {
+                  vc::imgproc::detail::threshold_reference<u8>(s, d, t, 200, mode);
+                });
+        for (double t : {-1.0, 0.0, 1000.0, 65534.0, 65535.0})
+          for (auto v : u16s.views)
+            expect_same<u16>(
+                v, [=](auto s, auto d) { threshold<u16>(s, d, t, 60000, mode); },
+                [=](auto s, auto d) {
+                  vc::imgproc::detail::threshold_reference<u16>(s, d, t, 60000, mode);
+                });
+        for (double t : {-0.5, 0.0, 0.25, 0.5, 1.0})
+          for (auto v : f32s.views)
+            expect_same<f32>(
+                v, [=](auto s, auto d) { threshold<f32>(s, d, t, 0.75, mode); },
+                [=](auto s, auto d) {
+                  vc::imgproc::detail::threshold_reference<f32>(s, d, t, 0.75, mode);
+                });
+      }
+    });
+  });
+}
+
+TEST(PointSimd, ThresholdF32NanIsNeverAbove) {
+  Image<f32> img(37, 1, 1);
+  for (Index x = 0; x < 37; ++x) img.at(x, 0) = x % 3 == 0 ? std::nanf("") : f32(x) / 37;
+  Image<f32> out(37, 1, 1), ref(37, 1, 1);
+  for_each_target([&] {
+    threshold<f32>(img.cview(), out.view(), 0.5, 1, ThresholdMode::Binary);
+    vc::imgproc::detail::threshold_reference<f32>(img.cview(), ref.view(), 0.5, 1,
+                                                  ThresholdMode::Binary);
+    EXPECT_TRUE(same_pixels<f32>(out.cview(), ref.cview()));
+    EXPECT_EQ(out.at(0, 0), 0.f);
+  });
+}
+
+TEST(PointSimd, InPlaceOnOneLongRow) {
+  auto img = random_image<u8>(1920, 20, 1, 70);
+  auto ref = threshold<u8>(img.cview(), 100, 255, ThresholdMode::ToZero);
+  threshold<u8>(img.cview(), img.view(), 100, 255, ThresholdMode::ToZero);
+  EXPECT_TRUE(same_pixels<u8>(img.cview(), ref.cview()));
+  auto c = contrast<u8>(img.cview(), 1.5, -20);
+  contrast<u8>(img.cview(), img.view(), 1.5, -20);
+  EXPECT_TRUE(same_pixels<u8>(img.cview(), c.cview()));
+}
