@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <mutex>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "canny_kernels.hpp"
+#include "integer_filter.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/gradient.hpp"
+#include "vc/imgproc/kernel.hpp"
 
 namespace vc::imgproc {
 
@@ -142,10 +147,12 @@ inline bool nms_keep(const M* mp, const M* ma, const M* mn, Index x, int xs, int
 // rows either side into a ring of three (zero outside the image), suppresses non-maxima into
 // the shared map and collects its strong pixels; the hysteresis then grows from all seeds
 // (the grown set does not depend on the seeds' order, so any thread count gives the same map).
-template <class M>
-Image<u8> canny_grey_banded(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
-                            bool l2) {
-  const Index w = dx.width(), h = dx.height(), mw = w + 2;
+// Rows: a factory of per-band row sources; rows(y) returns (dx row, dy row) of image row y,
+// called for y = y0 - 1, y0, y0 + 1, … in order, the last three results staying valid.
+template <class M, class MakeRows>
+Image<u8> canny_grey_banded(Index w, Index h, const MakeRows& make_rows, Thresholds t, bool l2,
+                            bool simd) {
+  const Index mw = w + 2;
   std::vector<u8> map(static_cast<std::size_t>(mw * (h + 2)));
   std::fill(map.begin(), map.begin() + mw, kNone);
   std::fill(map.end() - mw, map.end(), kNone);
@@ -155,14 +162,23 @@ Image<u8> canny_grey_banded(ImageView<const s16> dx, ImageView<const s16> dy, Th
   parallel_for(0, h, grain, [&](Index y0, Index y1) {
     std::vector<M> ring(static_cast<std::size_t>(3 * mw), 0);
     auto slot = [&](Index y) { return ring.data() + ((y + 3) % 3) * mw + 1; };
+    auto rows = make_rows();
+    const s16* drow[3][2] = {};  // the derivative rows of y - 1, y, y + 1 (by y mod 3)
     auto mag_row = [&](Index y) {
       M* m = slot(y);
       if (y < 0 || y >= h) {
         std::fill(m, m + w, M(0));
         return;
       }
-      const s16* a = dx.row(y);
-      const s16* b = dy.row(y);
+      const auto [a, b] = rows(y);
+      drow[(y + 3) % 3][0] = a;
+      drow[(y + 3) % 3][1] = b;
+      if constexpr (std::is_same_v<M, std::int32_t>) {
+        if (simd) {
+          detail::canny_magnitude_row_simd(a, b, m, w, l2);
+          return;
+        }
+      }
       if (l2)
         for (Index x = 0; x < w; ++x) m[x] = M(a[x]) * a[x] + M(b[x]) * b[x];
       else
@@ -176,11 +192,19 @@ Image<u8> canny_grey_banded(ImageView<const s16> dx, ImageView<const s16> dy, Th
       const M* mp = slot(y - 1);
       const M* ma = slot(y);
       const M* mn = slot(y + 1);
-      const s16* a = dx.row(y);
-      const s16* b = dy.row(y);
+      const s16* a = drow[(y + 3) % 3][0];
+      const s16* b = drow[(y + 3) % 3][1];
       u8* out = map.data() + (y + 1) * mw;
       out[0] = out[w + 1] = kNone;
       ++out;
+      if constexpr (std::is_same_v<M, std::int32_t>) {
+        if (simd) {
+          detail::canny_nms_row_simd(mp, ma, mn, a, b, out, w, t.low, t.high);
+          for (Index x = 0; x < w; ++x)
+            if (out[x] == kEdge) strong.push_back((y + 1) * mw + x + 1);
+          continue;
+        }
+      }
       for (Index x = 0; x < w; ++x) {
         out[x] = kNone;
         if (ma[x] <= t.low || !nms_keep(mp, ma, mn, x, a[x], b[x])) continue;
@@ -225,9 +249,75 @@ Image<u8> canny_grey_banded(ImageView<const s16> dx, ImageView<const s16> dy, Th
 Image<u8> canny_from_derivatives(ImageView<const s16> dx, ImageView<const s16> dy, Thresholds t,
                                  bool l2, int max_abs) {
   if (dx.channels() != 1) return canny_from_derivatives_reference(dx, dy, t, l2);
+  auto make_rows = [&] {
+    return [&](Index y) { return std::pair<const s16*, const s16*>(dx.row(y), dy.row(y)); };
+  };
+  const Index w = dx.width(), h = dx.height();
+  // SIMD rows when even the sector test fits int32 (|d| ≤ 16383: apertures 3 and 5 of u8).
+  const bool simd = max_abs <= 16383;
   if (!l2 || 2.0 * double(max_abs) * double(max_abs) < 2147483647.0)
-    return canny_grey_banded<std::int32_t>(dx, dy, t, l2);
-  return canny_grey_banded<Mag>(dx, dy, t, l2);
+    return canny_grey_banded<std::int32_t>(w, h, make_rows, t, l2, simd);
+  return canny_grey_banded<Mag>(w, h, make_rows, t, l2, false);
+}
+
+// u8, one channel, aperture 3 or 5: the Sobel rows too are computed inside the bands (exact
+// 16-bit integer kernels, Replicate border, as sobel() computes them), so no full-size
+// derivative images are written and read back.
+Image<u8> canny_u8_fused(ImageView<const u8> src, Thresholds t, bool l2, int aperture) {
+  const Index w = src.width(), h = src.height(), r = aperture / 2, k = aperture;
+  const SeparableKernel sx = derivative_kernels(1, 0, aperture);
+  const SeparableKernel sy = derivative_kernels(0, 1, aperture);
+  auto taps_of = [&](const Kernel& kern) {
+    std::vector<detail::IntTap> taps;
+    for (Index j = 0; j < k; ++j)
+      for (Index i = 0; i < k; ++i)
+        if (kern.at(i, j) != 0) taps.push_back({int(j), int(i), int(kern.at(i, j))});
+    return taps;
+  };
+  const std::vector<detail::IntTap> tx = taps_of(outer_kernel(sx.x, sx.y));
+  const std::vector<detail::IntTap> ty = taps_of(outer_kernel(sy.x, sy.y));
+  const Index pad_len = w + 2 * r;
+  auto make_rows = [&] {
+    struct Rows {
+      ImageView<const u8> src;
+      Index w, h, r, k, pad_len;
+      const std::vector<detail::IntTap>*tx, *ty;
+      std::vector<u8> padded;  // k padded source rows, by row mod k
+      std::vector<s16> deriv;  // 3 × (dx, dy) rows, by row mod 3
+      Index next_src = std::numeric_limits<Index>::min();
+      std::pair<const s16*, const s16*> operator()(Index y) {
+        s16* dx = deriv.data() + ((y + 3) % 3) * 2 * w;
+        s16* dy = dx + w;
+        if (next_src < y - r) next_src = y - r;
+        for (; next_src <= y + r; ++next_src) {
+          u8* p = padded.data() + ((next_src + k * (1 + r / k + 1)) % k) * pad_len;
+          const u8* s = src.row(std::clamp<Index>(next_src, 0, h - 1));  // Replicate
+          std::copy(s, s + w, p + r);
+          for (Index x = 0; x < r; ++x) {
+            p[x] = s[std::clamp<Index>(x - r, 0, w - 1)];
+            p[r + w + x] = s[std::clamp<Index>(w + x, 0, w - 1)];
+          }
+        }
+        const u8* rows[7];
+        for (Index j = 0; j < k; ++j)
+          rows[j] = padded.data() + ((y - r + j + k * (1 + r / k + 1)) % k) * pad_len;
+        detail::int_filter_row_simd(rows, dx, w, tx->data(), int(tx->size()));
+        detail::int_filter_row_simd(rows, dy, w, ty->data(), int(ty->size()));
+        return {dx, dy};
+      }
+    };
+    return Rows{src,
+                w,
+                h,
+                r,
+                k,
+                pad_len,
+                &tx,
+                &ty,
+                std::vector<u8>(static_cast<std::size_t>(k * pad_len)),
+                std::vector<s16>(static_cast<std::size_t>(6 * w))};
+  };
+  return canny_grey_banded<std::int32_t>(w, h, make_rows, t, l2, true);
 }
 
 }  // namespace
@@ -238,6 +328,7 @@ Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOpt
             "must be 3, 5 or 7");
   const Thresholds t = thresholds(low, high, o.l2, op);
   check_arg(!src.empty(), op, "src", "must not be empty");
+  if (src.channels() == 1 && o.aperture <= 5) return canny_u8_fused(src, t, o.l2, o.aperture);
   DerivOptions d;
   d.border = Border::Replicate;
   Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
