@@ -59,16 +59,22 @@ void MedianRow(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step, i
   const Index L = Index(hn::Lanes(d));
   const int cnt = k * k;
   Index i = 0;
-  for (; i + L <= n; i += L) {
+  auto vector_at = [&](Index at) {
     V vals[25];
     int c = 0;
     for (int j = 0; j < k; ++j)
-      for (int t = 0; t < k; ++t) vals[c++] = hn::LoadU(d, rows[j] + i + t * step);
+      for (int t = 0; t < k; ++t) vals[c++] = hn::LoadU(d, rows[j] + at + t * step);
     // Straight-line networks keep the values in registers; forgetful selection for others.
     const V m = k == 3   ? median9_network(vals)
                 : k == 5 ? median25_network(vals)
                          : forgetful_median(vals, cnt);
-    hn::StoreU(m, d, out + i);
+    hn::StoreU(m, d, out + at);
+  };
+  for (; i + L <= n; i += L) vector_at(i);
+  // The tail as one more vector ending at n (overlapping outputs get the same values again).
+  if (i < n && n >= L) {
+    vector_at(n - L);
+    i = n;
   }
   for (; i < n; ++i) {
     T vals[25];

@@ -1,7 +1,8 @@
 #pragma once
 // SIMD median of k × k windows (k = 3 or 5) over one row (median_hwy.cpp): rows[j] is the
 // padded source row y + j - k/2, starting k/2 pixels left of column 0; step = channels;
-// out[i] = median over j, t of rows[j][i + t·step], for i in [0, n).
+// out[i] = median over j, t of rows[j][i + t·step], for i in [0, n); out must not
+// overlap the rows (the last vector may rewrite outputs it already wrote).
 #include "vc/core/pixel.hpp"
 
 namespace vc::imgproc::detail {

@@ -54,6 +54,15 @@ TEST(Median, FastPathsEqualReference) {
     }
   }
   set_threads(0);
+  // Narrow images: every pixel, or all but a few, is a border pixel.
+  for (Index w : {1, 2, 3, 4, 5, 6, 9})
+    for (int k : {3, 5}) {
+      Image<u8> u = random_image<u8>(w, 7, 2, 99u + unsigned(w));
+      Image<u8> ref(w, 7, 2), fast(w, 7, 2);
+      median_blur_reference<u8>(u.view(), ref.view(), k);
+      median_blur<u8>(u.view(), fast.view(), k);
+      EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view())) << w << " " << k;
+    }
 }
 
 TEST(Median, BadArguments) {
