@@ -44,7 +44,6 @@ void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeom
   const Index grain = std::max({Index(16), 4 * g.kh, (Index(1) << 16) / std::max(n, Index(1))});
   parallel_for(0, height, grain, [&](Index y0, Index y1) {
     std::vector<P> pad(static_cast<std::size_t>(pad_len));
-    std::vector<P> conv(static_cast<std::size_t>(n));
     std::vector<W> ring(static_cast<std::size_t>(n * g.kh));
     std::vector<const W*> rows(static_cast<std::size_t>(g.kh));
     auto filter_row = [&](Index r, W* out) {
@@ -52,9 +51,9 @@ void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeom
       if (sr < 0) {
         std::fill(pad.begin(), pad.end(), border_value);
       } else {
-        to_pad(src.row(sr), conv.data(), n);
-        // Interior: a straight copy; the few border columns through the map.
-        std::copy(conv.begin(), conv.end(), pad.begin() + left * ch);
+        // Interior: converted straight into place; the few border columns through the map.
+        P* mid = pad.data() + left * ch;
+        to_pad(src.row(sr), mid, n);
         for (Index j = 0; j < width + g.kw - 1; ++j) {
           if (j >= left && j < left + width) {
             j = left + width - 1;
@@ -62,7 +61,7 @@ void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeom
           }
           const Index sc = col_map[std::size_t(j)];
           for (int c = 0; c < ch; ++c)
-            pad[std::size_t(j * ch + c)] = sc < 0 ? border_value : conv[std::size_t(sc * ch + c)];
+            pad[std::size_t(j * ch + c)] = sc < 0 ? border_value : mid[sc * ch + c];
         }
       }
       row_op(pad.data(), out, n);
