@@ -11,11 +11,33 @@ HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Odd length and q[t] == q[taps - 1 - t] (Gaussian kernels are, but not assumed).
+inline bool symmetric(const u16* q, Index taps) {
+  if (taps % 2 == 0) return false;
+  for (Index t = 0; t < taps / 2; ++t)
+    if (q[t] != q[taps - 1 - t]) return false;
+  return true;
+}
+
 void Q8Row(const u16* HWY_RESTRICT pad, u16* HWY_RESTRICT out, Index n, Index step, const u16* q,
            Index taps) {
   const hn::ScalableTag<uint16_t> d;
   const Index L = Index(hn::Lanes(d));
   Index i = 0;
+  if (symmetric(q, taps)) {
+    // Mirrored taps share one multiply. Any order is exact: the sum fits u16 and the lanes
+    // compute modulo 2^16.
+    const Index c = taps / 2;
+    for (; i + L <= n; i += L) {
+      auto acc = hn::Mul(hn::Set(d, q[c]), hn::LoadU(d, pad + i + c * step));
+      for (Index t = 0; t < c; ++t) {
+        const auto pair = hn::Add(hn::LoadU(d, pad + i + t * step),
+                                  hn::LoadU(d, pad + i + (taps - 1 - t) * step));
+        acc = hn::Add(acc, hn::Mul(hn::Set(d, q[t]), pair));
+      }
+      hn::StoreU(acc, d, out + i);
+    }
+  }
   for (; i + L <= n; i += L) {
     auto acc = hn::Mul(hn::Set(d, q[0]), hn::LoadU(d, pad + i));
     for (Index t = 1; t < taps; ++t)
@@ -33,6 +55,20 @@ void Q8Col(const u16* const* rows, u8* HWY_RESTRICT out, Index n, const u16* q, 
   const Index L = Index(hn::Lanes(d32));
   const auto half = hn::Set(d32, 1u << 15);
   Index i = 0;
+  if (taps % 2 == 1 && symmetric(q, taps)) {
+    // Mirrored rows share one 32-bit multiply (exact in any order: the sum fits u32).
+    const Index c = taps / 2;
+    for (; i + L <= n; i += L) {
+      auto acc = hn::Mul(hn::Set(d32, q[c]), hn::PromoteTo(d32, hn::LoadU(d16, rows[c] + i)));
+      for (Index t = 0; t < c; ++t) {
+        const auto pair = hn::Add(hn::PromoteTo(d32, hn::LoadU(d16, rows[t] + i)),
+                                  hn::PromoteTo(d32, hn::LoadU(d16, rows[taps - 1 - t] + i)));
+        acc = hn::Add(acc, hn::Mul(hn::Set(d32, q[t]), pair));
+      }
+      const auto r = hn::ShiftRight<16>(hn::Add(acc, half));
+      hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di32, r)), d8, out + i);
+    }
+  }
   for (; i + L <= n; i += L) {
     auto acc = hn::Mul(hn::Set(d32, q[0]), hn::PromoteTo(d32, hn::LoadU(d16, rows[0] + i)));
     for (Index t = 1; t < taps; ++t)
