@@ -313,6 +313,10 @@ struct LinearTable {
     for (int i = 0; i < 256; ++i) v[i] = srgb_to_linear(i / 255.0);
   }
 };
+const double* linear_table() {
+  static const LinearTable t;
+  return t.v;
+}
 inline void lab_to_rgb_d(double l, double a, double b, double* rgb) {
   double y, fy;
   if (l <= 8) {
@@ -332,8 +336,8 @@ template <class T>
 inline void rgb_to_lab_px(const T* s, T* d) {
   double lab[3];
   if constexpr (std::is_same_v<T, u8>) {
-    static const LinearTable lin;
-    linear_rgb_to_lab_d(lin.v[s[0]], lin.v[s[1]], lin.v[s[2]], lab);
+    const double* lin = linear_table();
+    linear_rgb_to_lab_d(lin[s[0]], lin[s[1]], lin[s[2]], lab);
     d[0] = saturate<u8>(lab[0] * 255 / 100);
     d[1] = saturate<u8>(lab[1] + 128);
     d[2] = saturate<u8>(lab[2] + 128);
@@ -440,6 +444,14 @@ void convert_colour(ImageView<const T> src, ImageView<T> dst, ColourSpace from, 
     const bool grey = from == S::Rgb && to == S::Grey;
     const bool ycrcb = from == S::Rgb && to == S::YCrCb && sc == 3;
     const bool hsv = from == S::Rgb && to == S::Hsv && sc == 3;
+    if (from == S::Rgb && to == S::Lab) {
+      detail::LabConstants k{linear_table(), {}, kWhiteX, kWhiteZ};
+      std::copy_n(kRgbToXyz, 9, k.m);
+      parallel_rows(src.height(), w * 8, [&](Index y0, Index y1) {
+        for (Index y = y0; y < y1; ++y) detail::rgb_to_lab_u8_row(src.row(y), dst.row(y), w, sc, k);
+      });
+      return;
+    }
     if (grey || ycrcb || hsv) {
       parallel_rows(src.height(), w, [&](Index y0, Index y1) {
         for (Index y = y0; y < y1; ++y) {

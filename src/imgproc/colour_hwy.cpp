@@ -3,12 +3,14 @@
 // exactly, and narrowed with saturation. Same results as colour.cpp's per-pixel formulas.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "colour_hwy.cpp"
+#include <hwy/contrib/math/math-inl.h>
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
 #include <algorithm>
 
 #include "colour_kernels.hpp"
+#include "vc/core/saturate.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
@@ -117,6 +119,66 @@ void RgbToHsvU8(const u8* s, u8* d, Index w) {
   }
 }
 
+// cbrt(t) for t in [0.008856, 2]: exp(log(t) / 3) to about 1e-15, then one Newton step
+// y -= (y^3 - t) / (3 y^2), which brings it to within an ulp or so of the true root.
+template <class D, class V>
+HWY_INLINE V Cbrt(D d, V t) {
+  auto y = hn::Exp(d, hn::Mul(hn::Log(d, t), hn::Set(d, 1.0 / 3)));
+  const auto y2 = hn::Mul(y, y);
+  return hn::Sub(y, hn::Div(hn::Sub(hn::Mul(y2, y), t), hn::Mul(hn::Set(d, 3.0), y2)));
+}
+
+// colour.cpp's linear_rgb_to_lab_d in double lanes, the same operations in the same order
+// (no fused multiply-add), except that cbrt is Cbrt above. u8 in, u8 out through blocks of
+// 64 pixels: the table look-ups and the final rounding are scalar, the maths SIMD.
+void RgbToLabU8(const u8* s, u8* d, Index w, int sc, const LabConstants& k) {
+  const hn::ScalableTag<double> dd;
+  const Index n = Index(hn::Lanes(dd));
+  constexpr Index kBlock = 64;
+  alignas(64) double lr[kBlock], lg[kBlock], lb[kBlock], vl[kBlock], va[kBlock], vb[kBlock];
+  const auto m0 = hn::Set(dd, k.m[0]), m1 = hn::Set(dd, k.m[1]), m2 = hn::Set(dd, k.m[2]);
+  const auto m3 = hn::Set(dd, k.m[3]), m4 = hn::Set(dd, k.m[4]), m5 = hn::Set(dd, k.m[5]);
+  const auto m6 = hn::Set(dd, k.m[6]), m7 = hn::Set(dd, k.m[7]), m8 = hn::Set(dd, k.m[8]);
+  const auto wx = hn::Set(dd, k.white_x), wz = hn::Set(dd, k.white_z);
+  const auto eps = hn::Set(dd, 0.008856), slope = hn::Set(dd, 7.787),
+             offset = hn::Set(dd, 16.0 / 116);
+  auto lab_f = [&](auto t) {
+    const auto cube_root = Cbrt(dd, hn::Max(t, eps));
+    return hn::IfThenElse(hn::Gt(t, eps), cube_root, hn::Add(hn::Mul(slope, t), offset));
+  };
+  for (Index x0 = 0; x0 < w; x0 += kBlock) {
+    const Index m = std::min(kBlock, w - x0);
+    const u8* p = s + x0 * sc;
+    for (Index i = 0; i < m; ++i) {
+      lr[i] = k.linear[p[i * sc]];
+      lg[i] = k.linear[p[i * sc + 1]];
+      lb[i] = k.linear[p[i * sc + 2]];
+    }
+    for (Index i = m; i < kBlock; ++i) lr[i] = lg[i] = lb[i] = 0;
+    for (Index i = 0; i < kBlock; i += n) {
+      const auto r = hn::Load(dd, lr + i), g = hn::Load(dd, lg + i), b = hn::Load(dd, lb + i);
+      const auto x = hn::Div(hn::Add(hn::Add(hn::Mul(m0, r), hn::Mul(m1, g)), hn::Mul(m2, b)), wx);
+      const auto y = hn::Add(hn::Add(hn::Mul(m3, r), hn::Mul(m4, g)), hn::Mul(m5, b));
+      const auto z = hn::Div(hn::Add(hn::Add(hn::Mul(m6, r), hn::Mul(m7, g)), hn::Mul(m8, b)), wz);
+      const auto fx = lab_f(x), fy = lab_f(y), fz = lab_f(z);
+      const auto l = hn::IfThenElse(hn::Gt(y, eps),
+                                    hn::Sub(hn::Mul(hn::Set(dd, 116.0), fy), hn::Set(dd, 16.0)),
+                                    hn::Mul(hn::Set(dd, 903.3), y));
+      hn::Store(hn::Div(hn::Mul(l, hn::Set(dd, 255.0)), hn::Set(dd, 100.0)), dd, vl + i);
+      hn::Store(hn::Add(hn::Mul(hn::Set(dd, 500.0), hn::Sub(fx, fy)), hn::Set(dd, 128.0)), dd,
+                va + i);
+      hn::Store(hn::Add(hn::Mul(hn::Set(dd, 200.0), hn::Sub(fy, fz)), hn::Set(dd, 128.0)), dd,
+                vb + i);
+    }
+    u8* q = d + x0 * 3;
+    for (Index i = 0; i < m; ++i) {
+      q[3 * i] = saturate<u8>(vl[i]);
+      q[3 * i + 1] = saturate<u8>(va[i]);
+      q[3 * i + 2] = saturate<u8>(vb[i]);
+    }
+  }
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -125,6 +187,10 @@ namespace vc::imgproc::detail {
 HWY_EXPORT(RgbToGreyU8);
 HWY_EXPORT(RgbToYCrCbU8);
 HWY_EXPORT(RgbToHsvU8);
+HWY_EXPORT(RgbToLabU8);
+void rgb_to_lab_u8_row(const u8* s, u8* d, Index w, int src_channels, const LabConstants& k) {
+  HWY_DYNAMIC_DISPATCH(RgbToLabU8)(s, d, w, src_channels, k);
+}
 void rgb_to_hsv_u8_row(const u8* s, u8* d, Index w) {
   HWY_DYNAMIC_DISPATCH(RgbToHsvU8)(s, d, w);
 }

@@ -22,6 +22,19 @@ void rgb_to_ycrcb_u8_row(const u8* s, u8* d, Index w);
 // w RGB pixels (3 channels) into w HSV pixels, H in 0..179 (OpenCV's u8 HSV).
 void rgb_to_hsv_u8_row(const u8* s, u8* d, Index w);
 
+// The constants of the u8 RGB -> Lab row, from colour.cpp (the single source of them):
+// the sRGB decoding of each u8 value, the linear RGB -> XYZ matrix (row major) and the
+// white point's X and Z.
+struct LabConstants {
+  const double* linear;  // 256 entries
+  double m[9];
+  double white_x, white_z;
+};
+// w pixels of src_channels (3 or 4, alpha ignored) into w Lab pixels: L × 255 / 100,
+// a + 128, b + 128, rounded and saturated: colour.cpp's u8 formula, with a SIMD cube root
+// (the result is held to the formula's over all 2^24 colours by a test).
+void rgb_to_lab_u8_row(const u8* s, u8* d, Index w, int src_channels, const LabConstants& k);
+
 // The reciprocal tables of the u8 HSV conversion, entry i (i in 1..255; 0 gives 0):
 // round(255 × 2^12 / i) and round(180 × 2^12 / (6 i)), computed in float as the SIMD
 // row does (the same values as the double formula: see colour_hwy.cpp).

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "checks.hpp"
+#include "point_rows.hpp"
 #include "vc/core/parallel.hpp"
 
 namespace vc::imgproc {
@@ -32,22 +33,25 @@ void lut_fast(ImageView<const T> src, ImageView<T> dst, std::span<const T> table
   const int ch = src.channels();
   const T* tab = table.data();
   const bool per_channel = table.size() != kEntries<T>;
+  if (!per_channel) {
+    // One table for every channel: the shared row driver (one long row when contiguous).
+    detail::for_each_span<T>(src, dst, [tab](const T* s, T* d, Index len) {
+      Index i = 0;
+      // Four independent loads per step keep the load ports busy.
+      for (; i + 4 <= len; i += 4) {
+        const T a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
+        d[i] = a, d[i + 1] = b, d[i + 2] = c, d[i + 3] = e;
+      }
+      for (; i < len; ++i) d[i] = tab[s[i]];
+    });
+    return;
+  }
   parallel_rows(src.height(), n, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const T* s = src.row(y);
       T* d = dst.row(y);
-      if (!per_channel) {
-        Index i = 0;
-        // Four independent loads per step keep the load ports busy.
-        for (; i + 4 <= n; i += 4) {
-          const T a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
-          d[i] = a, d[i + 1] = b, d[i + 2] = c, d[i + 3] = e;
-        }
-        for (; i < n; ++i) d[i] = tab[s[i]];
-      } else {
-        for (Index i = 0; i < n; i += ch)
-          for (int c = 0; c < ch; ++c) d[i + c] = tab[std::size_t(s[i + c]) * ch + c];
-      }
+      for (Index i = 0; i < n; i += ch)
+        for (int c = 0; c < ch; ++c) d[i + c] = tab[std::size_t(s[i + c]) * ch + c];
     }
   });
 }

@@ -158,21 +158,17 @@ void vertical_u8(const int* const* rows, const int* b, int k, Index n, u8* d,
                  Interpolation interp) {
   Index x = 0;
   if (k == 2) {
-    for (; x < n; ++x) {
-      const int v = ((rows[0][x] >> 4) * b[0] >> 16) + ((rows[1][x] >> 4) * b[1] >> 16);
-      d[x] = saturate<u8>((v + 2) >> 2);
-    }
+    // SIMD row (resize_hwy.cpp) of ((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1 >> 16), rounded.
+    detail::vertical2_u8_row(rows[0], rows[1], b[0], b[1], n, d);
     return;
   }
   if (interp == Interpolation::Cubic) {
     const float scale = 1.f / float(kCoefScale * kCoefScale);
-    const float f0 = float(b[0]) * scale, f1 = float(b[1]) * scale, f2 = float(b[2]) * scale,
-                f3 = float(b[3]) * scale;
-    for (const Index vec_end = n / 8 * 8; x < vec_end; ++x) {
-      const float v = float(rows[0][x]) * f0 +
-                      (float(rows[1][x]) * f1 + (float(rows[2][x]) * f2 + float(rows[3][x]) * f3));
-      d[x] = saturate<u8>(v);
-    }
+    const float f[4] = {float(b[0]) * scale, float(b[1]) * scale, float(b[2]) * scale,
+                        float(b[3]) * scale};
+    // SIMD row of S0 f0 + (S1 f1 + (S2 f2 + S3 f3)), rounded, over OpenCV's vector columns.
+    x = n / 8 * 8;
+    detail::vertical4_float_u8_row(rows, f, x, d);
   }
   for (; x < n; ++x) {
     long long v = 0;
@@ -206,27 +202,32 @@ void resize_separable(ImageView<const T> src, ImageView<T> dst, Interpolation in
   const Axis ay = make_axis(sh, dh, interp, false);
   const int k = ay.taps;
   const Index n = dw * ch;
-  parallel_rows(dh, n * k, [&](Index y0, Index y1) {
-    // Horizontal results of the source rows this chunk needs, computed once each.
-    const Index r0 = std::clamp<Index>(ay.start[std::size_t(y0)], 0, sh - 1);
-    const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
-    std::vector<W> buf(std::size_t((r1 - r0 + 1) * n));
-    for (Index r = r0; r <= r1; ++r)
-      horizontal_fast<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
-    const W* rows[8];
-    for (Index y = y0; y < y1; ++y) {
-      for (int t = 0; t < k; ++t) {
-        const Index r = std::clamp<Index>(ay.start[std::size_t(y)] + t, 0, sh - 1);
-        rows[t] = &buf[std::size_t((r - r0) * n)];
-      }
-      T* d = dst.row(y);
-      if constexpr (std::is_same_v<T, u8>) {
-        vertical_u8(rows, &ay.wi[std::size_t(y) * k], k, n, d, interp);
-      } else {
-        vertical_float<T>(rows, &ay.wf[std::size_t(y) * k], k, n, d);
-      }
-    }
-  });
+  // Chunks of ~2^17 values: few enough chunks that the source rows two chunks share (and
+  // so compute twice) cost little. The result does not depend on the split.
+  parallel_rows(
+      dh, n * k,
+      [&](Index y0, Index y1) {
+        // Horizontal results of the source rows this chunk needs, computed once each.
+        const Index r0 = std::clamp<Index>(ay.start[std::size_t(y0)], 0, sh - 1);
+        const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
+        std::vector<W> buf(std::size_t((r1 - r0 + 1) * n));
+        for (Index r = r0; r <= r1; ++r)
+          horizontal_fast<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
+        const W* rows[8];
+        for (Index y = y0; y < y1; ++y) {
+          for (int t = 0; t < k; ++t) {
+            const Index r = std::clamp<Index>(ay.start[std::size_t(y)] + t, 0, sh - 1);
+            rows[t] = &buf[std::size_t((r - r0) * n)];
+          }
+          T* d = dst.row(y);
+          if constexpr (std::is_same_v<T, u8>) {
+            vertical_u8(rows, &ay.wi[std::size_t(y) * k], k, n, d, interp);
+          } else {
+            vertical_float<T>(rows, &ay.wf[std::size_t(y) * k], k, n, d);
+          }
+        }
+      },
+      Index(1) << 17);
 }
 
 template <class T>

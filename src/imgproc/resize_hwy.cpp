@@ -5,6 +5,9 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "resize_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -87,12 +90,70 @@ void Area2x2U8(const u8* a, const u8* b, u8* d, Index dw, int ch) {
   }
 }
 
+// 2-tap vertical pass: d = clamp((((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1 >> 16) + 2) >> 2).
+void Vertical2U8(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
+  Index x = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<int32_t> di;
+  const hn::Rebind<uint8_t, decltype(di)> d8;
+  const Index lanes = Index(hn::Lanes(di));
+  const auto vb0 = hn::Set(di, b0), vb1 = hn::Set(di, b1), two = hn::Set(di, 2);
+  for (; x + lanes <= n; x += lanes) {
+    const auto a = hn::ShiftRight<16>(hn::Mul(hn::ShiftRight<4>(hn::LoadU(di, r0 + x)), vb0));
+    const auto b = hn::ShiftRight<16>(hn::Mul(hn::ShiftRight<4>(hn::LoadU(di, r1 + x)), vb1));
+    hn::StoreU(hn::DemoteTo(d8, hn::ShiftRight<2>(hn::Add(hn::Add(a, b), two))), d8, d + x);
+  }
+#endif
+  for (; x < n; ++x) {
+    const int v = ((r0[x] >> 4) * b0 >> 16) + ((r1[x] >> 4) * b1 >> 16);
+    d[x] = u8(std::clamp((v + 2) >> 2, 0, 255));
+  }
+}
+
+// 4-tap float vertical pass over the first n columns (n a multiple of 8, the columns
+// OpenCV's vector code covers): d = round(S0 f0 + (S1 f1 + (S2 f2 + S3 f3))), saturated.
+void Vertical4FloatU8(const int* const* rows, const float* f, Index n, u8* d) {
+  Index x = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<int32_t, decltype(df)> di;
+  const hn::Rebind<uint8_t, decltype(df)> d8;
+  const Index lanes = Index(hn::Lanes(df));
+  const auto f0 = hn::Set(df, f[0]), f1 = hn::Set(df, f[1]), f2 = hn::Set(df, f[2]),
+             f3 = hn::Set(df, f[3]);
+  const auto lo = hn::Zero(df), hi = hn::Set(df, 255.f);
+  auto row = [&](int t) { return hn::ConvertTo(df, hn::LoadU(di, rows[t] + x)); };
+  for (; x + lanes <= n; x += lanes) {
+    auto v = hn::Add(hn::Mul(row(2), f2), hn::Mul(row(3), f3));
+    v = hn::Add(hn::Mul(row(1), f1), v);
+    v = hn::Add(hn::Mul(row(0), f0), v);
+    // Clamped first so that NearestInt stays in range; rounding is to nearest even.
+    v = hn::Min(hn::Max(v, lo), hi);
+    hn::StoreU(hn::DemoteTo(d8, hn::NearestInt(v)), d8, d + x);
+  }
+#endif
+  for (; x < n; ++x) {
+    const float v =
+        float(rows[0][x]) * f[0] +
+        (float(rows[1][x]) * f[1] + (float(rows[2][x]) * f[2] + float(rows[3][x]) * f[3]));
+    d[x] = v <= 0 ? u8(0) : v >= 255 ? u8(255) : u8(std::nearbyint(v));
+  }
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(Area2x2U8);
+HWY_EXPORT(Vertical2U8);
+HWY_EXPORT(Vertical4FloatU8);
+void vertical2_u8_row(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
+  HWY_DYNAMIC_DISPATCH(Vertical2U8)(r0, r1, b0, b1, n, d);
+}
+void vertical4_float_u8_row(const int* const* rows, const float* f, Index n, u8* d) {
+  HWY_DYNAMIC_DISPATCH(Vertical4FloatU8)(rows, f, n, d);
+}
 void area2x2_u8_row(const u8* a, const u8* b, u8* d, Index dw, int ch) {
   HWY_DYNAMIC_DISPATCH(Area2x2U8)(a, b, d, dw, ch);
 }

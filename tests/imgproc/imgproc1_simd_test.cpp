@@ -23,6 +23,31 @@ using vc::test1::same_pixels;
 namespace {
 const Index kWidths[] = {1, 2, 15, 33, 64, 130, 257};
 
+// Every 24-bit colour once, one per pixel of a 4096 × 4096 RGB image.
+Image<u8> all_colours() {
+  Image<u8> all(4096, 4096, 3);
+  for (Index y = 0; y < 4096; ++y)
+    for (Index x = 0; x < 4096; ++x) {
+      const std::uint32_t c = std::uint32_t(y * 4096 + x);
+      u8* p = all.row(y) + 3 * x;
+      p[0] = u8(c >> 16), p[1] = u8(c >> 8), p[2] = u8(c);
+    }
+  return all;
+}
+
+// The single-threaded reference, run on bands of rows at once to keep the test short.
+Image<u8> reference_of(ImageView<const u8> src, ColourSpace to) {
+  Image<u8> ref(src.width(), src.height(), to == ColourSpace::Grey ? 1 : 3);
+  const Index band = 256;
+  parallel_for(0, src.height() / band, 1, [&](Index b0, Index b1) {
+    for (Index b = b0; b < b1; ++b)
+      convert_colour_reference<u8>(src.sub({0, b * band, src.width(), band}),
+                                   ref.view().sub({0, b * band, ref.width(), band}),
+                                   ColourSpace::Rgb, to);
+  });
+  return ref;
+}
+
 template <class T>
 void check_flip(int ch) {
   for (Index w : kWidths) {
@@ -86,14 +111,15 @@ TEST(ResizeSimd, HalvingIsTheRounded2x2MeanAndEqualsOpenCv) {
   });
 }
 
-TEST(ColourSimd, GreyYCrCbAndHsvEqualReferenceOnEveryTarget) {
+TEST(ColourSimd, GreyYCrCbHsvAndLabEqualReferenceOnEveryTarget) {
   for_each_target([&] {
     for_each_thread_count([&] {
       for (Index w : kWidths)
         for (int ch : {3, 4}) {
           auto img = random_image<u8>(w + 2, 9, ch, unsigned(w * 3 + ch));
           const auto src = img.cview().sub({1, 1, w, 7});
-          for (auto to : {ColourSpace::Grey, ColourSpace::YCrCb, ColourSpace::Hsv}) {
+          for (auto to :
+               {ColourSpace::Grey, ColourSpace::YCrCb, ColourSpace::Hsv, ColourSpace::Lab}) {
             const int oc = to == ColourSpace::Grey ? 1 : 3;
             Image<u8> a(w, 7, oc), b(w, 7, oc);
             convert_colour<u8>(src, a.view(), ColourSpace::Rgb, to);
@@ -109,13 +135,7 @@ TEST(ColourSimd, GreyYCrCbAndHsvOfEveryColourEqualReferenceAndCvtColor) {
   // All 2^24 colours, one per pixel of a 4096 × 4096 image: a u8 conversion is a function
   // of the colour alone, so this proves the SIMD rows equal to the references (and the
   // fixed point to cvtColor) everywhere, not only on random samples.
-  Image<u8> all(4096, 4096, 3);
-  for (Index y = 0; y < 4096; ++y)
-    for (Index x = 0; x < 4096; ++x) {
-      const std::uint32_t c = std::uint32_t(y * 4096 + x);
-      u8* p = all.row(y) + 3 * x;
-      p[0] = u8(c >> 16), p[1] = u8(c >> 8), p[2] = u8(c);
-    }
+  const Image<u8> all = all_colours();
   auto grey = rgb_to_grey<u8>(all.cview());
   cv::Mat cv_grey, cv_ycrcb;
   cv::cvtColor(as_mat(all), cv_grey, cv::COLOR_RGB2GRAY);
@@ -124,12 +144,24 @@ TEST(ColourSimd, GreyYCrCbAndHsvOfEveryColourEqualReferenceAndCvtColor) {
   cv::cvtColor(as_mat(all), cv_ycrcb, cv::COLOR_RGB2YCrCb);
   EXPECT_EQ(cv::norm(as_mat(ycrcb), cv_ycrcb, cv::NORM_INF), 0);
   auto hsv = convert_colour<u8>(all.cview(), ColourSpace::Rgb, ColourSpace::Hsv);
-  Image<u8> hsv_ref(4096, 4096, 3);
-  convert_colour_reference<u8>(all.cview(), hsv_ref.view(), ColourSpace::Rgb, ColourSpace::Hsv);
+  const Image<u8> hsv_ref = reference_of(all.cview(), ColourSpace::Hsv);
   EXPECT_TRUE(same_pixels<u8>(hsv.cview(), hsv_ref.cview()));
   cv::Mat cv_hsv;
   cv::cvtColor(as_mat(all), cv_hsv, cv::COLOR_RGB2HSV);
   EXPECT_EQ(cv::norm(as_mat(hsv), cv_hsv, cv::NORM_INF), 0);
+}
+
+TEST(ColourSimd, LabOfEveryColourEqualsReferenceOnEveryTarget) {
+  // The u8 Lab row computes the cube root by SIMD exp/log and a Newton step rather than
+  // std::cbrt; a u8 result can differ only where a value falls within an ulp of a rounding
+  // boundary. All 2^24 colours on every target show that it never does.
+  const Image<u8> all = all_colours();
+  const Image<u8> ref = reference_of(all.cview(), ColourSpace::Lab);
+  Image<u8> out(4096, 4096, 3);
+  for_each_target([&] {
+    convert_colour<u8>(all.cview(), out.view(), ColourSpace::Rgb, ColourSpace::Lab);
+    EXPECT_TRUE(same_pixels<u8>(out.cview(), ref.cview()));
+  });
 }
 
 TEST(HistogramLanes, U8EqualsReferenceForEveryChannelCountAndBinning) {
