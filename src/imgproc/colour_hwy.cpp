@@ -3,9 +3,10 @@
 // exactly, and narrowed with saturation. Same results as colour.cpp's per-pixel formulas.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "colour_hwy.cpp"
-#include <hwy/contrib/math/math-inl.h>
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
+// After highway.h: the per-target maths (exp, log) is re-included for each target.
+#include <hwy/contrib/math/math-inl.h>
 
 #include <algorithm>
 
