@@ -52,29 +52,58 @@ HWY_INLINE V forgetful_median(V* vals, int n) {
 
 #include "median_networks_inl.hpp"
 
+// One vector of outputs at `at` for a compile-time window size: the loads unroll into
+// separate registers (no array in memory) and feed the straight-line network.
+template <int K, class D, class T>
+HWY_INLINE void median_vector(D d, const T* const* rows, T* HWY_RESTRICT out, Index at,
+                              Index step) {
+  hn::Vec<D> v[K * K];
+  for (int j = 0; j < K; ++j)
+    for (int t = 0; t < K; ++t) v[j * K + t] = hn::LoadU(d, rows[j] + at + t * step);
+  if constexpr (K == 3)
+    hn::StoreU(median9_network(v), d, out + at);
+  else
+    hn::StoreU(median25_network(v), d, out + at);
+}
+
+template <int K, class T>
+void MedianRowK(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step) {
+  const hn::ScalableTag<T> d;
+  const Index L = Index(hn::Lanes(d));
+  Index i = 0;
+  for (; i + L <= n; i += L) median_vector<K>(d, rows, out, i, step);
+  // The tail as one more vector ending at n (overlapping outputs get the same values again).
+  if (i < n && n >= L) {
+    median_vector<K>(d, rows, out, n - L, step);
+    i = n;
+  }
+  constexpr int cnt = K * K;
+  for (; i < n; ++i) {
+    T vals[cnt];
+    int c = 0;
+    for (int j = 0; j < K; ++j)
+      for (int t = 0; t < K; ++t) vals[c++] = rows[j][i + t * step];
+    std::nth_element(vals, vals + cnt / 2, vals + cnt);
+    out[i] = vals[cnt / 2];
+  }
+}
+
+// Other odd sizes up to 5 (none today): forgetful selection.
 template <class T>
 void MedianRow(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step, int k) {
+  if (k == 3) return MedianRowK<3>(rows, out, n, step);
+  if (k == 5) return MedianRowK<5>(rows, out, n, step);
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const Index L = Index(hn::Lanes(d));
   const int cnt = k * k;
   Index i = 0;
-  auto vector_at = [&](Index at) {
+  for (; i + L <= n; i += L) {
     V vals[25];
     int c = 0;
     for (int j = 0; j < k; ++j)
-      for (int t = 0; t < k; ++t) vals[c++] = hn::LoadU(d, rows[j] + at + t * step);
-    // Straight-line networks keep the values in registers; forgetful selection for others.
-    const V m = k == 3   ? median9_network(vals)
-                : k == 5 ? median25_network(vals)
-                         : forgetful_median(vals, cnt);
-    hn::StoreU(m, d, out + at);
-  };
-  for (; i + L <= n; i += L) vector_at(i);
-  // The tail as one more vector ending at n (overlapping outputs get the same values again).
-  if (i < n && n >= L) {
-    vector_at(n - L);
-    i = n;
+      for (int t = 0; t < k; ++t) vals[c++] = hn::LoadU(d, rows[j] + i + t * step);
+    hn::StoreU(forgetful_median(vals, cnt), d, out + i);
   }
   for (; i < n; ++i) {
     T vals[25];
