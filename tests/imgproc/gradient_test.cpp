@@ -139,6 +139,26 @@ TEST(Sobel, BadArguments) {
 // The exact 16-bit integer path (u8 -> s16 / u8, unit scale) against the scalar f32
 // correlation reference with the same 2D kernel: byte-equal for Sobel 1/3/5, Scharr, Laplacian
 // 1/3/5, on a sub-view of odd width, 1-4 channels, every border, at 1 and 2 threads.
+// Narrow images: all or most pixels are border pixels of the integer path (summed through the
+// border map rather than by the vector kernel).
+TEST(Sobel, IntegerPathNarrowImages) {
+  for (Index w : {1, 2, 3, 4, 5, 6, 7})
+    for (int ks : {3, 5})
+      for (Border b : {Border::Constant, Border::Replicate, Border::Reflect, Border::Reflect101,
+                       Border::Wrap}) {
+        Image<u8> src = random_image<u8>(w, 9, 1, 140u + unsigned(w));
+        const SeparableKernel k = derivative_kernels(1, 1, ks);
+        Image<s16> ref(w, 9, 1), fast(w, 9, 1);
+        correlate_reference<u8, s16>(src.view(), ref.view(), outer_kernel(k.x, k.y),
+                                     FilterOptions{b});
+        DerivOptions o;
+        o.border = b;
+        sobel<u8, s16>(src.view(), fast.view(), 1, 1, ks, o);
+        EXPECT_TRUE(vc::test::same_pixels<s16>(ref.view(), fast.view()))
+            << w << " " << ks << " " << to_string(b);
+      }
+}
+
 TEST(Sobel, IntegerPathEqualsReference) {
   for (int ch : {1, 2, 3, 4}) {
     Image<u8> big = random_image<u8>(77, 31, ch, 120u + unsigned(ch));
