@@ -112,15 +112,30 @@ HWY_INLINE hn::Vec<DF> Sum2D(DF df, const float* const* rows, Index i, Index ste
   return hn::Add(hn::Mul(hn::Set(df, scale), acc), hn::Set(df, delta));
 }
 
+// 3 × 3 with the weights held in registers and the taps unrolled (same order as Sum2D).
+template <class DF>
+HWY_INLINE hn::Vec<DF> Sum3x3(DF df, const float* const* rows, Index i, Index step,
+                              const hn::Vec<DF>* w, float scale, float delta) {
+  auto acc = hn::Zero(df);
+  for (int j = 0; j < 3; ++j)
+    for (int t = 0; t < 3; ++t)
+      acc = hn::Add(acc, hn::Mul(w[j * 3 + t], hn::LoadU(df, rows[j] + i + t * step)));
+  return hn::Add(hn::Mul(hn::Set(df, scale), acc), hn::Set(df, delta));
+}
+
 template <class T>
 void Fir2D(const float* const* rows, T* HWY_RESTRICT out, Index n, Index step, const float* k,
            Index kw, Index kh, float scale, float delta) {
   const hn::ScalableTag<float> df;
   const hn::Rebind<T, decltype(df)> dt;
   const Index L = Index(hn::Lanes(df));
+  const bool k3 = kw == 3 && kh == 3;
+  hn::Vec<decltype(df)> w3[9];
+  for (int t = 0; t < 9; ++t) w3[t] = hn::Set(df, k3 ? k[t] : 0.f);
   Index i = 0;
   for (; i + L <= n; i += L) {
-    const auto v = Sum2D(df, rows, i, step, k, kw, kh, scale, delta);
+    const auto v = k3 ? Sum3x3(df, rows, i, step, w3, scale, delta)
+                      : Sum2D(df, rows, i, step, k, kw, kh, scale, delta);
     if constexpr (std::is_same_v<T, float>) {
       hn::StoreU(v, df, out + i);
     } else {

@@ -177,6 +177,42 @@ TEST(Correlate, SimdEqualsReferenceAnyThreads) {
   set_threads(0);
 }
 
+// The fused direct pass (all taps in registers; 3 × 3 unrolled) against the scalar reference:
+// byte-equal (same float operations in the same order) for non-separable 3 × 3, 5 × 5 and
+// 7 × 7 kernels, u8 -> u8 / s16 / f32, 1-4 channels, a sub-view of odd width, every border.
+TEST(Correlate, DirectFusedEqualsReference) {
+  for (Index ks : {3, 5, 7}) {
+    std::vector<float> v(std::size_t(ks * ks));
+    for (std::size_t t = 0; t < v.size(); ++t) v[t] = float(int(t * 7 % 11) - 4) * 0.0625f;
+    const Kernel k(ks, ks, v);
+    FilterOptions o;
+    o.method = FilterMethod::Direct;
+    o.scale = 1.5;
+    o.delta = 3;
+    for (int ch : {1, 2, 3, 4}) {
+      Image<u8> big = random_image<u8>(47, 21, ch, 300u + unsigned(ch));
+      ImageView<const u8> src = big.view().sub({2, 1, 43, 19});
+      for (Border b : {Border::Constant, Border::Replicate, Border::Reflect, Border::Reflect101,
+                       Border::Wrap}) {
+        o.border = b;
+        o.border_value = 17;
+        Image<u8> r8(43, 19, ch), f8(43, 19, ch);
+        correlate_reference<u8, u8>(src, r8.view(), k, o);
+        correlate<u8, u8>(src, f8.view(), k, o);
+        EXPECT_TRUE(vc::test::same_pixels<u8>(r8.view(), f8.view())) << ks << " " << ch;
+        Image<s16> r16(43, 19, ch), f16(43, 19, ch);
+        correlate_reference<u8, s16>(src, r16.view(), k, o);
+        correlate<u8, s16>(src, f16.view(), k, o);
+        EXPECT_TRUE(vc::test::same_pixels<s16>(r16.view(), f16.view())) << ks << " " << ch;
+        Image<f32> rf(43, 19, ch), ff(43, 19, ch);
+        correlate_reference<u8, f32>(src, rf.view(), k, o);
+        correlate<u8, f32>(src, ff.view(), k, o);
+        EXPECT_TRUE(vc::test::same_pixels<f32>(rf.view(), ff.view())) << ks << " " << ch;
+      }
+    }
+  }
+}
+
 TEST(SeparableFilter, EqualsSepFilter2DAndReference) {
   Image<f32> src = random_image<f32>(70, 40, 1, 13, 0, 1);
   const std::vector<float> kx = {-1, 0, 1}, ky = {0.1f, 0.3f, 0.5f, 0.3f, 0.1f};
