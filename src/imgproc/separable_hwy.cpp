@@ -112,15 +112,36 @@ HWY_INLINE hn::Vec<DF> Sum2D(DF df, const float* const* rows, Index i, Index ste
   return hn::Add(hn::Mul(hn::Set(df, scale), acc), hn::Set(df, delta));
 }
 
-// 3 × 3 with the weights held in registers and the taps unrolled (same order as Sum2D).
-template <class DF>
-HWY_INLINE hn::Vec<DF> Sum3x3(DF df, const float* const* rows, Index i, Index step,
-                              const hn::Vec<DF>* w, float scale, float delta) {
+// Square K × K (3, 5, 7) with the weights broadcast once per row and the taps unrolled
+// (same order as Sum2D).
+template <int K, class DF>
+HWY_INLINE hn::Vec<DF> SumK(DF df, const float* const* rows, Index i, Index step,
+                            const hn::Vec<DF>* w, float scale, float delta) {
   auto acc = hn::Zero(df);
-  for (int j = 0; j < 3; ++j)
-    for (int t = 0; t < 3; ++t)
-      acc = hn::Add(acc, hn::Mul(w[j * 3 + t], hn::LoadU(df, rows[j] + i + t * step)));
+  for (int j = 0; j < K; ++j)
+    for (int t = 0; t < K; ++t)
+      acc = hn::Add(acc, hn::Mul(w[j * K + t], hn::LoadU(df, rows[j] + i + t * step)));
   return hn::Add(hn::Mul(hn::Set(df, scale), acc), hn::Set(df, delta));
+}
+
+template <int K, class T, class DF, class DT>
+HWY_INLINE Index Fir2DK(DF df, DT dt, const float* const* rows, T* HWY_RESTRICT out, Index n,
+                        Index step, const float* k, float scale, float delta) {
+  const Index L = Index(hn::Lanes(df));
+  hn::Vec<DF> w[K * K];
+  for (int t = 0; t < K * K; ++t) w[t] = hn::Set(df, k[t]);
+  Index i = 0;
+  for (; i + L <= n; i += L) {
+    const auto v = SumK<K>(df, rows, i, step, w, scale, delta);
+    if constexpr (std::is_same_v<T, float>) {
+      hn::StoreU(v, df, out + i);
+    } else {
+      const float lo = float(std::numeric_limits<T>::lowest());
+      const float hi = float(std::numeric_limits<T>::max());
+      hn::StoreU(hn::DemoteTo(dt, ToInt(df, v, lo, hi)), dt, out + i);
+    }
+  }
+  return i;
 }
 
 template <class T>
@@ -129,13 +150,12 @@ void Fir2D(const float* const* rows, T* HWY_RESTRICT out, Index n, Index step, c
   const hn::ScalableTag<float> df;
   const hn::Rebind<T, decltype(df)> dt;
   const Index L = Index(hn::Lanes(df));
-  const bool k3 = kw == 3 && kh == 3;
-  hn::Vec<decltype(df)> w3[9];
-  for (int t = 0; t < 9; ++t) w3[t] = hn::Set(df, k3 ? k[t] : 0.f);
   Index i = 0;
+  if (kw == kh && kw == 3) i = Fir2DK<3>(df, dt, rows, out, n, step, k, scale, delta);
+  if (kw == kh && kw == 5) i = Fir2DK<5>(df, dt, rows, out, n, step, k, scale, delta);
+  if (kw == kh && kw == 7) i = Fir2DK<7>(df, dt, rows, out, n, step, k, scale, delta);
   for (; i + L <= n; i += L) {
-    const auto v = k3 ? Sum3x3(df, rows, i, step, w3, scale, delta)
-                      : Sum2D(df, rows, i, step, k, kw, kh, scale, delta);
+    const auto v = Sum2D(df, rows, i, step, k, kw, kh, scale, delta);
     if constexpr (std::is_same_v<T, float>) {
       hn::StoreU(v, df, out + i);
     } else {
