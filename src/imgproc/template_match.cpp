@@ -32,6 +32,42 @@ template <PixelType T>
 void accumulate_direct(const std::vector<T>& img, Index w, const std::vector<T>& t, Index tw,
                        Index th, Index ow, Index oh, bool sad, std::vector<double>& acc) {
   using A = std::conditional_t<std::is_same_v<T, u8>, std::int32_t, f32>;
+  if constexpr (std::is_same_v<T, u8>) {
+    if (!sad) {
+      // Pixel pairs (I(x), I(x + 1)) as 16-bit lanes, so that one multiply-add instruction
+      // takes two template columns: an image 4× the size of the plane, built once.
+      const Index h = Index(img.size()) / w, np = (tw + 1) / 2;
+      std::vector<std::int16_t> pairs(static_cast<std::size_t>(2 * w * h));
+      parallel_rows(h, w, [&](Index y0, Index y1) {
+        for (Index y = y0; y < y1; ++y) {
+          const u8* r = img.data() + y * w;
+          std::int16_t* p = pairs.data() + 2 * y * w;
+          for (Index x = 0; x < w; ++x) {
+            p[2 * x] = r[x];
+            p[2 * x + 1] = x + 1 < w ? r[x + 1] : 0;
+          }
+        }
+      });
+      std::vector<std::int32_t> tpairs(static_cast<std::size_t>(np * th));
+      for (Index j = 0; j < th; ++j)
+        for (Index q = 0; q < np; ++q) {
+          const std::uint32_t lo = t[std::size_t(j * tw + 2 * q)];
+          const std::uint32_t hi = 2 * q + 1 < tw ? t[std::size_t(j * tw + 2 * q + 1)] : 0;
+          tpairs[std::size_t(j * np + q)] = std::int32_t(lo | (hi << 16));
+        }
+      parallel_rows(oh, ow * tw * th / 16 + 1, [&](Index y0, Index y1) {
+        std::vector<std::int32_t> row(static_cast<std::size_t>(ow));
+        std::vector<const std::int16_t*> rows(static_cast<std::size_t>(th));
+        for (Index y = y0; y < y1; ++y) {
+          for (Index j = 0; j < th; ++j) rows[std::size_t(j)] = pairs.data() + 2 * (y + j) * w;
+          detail::ccorr_pairs_simd(rows.data(), tpairs.data(), np, th, ow, row.data());
+          double* a = acc.data() + y * ow;
+          for (Index x = 0; x < ow; ++x) a[x] += double(row[std::size_t(x)]);
+        }
+      });
+      return;
+    }
+  }
   parallel_rows(oh, ow * tw * th / 8 + 1, [&](Index y0, Index y1) {
     std::vector<A> row(static_cast<std::size_t>(ow));
     std::vector<const T*> rows(static_cast<std::size_t>(th));

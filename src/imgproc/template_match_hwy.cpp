@@ -81,6 +81,38 @@ void RowsF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n,
   }
 }
 
+void CcorrPairs(const std::int16_t* const* prows, const std::int32_t* tpairs, Index npairs,
+                Index th, Index n, std::int32_t* HWY_RESTRICT out) {
+  Index x = 0;
+#if HWY_TARGET != HWY_SCALAR  // 16-bit pairs need vectors of at least two 16-bit lanes
+  const hn::ScalableTag<int32_t> d32;
+  const hn::Repartition<int16_t, decltype(d32)> d16;
+  const Index L = Index(hn::Lanes(d32));
+  for (; x + L <= n; x += L) {
+    auto s0 = hn::Zero(d32), s1 = hn::Zero(d32);
+    for (Index j = 0; j < th; ++j) {
+      const std::int16_t* r = prows[j] + 2 * x;
+      const std::int32_t* tp = tpairs + j * npairs;
+      for (Index p = 0; p < npairs; ++p) {
+        const auto w = hn::BitCast(d16, hn::Set(d32, tp[p]));
+        s0 = hn::ReorderWidenMulAccumulate(d32, hn::LoadU(d16, r + 4 * p), w, s0, s1);
+      }
+    }
+    hn::StoreU(hn::RearrangeToOddPlusEven(s0, s1), d32, out + x);
+  }
+#endif
+  for (; x < n; ++x) {
+    std::int32_t acc = 0;
+    for (Index j = 0; j < th; ++j)
+      for (Index p = 0; p < npairs; ++p) {
+        const std::int32_t packed = tpairs[j * npairs + p];
+        const std::int32_t w0 = std::int16_t(packed & 0xffff), w1 = std::int16_t(packed >> 16);
+        acc += w0 * prows[j][2 * (x + 2 * p)] + w1 * prows[j][2 * (x + 2 * p) + 1];
+      }
+    out[x] = acc;
+  }
+}
+
 void CcorrU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n, int32_t* out) {
   RowsU8<false>(rows, t, tw, th, n, out);
 }
@@ -99,6 +131,11 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace vc::imgproc::detail {
+HWY_EXPORT(CcorrPairs);
+void ccorr_pairs_simd(const std::int16_t* const* prows, const std::int32_t* tpairs, Index npairs,
+                      Index th, Index n, std::int32_t* out) {
+  HWY_DYNAMIC_DISPATCH(CcorrPairs)(prows, tpairs, npairs, th, n, out);
+}
 HWY_EXPORT(CcorrU8);
 HWY_EXPORT(SadU8);
 HWY_EXPORT(CcorrF32);

@@ -37,6 +37,12 @@ inline void sad_rows_reference(const T* const* rows, const T* t, Index tw, Index
 
 void ccorr_rows_simd(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
                      std::int32_t* out);
+// The u8 ccorr with two template columns per multiply (16-bit pairs multiplied and added into
+// 32 bits, exact): prows[j] is image row y + j as pixel pairs, prows[j][2x] = I(x),
+// prows[j][2x + 1] = I(x + 1) (0 past the row's end); tpairs[j·npairs + p] packs template
+// weights 2p (low 16 bits) and 2p + 1 (high 16 bits, 0 past tw). out[x] as ccorr_rows.
+void ccorr_pairs_simd(const std::int16_t* const* prows, const std::int32_t* tpairs, Index npairs,
+                      Index th, Index n, std::int32_t* out);
 void ccorr_rows_simd(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out);
 void sad_rows_simd(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
                    std::int32_t* out);

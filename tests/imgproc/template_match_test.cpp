@@ -104,6 +104,24 @@ TEST(MatchTemplate, DirectEqualsFft) {
       EXPECT_NEAR(a.at(x, y), b.at(x, y), 1e-6 * std::abs(a.at(x, y)) + 1e-3);
 }
 
+// The u8 direct cross-correlation multiplies template columns in 16-bit pairs (the last one
+// alone when the width is odd): exact integers, so equal to the definition, odd and even widths.
+TEST(MatchTemplate, CCorrU8PairsDefinition) {
+  Image<u8> img = random_image<u8>(61, 23, 1, 29);
+  for (Index tw : {1, 2, 5, 8, 13}) {
+    Image<u8> tpl = cut(img, 7, 3, tw, 4);
+    Image<f32> s =
+        match_template<u8>(img.view(), tpl.view(), MatchMethod::CCorr, MatchPath::Direct);
+    for (Index y = 0; y < s.height(); ++y)
+      for (Index x = 0; x < s.width(); ++x) {
+        std::int64_t sum = 0;
+        for (Index j = 0; j < 4; ++j)
+          for (Index i = 0; i < tw; ++i) sum += int(img.at(x + i, y + j)) * int(tpl.at(i, j));
+        ASSERT_EQ(s.at(x, y), float(sum)) << tw << " " << x << " " << y;
+      }
+  }
+}
+
 TEST(MatchTemplate, SadDefinition) {
   Image<u8> img = random_image<u8>(30, 20, 1, 26);
   Image<u8> tpl = cut(img, 3, 4, 5, 6);
