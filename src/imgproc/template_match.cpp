@@ -102,6 +102,104 @@ double normalise_score(double num, double t, MatchMethod m) {
   return m != MatchMethod::SqDiffNormed ? 0 : 1;
 }
 
+// The per-position score from Σ T·I (num) and the window's per-channel sums Σ I and Σ I²
+// (exact integers for u8, however they were computed), as OpenCV's formulas.
+struct ScoreParams {
+  MatchMethod m;
+  bool coeff, normed;
+  int ch;
+  double n, tsum2, tnorm;
+  double tmean[4];
+};
+
+double score(const ScoreParams& p, double num, const double* wsum, const double* wsq) {
+  double wmean2 = 0, wsum2 = 0;
+  if (p.coeff) {
+    for (int c = 0; c < p.ch; ++c) {
+      const double t = wsum[c];
+      wmean2 += t * t;
+      num -= t * p.tmean[c];
+    }
+    wmean2 /= p.n;
+  }
+  if (p.normed || p.m == MatchMethod::SqDiff || p.m == MatchMethod::SqDiffNormed) {
+    for (int c = 0; c < p.ch; ++c) wsum2 += wsq[c];
+    if (p.m == MatchMethod::SqDiff || p.m == MatchMethod::SqDiffNormed)
+      num = std::max(wsum2 - 2 * num + p.tsum2, 0.0);
+  }
+  if (p.normed) {
+    const double diff2 = std::max(wsum2 - wmean2, 0.0);
+    const double t =
+        diff2 <= std::min(0.5, 10 * FLT_EPSILON * wsum2) ? 0 : std::sqrt(diff2) * p.tnorm;
+    num = normalise_score(num, t, p.m);
+  }
+  return num;
+}
+
+// u8, one channel, direct: everything per band of output rows, nothing image-sized but the
+// output. The band builds the 16-bit pixel pairs of its rows, slides column sums of I and I²
+// down the band and window sums along each row (exact integers, equal to the integral-image
+// differences), and turns each row of Σ T·I into scores at once.
+void match_u8_grey_direct(ImageView<const u8> image, const std::vector<u8>& t, Index tw, Index th,
+                          const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
+  const Index w = image.width(), ow = out.width(), oh = out.height(), np = (tw + 1) / 2;
+  std::vector<std::int32_t> tpairs(static_cast<std::size_t>(np * th));
+  for (Index j = 0; j < th; ++j)
+    for (Index q = 0; q < np; ++q) {
+      const std::uint32_t lo = t[std::size_t(j * tw + 2 * q)];
+      const std::uint32_t hi = 2 * q + 1 < tw ? t[std::size_t(j * tw + 2 * q + 1)] : 0;
+      tpairs[std::size_t(j * np + q)] = std::int32_t(lo | (hi << 16));
+    }
+  const Index grain = std::max<Index>(16, th);
+  parallel_for(0, oh, grain, [&](Index y0, Index y1) {
+    const Index rows_in = y1 - y0 + th - 1;
+    std::vector<std::int16_t> pairs(static_cast<std::size_t>(2 * w * rows_in));
+    for (Index r = 0; r < rows_in; ++r) {
+      const u8* src = image.row(y0 + r);
+      std::int16_t* q = pairs.data() + 2 * w * r;
+      for (Index x = 0; x < w; ++x) {
+        q[2 * x] = src[x];
+        q[2 * x + 1] = x + 1 < w ? src[x + 1] : 0;
+      }
+    }
+    std::vector<std::int64_t> col1(static_cast<std::size_t>(w), 0), col2(col1);
+    for (Index j = 0; j < th; ++j) {
+      const u8* src = image.row(y0 + j);
+      for (Index x = 0; x < w; ++x)
+        col1[std::size_t(x)] += src[x], col2[std::size_t(x)] += src[x] * src[x];
+    }
+    std::vector<std::int32_t> cc(static_cast<std::size_t>(ow));
+    std::vector<const std::int16_t*> rows(static_cast<std::size_t>(th));
+    for (Index y = y0; y < y1; ++y) {
+      if (y > y0) {  // slide the column sums down one row
+        const u8* old = image.row(y - 1);
+        const u8* add = image.row(y + th - 1);
+        for (Index x = 0; x < w; ++x) {
+          col1[std::size_t(x)] += add[x] - old[x];
+          col2[std::size_t(x)] += add[x] * add[x] - old[x] * old[x];
+        }
+      }
+      for (Index j = 0; j < th; ++j) rows[std::size_t(j)] = pairs.data() + 2 * w * (y - y0 + j);
+      detail::ccorr_pairs_simd(rows.data(), tpairs.data(), np, th, ow, cc.data());
+      float* o = out.row(y);
+      if (raw_ccorr) {
+        for (Index x = 0; x < ow; ++x) o[x] = float(double(cc[std::size_t(x)]));
+        continue;
+      }
+      std::int64_t s1 = 0, s2 = 0;
+      for (Index i = 0; i < tw; ++i) s1 += col1[std::size_t(i)], s2 += col2[std::size_t(i)];
+      for (Index x = 0; x < ow; ++x) {
+        if (x > 0) {
+          s1 += col1[std::size_t(x + tw - 1)] - col1[std::size_t(x - 1)];
+          s2 += col2[std::size_t(x + tw - 1)] - col2[std::size_t(x - 1)];
+        }
+        const double ws = double(s1), wq = double(s2);
+        o[x] = float(score(p, double(cc[std::size_t(x)]), &ws, &wq));
+      }
+    }
+  });
+}
+
 }  // namespace
 
 template <PixelType T>
@@ -130,24 +228,13 @@ Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, Ma
       !sad && (path == MatchPath::Fft ||
                (path == MatchPath::Auto && (!direct_ok || tw * th >= kMatchFftMinArea)));
 
-  std::vector<double> acc(static_cast<std::size_t>(ow * oh), 0.0);
-  double tsum[4] = {}, tsq[4] = {};
-  for (int c = 0; c < ch; ++c) {
-    const std::vector<T> ip = plane(image, c), tp = plane(templ, c);
-    for (T v : tp) tsum[c] += double(v), tsq[c] += double(v) * double(v);
-    if (use_fft)
-      accumulate_fft(ip, w, tp, tw, th, ow, oh, acc);
-    else
-      accumulate_direct(ip, w, tp, tw, th, ow, oh, sad, acc);
-  }
-
-  Image<f32> out(ow, oh, 1);
-  if (m == MatchMethod::CCorr || m == MatchMethod::Sad) {
-    for (Index y = 0; y < oh; ++y)
-      for (Index x = 0; x < ow; ++x) out.at(x, y) = float(acc[std::size_t(y * ow + x)]);
-    return out;
-  }
   // Template statistics as OpenCV's meanStdDev: per-channel mean and variance (clamped ≥ 0).
+  double tsum[4] = {}, tsq[4] = {};
+  std::vector<std::vector<T>> tplanes;
+  for (int c = 0; c < ch; ++c) {
+    tplanes.push_back(plane(templ, c));
+    for (T v : tplanes.back()) tsum[c] += double(v), tsq[c] += double(v) * double(v);
+  }
   double tmean[4] = {}, tvar = 0, tmean2 = 0;
   for (int c = 0; c < ch; ++c) {
     tmean[c] = tsum[c] / n;
@@ -157,39 +244,48 @@ Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, Ma
   const bool coeff = m == MatchMethod::CCoeff || m == MatchMethod::CCoeffNormed;
   const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
                       m == MatchMethod::CCoeffNormed;
+  const double tsum2 = (tvar + tmean2) * n;                            // Σ T²
+  const double tnorm = std::sqrt((coeff ? tvar : tvar + tmean2) * n);  // |T'| or |T|
+  ScoreParams sp{m, coeff, normed, ch, n, tsum2, tnorm, {}};
+  for (int c = 0; c < ch; ++c) sp.tmean[c] = tmean[c];
+
+  Image<f32> out(ow, oh, 1);
   if (m == MatchMethod::CCoeffNormed && tvar < DBL_EPSILON) {
     fill(out.view(), 1.0);
     return out;
   }
-  const double tsum2 = (tvar + tmean2) * n;                            // Σ T²
-  const double tnorm = std::sqrt((coeff ? tvar : tvar + tmean2) * n);  // |T'| or |T|
+  if constexpr (std::is_same_v<T, u8>) {
+    if (ch == 1 && !use_fft && !sad) {
+      match_u8_grey_direct(image, tplanes[0], tw, th, sp, m == MatchMethod::CCorr, out);
+      return out;
+    }
+  }
+
+  std::vector<double> acc(static_cast<std::size_t>(ow * oh), 0.0);
+  for (int c = 0; c < ch; ++c) {
+    const std::vector<T> ip = plane(image, c);
+    if (use_fft)
+      accumulate_fft(ip, w, tplanes[std::size_t(c)], tw, th, ow, oh, acc);
+    else
+      accumulate_direct(ip, w, tplanes[std::size_t(c)], tw, th, ow, oh, sad, acc);
+  }
+  if (m == MatchMethod::CCorr || m == MatchMethod::Sad) {
+    for (Index y = 0; y < oh; ++y)
+      for (Index x = 0; x < ow; ++x) out.at(x, y) = float(acc[std::size_t(y * ow + x)]);
+    return out;
+  }
   const SumTable<double> s = integral<double, T>(image);
   const SumTable<double> sq = integral_squared<T>(image);
   parallel_rows(oh, ow, [&](Index y0, Index y1) {
+    double ws[4] = {}, wq[4] = {};
     for (Index y = y0; y < y1; ++y)
       for (Index x = 0; x < ow; ++x) {
-        double num = acc[std::size_t(y * ow + x)];
-        double wmean2 = 0, wsum2 = 0;
-        if (coeff) {
-          for (int c = 0; c < ch; ++c) {
-            const double t = s.window_sum(x, y, tw, th, c);
-            wmean2 += t * t;
-            num -= t * tmean[c];
-          }
-          wmean2 /= n;
+        for (int c = 0; c < ch; ++c) {
+          if (coeff) ws[c] = s.window_sum(x, y, tw, th, c);
+          if (normed || m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed)
+            wq[c] = sq.window_sum(x, y, tw, th, c);
         }
-        if (normed || m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed) {
-          for (int c = 0; c < ch; ++c) wsum2 += sq.window_sum(x, y, tw, th, c);
-          if (m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed)
-            num = std::max(wsum2 - 2 * num + tsum2, 0.0);
-        }
-        if (normed) {
-          const double diff2 = std::max(wsum2 - wmean2, 0.0);
-          const double t =
-              diff2 <= std::min(0.5, 10 * FLT_EPSILON * wsum2) ? 0 : std::sqrt(diff2) * tnorm;
-          num = normalise_score(num, t, m);
-        }
-        out.at(x, y) = float(num);
+        out.at(x, y) = float(score(sp, acc[std::size_t(y * ow + x)], ws, wq));
       }
   });
   return out;

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "filter_test_util.hpp"
+#include "vc/core/parallel.hpp"
 #include "vc/imgproc/integral.hpp"
 
 namespace vc::imgproc {
@@ -120,6 +121,24 @@ TEST(MatchTemplate, CCorrU8PairsDefinition) {
         ASSERT_EQ(s.at(x, y), float(sum)) << tw << " " << x << " " << y;
       }
   }
+}
+
+// The u8 grey direct path works in bands of output rows (column and window sums slid down each
+// band): the same scores at 1 and 2 threads, and every method as OpenCV on a tall image (many
+// bands).
+TEST(MatchTemplate, U8GreyBandsAndThreads) {
+  Image<u8> img = random_image<u8>(45, 300, 1, 31);
+  Image<u8> tpl = cut(img, 10, 100, 7, 6);
+  for (MatchMethod m : {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
+                        MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+    set_threads(1);
+    Image<f32> a = match_template<u8>(img.view(), tpl.view(), m);
+    set_threads(2);
+    Image<f32> b = match_template<u8>(img.view(), tpl.view(), m);
+    EXPECT_TRUE(vc::test::same_pixels<f32>(a.view(), b.view())) << int(m);
+  }
+  set_threads(0);
+  expect_matches_opencv(img, tpl, MatchPath::Direct);
 }
 
 TEST(MatchTemplate, SadDefinition) {
