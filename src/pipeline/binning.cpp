@@ -10,7 +10,10 @@ using detail::kTileSize;
 void init_bins(detail::Frame& f, Index w, Index h) {
   f.tiles_x = int((w + kTileSize - 1) / kTileSize);
   f.tiles_y = int((h + kTileSize - 1) / kTileSize);
-  f.bins.assign(std::size_t(f.tiles_x * f.tiles_y), {});
+}
+
+void init_chunk_bins(const detail::Frame& f, detail::FrameChunk& c) {
+  c.bins.assign(std::size_t(f.tiles_x * f.tiles_y), {});
 }
 
 namespace {
@@ -26,8 +29,8 @@ bool tile_may_overlap(const detail::TriangleSetup& t, int x0, int y0, int x1, in
 }
 }  // namespace
 
-void bin_primitive(detail::Frame& f, std::uint32_t id, const detail::PixelRect& box,
-                   const detail::TriangleSetup* tri) {
+void bin_primitive(const detail::Frame& f, detail::FrameChunk& chunk, std::uint32_t id,
+                   const detail::PixelRect& box, const detail::TriangleSetup* tri) {
   if (box.empty()) return;
   const int tx0 = box.x0 / kTileSize, tx1 = box.x1 / kTileSize;
   const int ty0 = box.y0 / kTileSize, ty1 = box.y1 / kTileSize;
@@ -41,7 +44,7 @@ void bin_primitive(detail::Frame& f, std::uint32_t id, const detail::PixelRect& 
                   y1 = std::min(box.y1, ty * kTileSize + kTileSize - 1);
         if (!tile_may_overlap(*tri, x0, y0, x1, y1)) continue;
       }
-      f.bins[std::size_t(ty * f.tiles_x + tx)].push_back(id);
+      chunk.bins[std::size_t(ty * f.tiles_x + tx)].push_back(id);
     }
 }
 

@@ -1,5 +1,7 @@
 #include "vc/pipeline/draw.hpp"
 
+#include <atomic>
+
 namespace vc::pipeline::detail {
 
 void check_draw(const Framebuffer& fb, const DrawState& state, int varying_floats,
@@ -12,6 +14,17 @@ void check_draw(const Framebuffer& fb, const DrawState& state, int varying_float
   // Shaded vertices are held whole: bound the allocation.
   check_arg(vertex_count <= (std::size_t(1) << 31) / std::size_t(4 + varying_floats), op,
             "vertices", "too many vertices for one draw");
+}
+
+namespace {
+std::atomic<bool> g_reference{false};
+}
+
+void set_use_reference_rasteriser(bool on) {
+  g_reference.store(on);
+}
+bool use_reference_rasteriser() {
+  return g_reference.load();
 }
 
 RasterTargets make_targets(Framebuffer& fb) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "vc/core/parallel.hpp"
 #include "vc/pipeline/binning.hpp"
 #include "vc/pipeline/clip.hpp"
 #include "vc/pipeline/cull.hpp"
@@ -22,20 +23,27 @@ bool finite_position(const float* v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
 }
 
+// The window-space rectangle primitives may touch: framebuffer ∩ scissor.
+PixelRect frame_clip(const DrawState& s, Index w, Index h) {
+  PixelRect fb{0, 0, int(w) - 1, int(h) - 1};
+  if (s.scissor) {
+    const Rect& r = *s.scissor;
+    fb = intersect(fb, {int(std::clamp<Index>(r.x, -1, w)), int(std::clamp<Index>(r.y, -1, h)),
+                        int(std::clamp<Index>(r.x + r.width - 1, -1, w)),
+                        int(std::clamp<Index>(r.y + r.height - 1, -1, h))});
+  }
+  return fb;
+}
+
+// The front end of one chunk of primitives: writes into its own FrameChunk, reads only shared
+// immutable data, so chunks run in parallel.
 class FrontEnd {
  public:
-  FrontEnd(const DrawState& s, Index w, Index h, const VertexBuffer& vb, std::uint64_t flat,
-           Frame& f)
-      : s_(s), vb_(vb), flat_(flat), f_(f), n_(vb.varyings), stride_(vb.stride) {
+  FrontEnd(const DrawState& s, const VertexBuffer& vb, std::uint64_t flat, const Frame& frame,
+           FrameChunk& f)
+      : s_(s), vb_(vb), flat_(flat), frame_(frame), f_(f), n_(vb.varyings), stride_(vb.stride) {
     planes_ = make_clip_planes(s);
-    PixelRect fb{0, 0, int(w) - 1, int(h) - 1};
-    if (s.scissor) {
-      const Rect& r = *s.scissor;
-      fb = intersect(fb, {int(std::clamp<Index>(r.x, -1, w)), int(std::clamp<Index>(r.y, -1, h)),
-                          int(std::clamp<Index>(r.x + r.width - 1, -1, w)),
-                          int(std::clamp<Index>(r.y + r.height - 1, -1, h))});
-    }
-    f_.clip = fb;
+    const PixelRect fb = frame.clip;
     // Pixels whose centres lie inside the viewport: primitives are clipped to the view volume,
     // so nothing of a triangle or line is drawn outside it (the guard band is only a bound).
     const Viewport& v = s.viewport;
@@ -43,8 +51,7 @@ class FrontEnd {
                  int(std::ceil(v.x + v.width - 0.5f)) - 1,
                  int(std::ceil(v.y + v.height - 0.5f)) - 1};
     view_clip_ = intersect(fb, vp);
-    f_.varying_count = n_;
-    init_bins(f_, w, h);
+    init_chunk_bins(frame, f_);
     poly_.resize(std::size_t(kMaxClipVertices * stride_) * 3);
   }
 
@@ -117,13 +124,25 @@ class FrontEnd {
     const float* v0 = v[order[0]];
     const float* v1 = v[order[1]];
     const float* v2 = v[order[2]];
-    for (int i = 0; i < n_; ++i) f_.varyings.push_back(varying(v0, pv, i));
-    for (int i = 0; i < n_; ++i) f_.varyings.push_back(varying(v1, pv, i) - varying(v0, pv, i));
-    for (int i = 0; i < n_; ++i) f_.varyings.push_back(varying(v2, pv, i) - varying(v0, pv, i));
+    f_.varyings.resize(f_.varyings.size() + std::size_t(3 * n_));
+    float* out = f_.varyings.data() + t.varyings;
+    if (flat_ == 0) {
+      for (int i = 0; i < n_; ++i) {
+        out[i] = v0[4 + i];
+        out[n_ + i] = v1[4 + i] - v0[4 + i];
+        out[2 * n_ + i] = v2[4 + i] - v0[4 + i];
+      }
+    } else {
+      for (int i = 0; i < n_; ++i) {
+        out[i] = varying(v0, pv, i);
+        out[n_ + i] = varying(v1, pv, i) - varying(v0, pv, i);
+        out[2 * n_ + i] = varying(v2, pv, i) - varying(v0, pv, i);
+      }
+    }
     const auto id = std::uint32_t(f_.prims.size());
     f_.prims.push_back({PrimKind::Triangle, std::uint32_t(f_.triangles.size())});
     f_.triangles.push_back(t);
-    bin_primitive(f_, id, t.box, &f_.triangles.back());
+    bin_primitive(frame_, f_, id, t.box, &f_.triangles.back());
   }
 
   void clip_and_emit_line(const float* a, const float* b, const float* pv) {
@@ -163,7 +182,7 @@ class FrontEnd {
         int(std::floor(std::min(wa.x, wb.x) - pad)), int(std::floor(std::min(wa.y, wb.y) - pad)),
         int(std::ceil(std::max(wa.x, wb.x) + pad)), int(std::ceil(std::max(wa.y, wb.y) + pad))};
     // Wide lines may reach past the viewport (GL clips the line, not its width).
-    l.box = intersect(box, l.width > 1 ? f_.clip : view_clip_);
+    l.box = intersect(box, l.width > 1 ? frame_.clip : view_clip_);
     if (l.box.empty()) return;
     l.varyings = std::uint32_t(f_.varyings.size());
     for (int i = 0; i < n_; ++i) f_.varyings.push_back(varying(a, pv, i));
@@ -171,7 +190,7 @@ class FrontEnd {
     const auto id = std::uint32_t(f_.prims.size());
     f_.prims.push_back({PrimKind::Line, std::uint32_t(f_.lines.size())});
     f_.lines.push_back(l);
-    bin_primitive(f_, id, l.box, nullptr);
+    bin_primitive(frame_, f_, id, l.box, nullptr);
   }
 
   void emit_point(const float* v) {
@@ -184,7 +203,7 @@ class FrontEnd {
       if (!(p.x * v[0] + p.y * v[1] + p.z * v[2] + p.w * v[3] >= 0.f)) return;
     const WindowVertex wv = to_window(v, s_.viewport);
     PointSetup p;
-    p.box = intersect(point_square(wv.x, wv.y, s_.point_size), f_.clip);
+    p.box = intersect(point_square(wv.x, wv.y, s_.point_size), frame_.clip);
     if (p.box.empty()) return;
     p.z = wv.z;
     p.iw = wv.iw;
@@ -193,13 +212,14 @@ class FrontEnd {
     const auto id = std::uint32_t(f_.prims.size());
     f_.prims.push_back({PrimKind::Point, std::uint32_t(f_.points.size())});
     f_.points.push_back(p);
-    bin_primitive(f_, id, p.box, nullptr);
+    bin_primitive(frame_, f_, id, p.box, nullptr);
   }
 
   const DrawState& s_;
   const VertexBuffer& vb_;
   std::uint64_t flat_;
-  Frame& f_;
+  const Frame& frame_;
+  FrameChunk& f_;
   int n_, stride_;
   ClipPlanes planes_;
   PixelRect view_clip_;
@@ -211,21 +231,43 @@ class FrontEnd {
 void build_frame(const DrawState& state, Index fb_width, Index fb_height,
                  const VertexBuffer& vertices, const AssembledPrimitives& prims,
                  std::uint64_t flat_mask, Frame& frame) {
-  FrontEnd fe(state, fb_width, fb_height, vertices, flat_mask, frame);
+  frame.varying_count = vertices.varyings;
+  frame.clip = frame_clip(state, fb_width, fb_height);
+  init_bins(frame, fb_width, fb_height);
   const auto& ix = prims.indices;
-  switch (prims.kind) {
-    case PrimitiveClass::Triangles:
-      frame.triangles.reserve(ix.size() / 4);
-      for (std::size_t i = 0, k = 0; i + 4 <= ix.size(); i += 4, ++k)
-        fe.triangle(ix[i], ix[i + 1], ix[i + 2], ix[i + 3], prims.edge_flags[k]);
-      break;
-    case PrimitiveClass::Lines:
-      for (std::size_t i = 0; i + 2 <= ix.size(); i += 2) fe.line(ix[i], ix[i + 1]);
-      break;
-    case PrimitiveClass::Points:
-      for (auto i : ix) fe.point(i);
-      break;
-  }
+  const std::size_t per = prims.kind == PrimitiveClass::Triangles ? 4
+                          : prims.kind == PrimitiveClass::Lines   ? 2
+                                                                  : 1;
+  const std::size_t count = ix.size() / per;
+  // At most 64 chunks of at least 1024 primitives: the split depends on the count alone (and
+  // the bytes on neither, since tiles draw chunks in order).
+  const std::size_t chunk = std::max<std::size_t>(1024, (count + 63) / 64);
+  const std::size_t chunks = std::max<std::size_t>(1, (count + chunk - 1) / chunk);
+  frame.chunks.resize(chunks);
+  parallel_for(0, Index(chunks), 1, [&](Index b, Index e) {
+    for (Index c = b; c < e; ++c) {
+      FrameChunk& out = frame.chunks[std::size_t(c)];
+      FrontEnd fe(state, vertices, flat_mask, frame, out);
+      const std::size_t p0 = std::size_t(c) * chunk, p1 = std::min(count, p0 + chunk);
+      switch (prims.kind) {
+        case PrimitiveClass::Triangles:
+          out.triangles.reserve(p1 - p0);
+          out.prims.reserve(p1 - p0);
+          out.varyings.reserve((p1 - p0) * std::size_t(3 * vertices.varyings));
+          for (std::size_t k = p0; k < p1; ++k) {
+            const std::size_t i = 4 * k;
+            fe.triangle(ix[i], ix[i + 1], ix[i + 2], ix[i + 3], prims.edge_flags[k]);
+          }
+          break;
+        case PrimitiveClass::Lines:
+          for (std::size_t k = p0; k < p1; ++k) fe.line(ix[2 * k], ix[2 * k + 1]);
+          break;
+        case PrimitiveClass::Points:
+          for (std::size_t k = p0; k < p1; ++k) fe.point(ix[k]);
+          break;
+      }
+    }
+  });
 }
 
 }  // namespace vc::pipeline::detail

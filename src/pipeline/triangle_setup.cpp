@@ -61,6 +61,10 @@ bool setup_triangle(const WindowVertex v[3], float z_offset, const detail::Pixel
   t.box.y0 = int(std::max<std::int64_t>(clip.y0, first_centre_at_or_after(ymin)));
   t.box.y1 = int(std::min<std::int64_t>(clip.y1, last_centre_at_or_before(ymax)));
   if (t.box.empty()) return false;
+  // The int32 bound of rasterise.hpp (TileRasteriser::edges_fit_int32). W and H are below 2^25
+  // (guard band and framebuffer side), so the products fit in int64.
+  const std::int64_t bw = xmax - xmin, bh = ymax - ymin;
+  t.small = 2 * bw * bh + 512 * (bw + bh) < (std::int64_t(1) << 30);
   t.inv_area = float(1.0 / double(sum));
   t.z0 = v[0].z + z_offset;
   t.dz1 = (v[1].z + z_offset) - t.z0;

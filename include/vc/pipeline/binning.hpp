@@ -9,11 +9,14 @@
 
 namespace vc::pipeline {
 
+// Sets the frame's tile grid.
 void init_bins(detail::Frame& frame, Index fb_width, Index fb_height);
+// Gives a chunk one empty bin per tile of the frame.
+void init_chunk_bins(const detail::Frame& frame, detail::FrameChunk& chunk);
 
-// Appends primitive `id` with pixel box `box` to the bins it touches; `tri` (may be null) lets
-// tiles outside an edge be skipped.
-void bin_primitive(detail::Frame& frame, std::uint32_t id, const detail::PixelRect& box,
-                   const detail::TriangleSetup* tri);
+// Appends primitive `id` (of `chunk`) with pixel box `box` to the chunk's bins it touches;
+// `tri` (may be null) lets tiles outside an edge be skipped.
+void bin_primitive(const detail::Frame& frame, detail::FrameChunk& chunk, std::uint32_t id,
+                   const detail::PixelRect& box, const detail::TriangleSetup* tri);
 
 }  // namespace vc::pipeline

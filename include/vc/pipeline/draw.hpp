@@ -74,6 +74,12 @@ void rasterise_frame(const RasterJob<P>& job, CompareFunc df) {
 
 RasterTargets make_targets(Framebuffer& fb);
 
+// Test hook: when on, draws use the scalar reference loops of the rasteriser (and front end)
+// instead of the fast paths, so that tests can compare the two byte for byte. Off by default;
+// not meant for anything but tests.
+void set_use_reference_rasteriser(bool on);
+bool use_reference_rasteriser();
+
 template <class P, class V>
 void draw_indices(Framebuffer& fb, const DrawState& state, const P& program,
                   std::span<const V> vertices, std::span<const std::uint32_t> indices, bool indexed,
@@ -92,7 +98,7 @@ void draw_indices(Framebuffer& fb, const DrawState& state, const P& program,
   run_vertex_stage(program, vertices, uniforms, indexed ? &used : nullptr, vb);
   Frame frame;
   build_frame(state, fb.width(), fb.height(), vb, prims, flat_mask_of<P>(), frame);
-  if (frame.prims.empty()) return;
+  if (frame.empty()) return;
   RasterJob<P> job{program, uniforms, frame, state, make_targets(fb)};
   const bool depth_on = state.depth_test && fb.has_depth();
   job.depth_write = depth_on && state.depth_write;
@@ -101,6 +107,8 @@ void draw_indices(Framebuffer& fb, const DrawState& state, const P& program,
   const float f = std::clamp(state.viewport.far, 0.f, 1.f);
   job.z_lo = std::min(n, f);
   job.z_hi = std::max(n, f);
+  job.colour_path = choose_colour_path(job.targets, state);
+  job.reference = use_reference_rasteriser();
   rasterise_frame(job, depth_on ? state.depth_func : CompareFunc::Always);
 }
 

@@ -14,6 +14,7 @@
 // depth function and whether blending is on.
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "vc/pipeline/detail/frame.hpp"
@@ -36,6 +37,35 @@ struct RasterTargets {
   u16* overdraw = nullptr;
 };
 
+// How fragments reach the colour buffer. The two common cases get a straight-line path; each
+// computes exactly the same floats as write_colour's generic code, in the same order.
+enum class ColourPath {
+  Generic,
+  Rgba8Replace,   // one RGBA8 attachment, full colour mask, no blending
+  Rgba8SrcAlpha,  // the same with blending (SrcAlpha, OneMinusSrcAlpha, Add) for rgb and alpha
+};
+
+// Chooses the colour path for a draw (state already validated).
+inline ColourPath choose_colour_path(const RasterTargets& t, const DrawState& s) {
+  const auto& m = s.colour_mask;
+  if (t.colour_count != 1 || t.format[0] != ColourFormat::RGBA8 || !(m[0] && m[1] && m[2] && m[3]))
+    return ColourPath::Generic;
+  if (!s.blend.enabled) return ColourPath::Rgba8Replace;
+  const BlendState& b = s.blend;
+  if (b.src_rgb == BlendFactor::SrcAlpha && b.src_alpha == BlendFactor::SrcAlpha &&
+      b.dst_rgb == BlendFactor::OneMinusSrcAlpha && b.dst_alpha == BlendFactor::OneMinusSrcAlpha &&
+      b.equation_rgb == BlendEquation::Add && b.equation_alpha == BlendEquation::Add)
+    return ColourPath::Rgba8SrcAlpha;
+  return ColourPath::Generic;
+}
+
+// c / 255.f for every unorm8 value c (the destination of a blend), looked up instead of divided.
+inline const std::array<float, 256> kUnorm8ToFloat = [] {
+  std::array<float, 256> t{};
+  for (int i = 0; i < 256; ++i) t[std::size_t(i)] = float(i) / 255.f;
+  return t;
+}();
+
 template <class P>
 struct RasterJob {
   const P& program;
@@ -46,6 +76,8 @@ struct RasterJob {
   bool depth_write = false;
   bool stencil_on = false;
   float z_lo = 0.f, z_hi = 1.f;  // the depth range: fragment depth is clamped to it
+  ColourPath colour_path = ColourPath::Generic;
+  bool reference = false;  // draw with the scalar reference loops (tests hold the fast ones to it)
 };
 
 template <class P, CompareFunc DF, bool Blend>
@@ -59,22 +91,27 @@ class TileRasteriser {
 
   void run(int tile) const {
     const Frame& f = j_.frame;
-    const auto& bin = f.bins[std::size_t(tile)];
-    if (bin.empty()) return;
     const int tx = (tile % f.tiles_x) * kTileSize, ty = (tile / f.tiles_x) * kTileSize;
     const PixelRect tile_rect{tx, ty, tx + kTileSize - 1, ty + kTileSize - 1};
-    for (std::uint32_t id : bin) {
-      const PrimRef& p = f.prims[id];
-      switch (p.kind) {
-        case PrimKind::Triangle:
-          triangle(f.triangles[p.index], tile_rect);
-          break;
-        case PrimKind::Line:
-          line(f.lines[p.index], tile_rect);
-          break;
-        case PrimKind::Point:
-          point(f.points[p.index], tile_rect);
-          break;
+    for (const FrameChunk& c : f.chunks) {
+      const auto& bin = c.bins[std::size_t(tile)];
+      const float* vary = c.varyings.data();
+      for (std::uint32_t id : bin) {
+        const PrimRef& p = c.prims[id];
+        switch (p.kind) {
+          case PrimKind::Triangle:
+            if (j_.reference)
+              triangle(c.triangles[p.index], tile_rect, vary);
+            else
+              triangle_fast(c.triangles[p.index], tile_rect, vary);
+            break;
+          case PrimKind::Line:
+            line(c.lines[p.index], tile_rect, vary);
+            break;
+          case PrimKind::Point:
+            point(c.points[p.index], tile_rect, vary);
+            break;
+        }
       }
     }
   }
@@ -174,10 +211,10 @@ class TileRasteriser {
     shade(quad, 0, x, y, z, iw, front);
   }
 
-  void triangle(const TriangleSetup& t, const PixelRect& tile) const {
+  void triangle(const TriangleSetup& t, const PixelRect& tile, const float* vary) const {
     const PixelRect r = intersect(t.box, tile);
     if (r.empty()) return;
-    const float* vv = j_.frame.varyings.data() + t.varyings;
+    const float* vv = vary + t.varyings;
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
     for (int by = qy0; by <= r.y1; by += 8)
       for (int bx = qx0; bx <= r.x1; bx += 8) {
@@ -252,10 +289,186 @@ class TileRasteriser {
       if (mask & (1u << k)) shade(quad, k, qx + (k & 1), qy + (k >> 1), z[k], iw[k], t.front);
   }
 
-  void line(const LineSetup& l, const PixelRect& tile) const {
+  // ---- The fast paths. Each computes the same values as the reference code above (the same
+  // float operations in the same order; integer edge values are exact in either width), so
+  // the bytes are the same; tests/pipeline/fast_path_test.cpp holds them to it.
+
+  // unorm8_from_float without branches: max/min instead of the early returns (NaN -> 0).
+  static u8 unorm8_branchless(float c) {
+    const float x = c > 0.f ? c : 0.f;
+    const float y = x < 1.f ? x : 1.f;
+    return u8(int(y * 255.f + 0.5f));
+  }
+
+  void write_colour_fast(Index pix, const math::Vec4& c) const {
+    if (j_.colour_path == ColourPath::Generic) return write_colour(pix, c);
+    u8* d = t_.c8[0] + pix * 4;
+    if constexpr (Blend) {
+      // SrcAlpha, OneMinusSrcAlpha, Add: blend() with its factors and equation spelled out.
+      const math::Vec4 src = math::clamp(c, 0.f, 1.f);
+      const float fs = src.w, fd = 1.f - src.w;
+      const float* u = kUnorm8ToFloat.data();
+      const float o0 = src.x * fs + u[d[0]] * fd, o1 = src.y * fs + u[d[1]] * fd;
+      const float o2 = src.z * fs + u[d[2]] * fd, o3 = src.w * fs + u[d[3]] * fd;
+      d[0] = unorm8_branchless(o0);
+      d[1] = unorm8_branchless(o1);
+      d[2] = unorm8_branchless(o2);
+      d[3] = unorm8_branchless(o3);
+    } else {
+      d[0] = unorm8_branchless(c.x);
+      d[1] = unorm8_branchless(c.y);
+      d[2] = unorm8_branchless(c.z);
+      d[3] = unorm8_branchless(c.w);
+    }
+  }
+
+  // depth_stencil without a stencil buffer in use.
+  bool depth_only(Index pix, float z) const {
+    if constexpr (DF != CompareFunc::Always) {
+      if (!compare<DF>(z, t_.depth[pix])) return false;
+    }
+    if (j_.depth_write) t_.depth[pix] = z;
+    return true;
+  }
+
+  void shade_fast(const V* quad, int lane, int x, int y, float z, float iw, bool front) const {
+    FragmentContext<V> ctx;
+    ctx.quad = quad;
+    ctx.lane = lane;
+    ctx.frag_coord = {float(x) + 0.5f, float(y) + 0.5f, z, iw};
+    ctx.front_facing = front;
+    ctx.frag_depth = z;
+    math::Vec4 colour{0.f, 0.f, 0.f, 1.f};
+    const bool keep = j_.program.fragment(quad[lane], ctx, j_.uniforms, colour);
+    if constexpr (P::may_discard) {
+      if (!keep) return;
+    } else {
+      (void)keep;
+    }
+    const Index pix = Index(y) * t_.width + x;
+    if constexpr (!kEarlyZ) {
+      float zf = z;
+      if constexpr (P::writes_depth) zf = std::clamp(ctx.frag_depth, j_.z_lo, j_.z_hi);
+      if (!depth_stencil(pix, zf)) return;
+    }
+    write_colour_fast(pix, colour);
+  }
+
+  // Edge values in 32 bits. The loops evaluate E_i only at pixel centres within one pixel of
+  // the triangle's pixel box, so within W + 256 (x) and H + 256 (y) of every vertex, with W × H
+  // the fixed-point box of the vertices. With E_i(P) = dx (P.y - A.y) - dy (P.x - A.x) for a
+  // vertex A of the edge and |dx| <= W, |dy| <= H:
+  //   |E_i(P)| <= W (H + 256) + H (W + 256) = 2 W H + 256 (W + H),
+  // and the per-pixel steps are |a|·256 <= 256 H, |b|·256 <= 256 W. When
+  // 2 W H + 512 (W + H) < 2^30 every value and step fits in int32 with room to spare; larger
+  // triangles use int64 (the same loops).
+  static bool edges_fit_int32(const TriangleSetup& t) { return t.small; }
+
+  void triangle_fast(const TriangleSetup& t, const PixelRect& tile, const float* vary) const {
+    const PixelRect r = intersect(t.box, tile);
+    if (r.empty()) return;
+    if (edges_fit_int32(t))
+      triangle_blocks<std::int32_t>(t, r, vary + t.varyings);
+    else
+      triangle_blocks<std::int64_t>(t, r, vary + t.varyings);
+  }
+
+  template <class I>
+  void triangle_blocks(const TriangleSetup& t, const PixelRect& r, const float* vv) const {
+    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
+    I step_x[3], step_y[3], bias[3];
+    for (int i = 0; i < 3; ++i) {
+      step_x[i] = I(t.a[i] * kSubPixel);
+      step_y[i] = I(t.b[i] * kSubPixel);
+      bias[i] = I(t.bias[i]);
+    }
+    for (int by = qy0; by <= r.y1; by += 8)
+      for (int bx = qx0; bx <= r.x1; bx += 8) {
+        const int bx1 = std::min(bx + 7, r.x1), by1 = std::min(by + 7, r.y1);
+        bool full = true;
+        bool empty = false;
+        for (int i = 0; i < 3 && !empty; ++i) {
+          const std::int64_t hx = (t.a[i] >= 0 ? bx1 : bx) * kSubPixel + kSubPixel / 2;
+          const std::int64_t hy = (t.b[i] >= 0 ? by1 : by) * kSubPixel + kSubPixel / 2;
+          const std::int64_t lx = (t.a[i] >= 0 ? bx : bx1) * kSubPixel + kSubPixel / 2;
+          const std::int64_t ly = (t.b[i] >= 0 ? by : by1) * kSubPixel + kSubPixel / 2;
+          if (t.a[i] * hx + t.b[i] * hy + t.c[i] - t.bias[i] < 0) empty = true;
+          if (t.a[i] * lx + t.b[i] * ly + t.c[i] - t.bias[i] < 0) full = false;
+        }
+        if (empty) continue;
+        for (int qy = by; qy <= by1; qy += 2)
+          for (int qx = bx; qx <= bx1; qx += 2) {
+            I e[3][4];
+            const std::int64_t X = qx * kSubPixel + kSubPixel / 2,
+                               Y = qy * kSubPixel + kSubPixel / 2;
+            for (int i = 0; i < 3; ++i) {
+              const I e0 = I(t.a[i] * X + t.b[i] * Y + t.c[i]);
+              e[i][0] = e0;
+              e[i][1] = e0 + step_x[i];
+              e[i][2] = e0 + step_y[i];
+              e[i][3] = e0 + step_x[i] + step_y[i];
+            }
+            unsigned mask = 0;
+            for (int k = 0; k < 4; ++k) {
+              const int x = qx + (k & 1), y = qy + (k >> 1);
+              const bool in_rect = x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1;
+              const bool in_tri =
+                  full || ((e[0][k] - bias[0]) | (e[1][k] - bias[1]) | (e[2][k] - bias[2])) >= 0;
+              mask |= unsigned(in_rect && in_tri) << k;
+            }
+            if (mask) quad_fast<I>(t, vv, qx, qy, e, mask);
+          }
+      }
+  }
+
+  template <class I>
+  void quad_fast(const TriangleSetup& t, const float* vv, int qx, int qy, const I (&e)[3][4],
+                 unsigned mask) const {
+    float l0[4], l1[4], l2[4], z[4];
+    for (int k = 0; k < 4; ++k) {
+      l0[k] = float(e[0][k]) * t.inv_area;
+      l1[k] = float(e[1][k]) * t.inv_area;
+      l2[k] = float(e[2][k]) * t.inv_area;
+      z[k] = std::clamp(t.z0 + l1[k] * t.dz1 + l2[k] * t.dz2, j_.z_lo, j_.z_hi);
+    }
+    const Index row = Index(qy) * t_.width + qx;
+    auto pix_of = [&](int k) { return row + (k >> 1) * t_.width + (k & 1); };
+    if (t_.overdraw)
+      for (int k = 0; k < 4; ++k)
+        if (mask & (1u << k)) ++t_.overdraw[pix_of(k)];
+    if constexpr (kEarlyZ) {
+      if (j_.stencil_on) {
+        for (int k = 0; k < 4; ++k)
+          if ((mask & (1u << k)) && !depth_stencil(pix_of(k), z[k])) mask &= ~(1u << k);
+      } else {
+        for (int k = 0; k < 4; ++k)
+          if ((mask & (1u << k)) && !depth_only(pix_of(k), z[k])) mask &= ~(1u << k);
+      }
+      if (!mask) return;
+    }
+    V quad[4];
+    float iw[4], p1[4], p2[4];
+    for (int k = 0; k < 4; ++k) {
+      const float q0 = l0[k] * t.iw[0], q1 = l1[k] * t.iw[1], q2 = l2[k] * t.iw[2];
+      const float s = q0 + q1 + q2;
+      iw[k] = s;
+      p1[k] = q1 / s;
+      p2[k] = q2 / s;
+    }
+    if constexpr (N > 0) {
+      float out[4][N];
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
+      std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
+    }
+    for (int k = 0; k < 4; ++k)
+      if (mask & (1u << k)) shade_fast(quad, k, qx + (k & 1), qy + (k >> 1), z[k], iw[k], t.front);
+  }
+
+  void line(const LineSetup& l, const PixelRect& tile, const float* vary) const {
     const PixelRect r = intersect(l.box, tile);
     if (r.empty()) return;
-    const float* vv = j_.frame.varyings.data() + l.varyings;
+    const float* vv = vary + l.varyings;
     float v[N > 0 ? N : 1];
     gl_line(l.x0, l.y0, l.x1, l.y1, l.width, r.x0, r.x1, r.y0, r.y1, [&](int x, int y, float t) {
       const float z = std::clamp(l.z0 + t * (l.z1 - l.z0), j_.z_lo, j_.z_hi);
@@ -266,9 +479,9 @@ class TileRasteriser {
     });
   }
 
-  void point(const PointSetup& p, const PixelRect& tile) const {
+  void point(const PointSetup& p, const PixelRect& tile, const float* vary) const {
     const PixelRect r = intersect(p.box, tile);
-    const float* vv = j_.frame.varyings.data() + p.varyings;
+    const float* vv = vary + p.varyings;
     const float z = std::clamp(p.z, j_.z_lo, j_.z_hi);
     for (int y = r.y0; y <= r.y1; ++y)
       for (int x = r.x0; x <= r.x1; ++x) shade_single(vv, x, y, z, p.iw, true);

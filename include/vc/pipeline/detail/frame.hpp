@@ -40,6 +40,7 @@ struct TriangleSetup {
   float z0, dz1, dz2;  // window depth at vertex 0 (offset applied), z1 - z0, z2 - z0
   float iw[3];         // 1 / w_clip per vertex
   bool front;
+  bool small;              // edge values near the triangle fit in int32 (see rasterise.hpp)
   std::uint32_t varyings;  // offset into Frame::varyings: v0[n], v1 - v0[n], v2 - v0[n]
 };
 
@@ -65,17 +66,30 @@ struct PrimRef {
 
 inline constexpr int kTileSize = 64;
 
-// Everything the rasteriser needs for one draw; bins hold primitive ids in submission order.
-struct Frame {
-  int varying_count = 0;
+// The primitives of one run of consecutive input primitives, set up and binned by one task of
+// the front end; bins hold ids into this chunk's prims, in submission order.
+struct FrameChunk {
   std::vector<TriangleSetup> triangles;
   std::vector<LineSetup> lines;
   std::vector<PointSetup> points;
   std::vector<PrimRef> prims;
   std::vector<float> varyings;
+  std::vector<std::vector<std::uint32_t>> bins;  // tiles_x · tiles_y
+};
+
+// Everything the rasteriser needs for one draw. The front end cuts the primitive list into
+// chunks of consecutive primitives (a split that depends on the count only) and sets them up in
+// parallel; a tile draws chunk 0's bin, then chunk 1's, ..., which is submission order.
+struct Frame {
+  int varying_count = 0;
   int tiles_x = 0, tiles_y = 0;
-  std::vector<std::vector<std::uint32_t>> bins;
+  std::vector<FrameChunk> chunks;
   PixelRect clip;  // framebuffer ∩ scissor
+  bool empty() const {
+    for (const FrameChunk& c : chunks)
+      if (!c.prims.empty()) return false;
+    return true;
+  }
 };
 
 }  // namespace vc::pipeline::detail

@@ -1,0 +1,235 @@
+// The fast paths of the rasteriser and front end against the scalar reference loops
+// (detail::set_use_reference_rasteriser): the same frames, byte for byte, over random
+// triangles of every size (1 pixel to beyond the screen, so both the int32 and the int64 edge
+// paths run), crossing tile edges, in perspective, with every colour path (replace, the
+// SrcAlpha blend, other blends, colour masks, a float attachment), depth functions, stencil,
+// overdraw counting, a texture (derivatives of helper lanes) and a discarding program.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "programs.hpp"
+#include "vc/core/parallel.hpp"
+#include "vc/pipeline/triangle_setup.hpp"
+
+namespace vc::pipeline::test {
+namespace {
+
+struct TexVertex {
+  Vec4 position;
+  Vec4 colour;
+  Vec2 st;
+};
+
+struct TexUniforms {
+  const Texture2D* texture = nullptr;
+  Sampler sampler;
+};
+
+// Modulates colour by a trilinear texture lookup; discards texels whose red is below 0.1 when
+// kDiscard (late depth test).
+template <bool kDiscard>
+struct TexProgram {
+  using Uniforms = TexUniforms;
+  struct Varyings {
+    Vec4 colour;
+    Vec2 st;
+  };
+  static constexpr bool may_discard = kDiscard;
+  static constexpr bool writes_depth = false;
+  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
+    out.colour = v.colour;
+    out.st = v.st;
+    return v.position;
+  }
+  bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    const Vec4 t =
+        sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
+    colour = in.colour * t;
+    return !kDiscard || t.x >= 0.1f;
+  }
+};
+
+Texture2D checker_texture() {
+  Image<u8> img(64, 64, 4);
+  for (Index y = 0; y < 64; ++y)
+    for (Index x = 0; x < 64; ++x) {
+      img.at(x, y, 0) = u8((x * 4) ^ (y * 3));
+      img.at(x, y, 1) = u8(((x / 8 + y / 8) % 2) * 255);
+      img.at(x, y, 2) = u8(x * 4);
+      img.at(x, y, 3) = u8(128 + y);
+    }
+  Texture2D t = Texture2D::from_image(img.cview());
+  t.generate_mipmaps();
+  return t;
+}
+
+// Random triangles: many small ones, some large, a few far larger than the screen; w varies so
+// interpolation is perspective-correct, z spreads so depth tests both pass and fail.
+std::vector<TexVertex> random_triangles(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  std::vector<TexVertex> v;
+  for (int i = 0; i < count; ++i) {
+    const float r = u(rng);
+    const float size = r < 0.7f ? 0.01f + 0.05f * u(rng) : r < 0.95f ? 0.5f * u(rng) : 6.f;
+    const float cx = 2.4f * u(rng) - 1.2f, cy = 2.4f * u(rng) - 1.2f, cz = 1.8f * u(rng) - 0.9f;
+    for (int k = 0; k < 3; ++k) {
+      const float w = 0.5f + 2.f * u(rng);
+      const Vec4 p(cx + size * (u(rng) - 0.5f), cy + size * (u(rng) - 0.5f),
+                   cz + 0.2f * (u(rng) - 0.5f), 1.f);
+      v.push_back({Vec4(p.x * w, p.y * w, p.z * w, w),
+                   Vec4(u(rng), u(rng), u(rng), 0.2f + 0.8f * u(rng)),
+                   Vec2(4.f * u(rng) - 2.f, 4.f * u(rng) - 2.f)});
+    }
+  }
+  return v;
+}
+
+struct Bytes {
+  std::vector<u8> colour;
+  std::vector<float> colour32;
+  std::vector<float> depth;
+  std::vector<u8> stencil;
+  std::vector<u16> overdraw;
+  bool operator==(const Bytes& o) const {
+    const auto same_f = [](const std::vector<float>& a, const std::vector<float>& b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * 4) == 0;
+    };
+    return colour == o.colour && same_f(colour32, o.colour32) && same_f(depth, o.depth) &&
+           stencil == o.stencil && overdraw == o.overdraw;
+  }
+};
+
+template <class P>
+Bytes render(const DrawState& s, bool float_attachment, bool overdraw, bool reference,
+             unsigned seed, int threads) {
+  detail::set_use_reference_rasteriser(reference);
+  set_threads(threads);
+  const int W = 301, H = 203;  // not multiples of the tile size
+  FramebufferDesc desc{W, H};
+  if (float_attachment) desc.colour = {ColourFormat::RGBA8, ColourFormat::RGBA32F};
+  Framebuffer fb(desc);
+  fb.clear_colour({0.2f, 0.3f, 0.4f, 0.5f});
+  fb.enable_overdraw(overdraw);
+  const Texture2D tex = checker_texture();
+  TexUniforms u{&tex, {}};
+  u.sampler.min_filter = Filter::Linear;
+  const std::vector<TexVertex> v = random_triangles(seed, 1500);
+  draw(fb, s, P{}, std::span<const TexVertex>(v), u);
+  Bytes b;
+  b.colour.assign(fb.colour8(0), fb.colour8(0) + W * H * 4);
+  if (float_attachment) b.colour32.assign(fb.colour32(1), fb.colour32(1) + W * H * 4);
+  b.depth.assign(fb.depth(), fb.depth() + W * H);
+  b.stencil.assign(fb.stencil(), fb.stencil() + W * H);
+  if (overdraw) b.overdraw.assign(fb.overdraw(), fb.overdraw() + W * H);
+  detail::set_use_reference_rasteriser(false);
+  set_threads(0);
+  return b;
+}
+
+struct Case {
+  const char* name;
+  DrawState state;
+  bool float_attachment = false;
+  bool overdraw = false;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  DrawState base = full_viewport(301, 203);
+  c.push_back({"replace, no depth", base});
+  DrawState d = base;
+  d.depth_test = true;
+  for (CompareFunc f : {CompareFunc::Less, CompareFunc::LessEqual, CompareFunc::Greater,
+                        CompareFunc::NotEqual, CompareFunc::Always}) {
+    d.depth_func = f;
+    c.push_back({"depth", d});
+  }
+  d.depth_func = CompareFunc::Less;
+  d.depth_write = false;
+  c.push_back({"depth, no write", d});
+  d.depth_write = true;
+  DrawState b = d;
+  b.blend.enabled = true;
+  b.blend.src_rgb = b.blend.src_alpha = BlendFactor::SrcAlpha;
+  b.blend.dst_rgb = b.blend.dst_alpha = BlendFactor::OneMinusSrcAlpha;
+  c.push_back({"blend src alpha", b});
+  DrawState b2 = b;
+  b2.blend.dst_alpha = BlendFactor::One;
+  c.push_back({"blend other alpha", b2});
+  DrawState b3 = b;
+  b3.blend.equation_rgb = BlendEquation::ReverseSubtract;
+  c.push_back({"blend reverse subtract", b3});
+  DrawState m = d;
+  m.colour_mask = {true, false, true, true};
+  c.push_back({"colour mask", m});
+  DrawState st = d;
+  st.stencil.enabled = true;
+  st.stencil.func = CompareFunc::NotEqual;
+  st.stencil.ref = 3;
+  st.stencil.pass = StencilOp::IncrementWrap;
+  st.stencil.depth_fail = StencilOp::Invert;
+  c.push_back({"stencil", st});
+  c.push_back({"float attachment", b, true});
+  c.push_back({"overdraw", d, false, true});
+  DrawState sc = b;
+  sc.scissor = Rect{37, 21, 190, 130};
+  sc.cull = CullMode::Back;
+  c.push_back({"scissor and cull", sc});
+  return c;
+}
+
+TEST(FastPath, SameBytesAsReference) {
+  unsigned seed = 1;
+  for (const Case& k : cases()) {
+    SCOPED_TRACE(k.name);
+    const Bytes ref =
+        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
+    const Bytes fast1 =
+        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 1);
+    const Bytes fast2 =
+        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 2);
+    EXPECT_TRUE(ref == fast1);
+    EXPECT_TRUE(ref == fast2);
+    ++seed;
+  }
+}
+
+TEST(FastPath, DiscardingProgramSameBytesAsReference) {
+  for (const Case& k : cases()) {
+    SCOPED_TRACE(k.name);
+    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
+    const Bytes fast =
+        render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
+    EXPECT_TRUE(ref == fast);
+  }
+}
+
+// The scene really exercises both edge widths: a small triangle sets up with int32 edges, a
+// screen-sized one with int64.
+TEST(FastPath, BothEdgeWidthsOccur) {
+  const detail::PixelRect clip{0, 0, 1919, 1079};
+  detail::TriangleSetup t{};
+  const WindowVertex small[3] = {
+      {10.f, 10.f, 0.f, 1.f}, {40.f, 12.f, 0.f, 1.f}, {20.f, 50.f, 0.f, 1.f}};
+  ASSERT_TRUE(setup_triangle(small, 0.f, clip, t));
+  EXPECT_TRUE(t.small);
+  const WindowVertex big[3] = {
+      {0.f, 0.f, 0.f, 1.f}, {1920.f, 0.f, 0.f, 1.f}, {0.f, 1080.f, 0.f, 1.f}};
+  ASSERT_TRUE(setup_triangle(big, 0.f, clip, t));
+  EXPECT_FALSE(t.small);
+  // The bound itself: 2 W H + 512 (W + H) < 2^30 in 1/256 pixels, about 90 × 90 pixels.
+  const WindowVertex edge[3] = {{0.f, 0.f, 0.f, 1.f}, {85.f, 0.f, 0.f, 1.f}, {0.f, 85.f, 0.f, 1.f}};
+  ASSERT_TRUE(setup_triangle(edge, 0.f, clip, t));
+  EXPECT_TRUE(t.small);
+  const WindowVertex over[3] = {{0.f, 0.f, 0.f, 1.f}, {95.f, 0.f, 0.f, 1.f}, {0.f, 95.f, 0.f, 1.f}};
+  ASSERT_TRUE(setup_triangle(over, 0.f, clip, t));
+  EXPECT_FALSE(t.small);
+}
+
+}  // namespace
+}  // namespace vc::pipeline::test
