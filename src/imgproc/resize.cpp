@@ -23,6 +23,10 @@ struct Axis {
   std::vector<Index> start;  // first tap's source index (may be < 0 or beyond the edge)
   std::vector<float> wf;     // taps weights per output index
   std::vector<int> wi;       // the same in 11-bit fixed point
+  // For the SIMD one-channel u8 pass: start and weights as planar int32 arrays, and the
+  // outputs [gather_lo, gather_hi) whose 4 bytes from start lie inside a row of src_n.
+  std::vector<int32_t> start32, wplanar;
+  Index gather_lo = 0, gather_hi = 0;
 };
 
 // clamp_edges: OpenCV pins the position to the edge pixel (weight 0 on the neighbour) for
@@ -63,6 +67,24 @@ Axis make_axis(Index src_n, Index dst_n, Interpolation interp, bool clamp_edges)
     for (int t = 0; t < k; ++t) a.wi[std::size_t(d) * k + t] = saturate<s16>(w[t] * kCoefScale);
     a.start[std::size_t(d)] = s - (half - 1);
   }
+  if (k == 2 || k == 4) {
+    a.start32.resize(std::size_t(dst_n));
+    a.wplanar.resize(std::size_t(dst_n) * k);
+    auto fits = [&](Index d) {
+      return a.start[std::size_t(d)] >= 0 && a.start[std::size_t(d)] + 4 <= src_n;
+    };
+    Index lo = 0, hi = dst_n;
+    while (lo < hi && !fits(lo)) ++lo;
+    while (hi > lo && !fits(hi - 1)) --hi;
+    for (Index d = lo; d < hi; ++d)
+      if (!fits(d)) hi = lo;  // not one run: leave it all to the scalar pass
+    a.gather_lo = lo, a.gather_hi = hi;
+    for (Index d = 0; d < dst_n; ++d) {
+      a.start32[std::size_t(d)] = int32_t(std::clamp<Index>(a.start[std::size_t(d)], 0, src_n));
+      for (int t = 0; t < k; ++t)
+        a.wplanar[std::size_t(t) * dst_n + d] = a.wi[std::size_t(d) * k + t];
+    }
+  }
   return a;
 }
 
@@ -91,14 +113,14 @@ void horizontal(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) 
 // The same sums with the tap count and channel count known at compile time, so the tap
 // loop unrolls and the in-row case needs no clamping. Same order of additions.
 template <class T, class W, int K, int CH>
-void horizontal_fixed(const T* s, Index sw, const Axis& ax, Index dw, W* out) {
+void horizontal_fixed(const T* s, Index sw, const Axis& ax, Index d_begin, Index d_end, W* out) {
   const Index* start = ax.start.data();
   const W* wts;
   if constexpr (std::is_same_v<W, int>)
     wts = ax.wi.data();
   else
     wts = ax.wf.data();
-  for (Index d = 0; d < dw; ++d) {
+  for (Index d = d_begin; d < d_end; ++d) {
     const Index x0 = start[d];
     const W* w = wts + d * K;
     W* o = out + d * CH;
@@ -122,15 +144,27 @@ void horizontal_fixed(const T* s, Index sw, const Axis& ax, Index dw, W* out) {
 
 template <class T, class W, int K>
 void horizontal_k(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
+  if constexpr (std::is_same_v<T, u8> && (K == 2 || K == 4)) {
+    if (ch == 1) {
+      // SIMD gathers inside the row (resize_hwy.cpp), the scalar pass at both ends.
+      const Index lo = ax.gather_lo, hi = ax.gather_hi;
+      const int32_t* w[4] = {};
+      for (int t = 0; t < K; ++t) w[t] = ax.wplanar.data() + std::size_t(t) * dw;
+      horizontal_fixed<T, W, K, 1>(s, sw, ax, 0, lo, out);
+      detail::horizontal_u8_c1_row(s, ax.start32.data(), w, K, lo, hi, out);
+      horizontal_fixed<T, W, K, 1>(s, sw, ax, hi, dw, out);
+      return;
+    }
+  }
   switch (ch) {
     case 1:
-      return horizontal_fixed<T, W, K, 1>(s, sw, ax, dw, out);
+      return horizontal_fixed<T, W, K, 1>(s, sw, ax, 0, dw, out);
     case 2:
-      return horizontal_fixed<T, W, K, 2>(s, sw, ax, dw, out);
+      return horizontal_fixed<T, W, K, 2>(s, sw, ax, 0, dw, out);
     case 3:
-      return horizontal_fixed<T, W, K, 3>(s, sw, ax, dw, out);
+      return horizontal_fixed<T, W, K, 3>(s, sw, ax, 0, dw, out);
     default:
-      return horizontal_fixed<T, W, K, 4>(s, sw, ax, dw, out);
+      return horizontal_fixed<T, W, K, 4>(s, sw, ax, 0, dw, out);
   }
 }
 

@@ -90,6 +90,44 @@ void Area2x2U8(const u8* a, const u8* b, u8* d, Index dw, int ch) {
   }
 }
 
+// Horizontal pass of one-channel u8 with K = 2 or 4 taps: out[d] = sum over t of
+// s[x0[d] + t] w_t[d]. One 32-bit gather at byte offset x0[d] brings all four source
+// bytes of an output at once; the caller keeps x0[d] + 4 <= row length, so the gather
+// stays inside the row.
+template <int K>
+void HorizontalU8C1(const u8* s, const int32_t* x0, const int32_t* const* w, Index d0, Index d1,
+                    int32_t* out) {
+  Index d = d0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<int32_t> di;
+  const Index lanes = Index(hn::Lanes(di));
+  const auto mask = hn::Set(di, 0xFF);
+  const auto* base = reinterpret_cast<const int32_t*>(s);
+  for (; d + lanes <= d1; d += lanes) {
+    const auto v = hn::GatherOffset(di, base, hn::LoadU(di, x0 + d));
+    auto sum = hn::Mul(hn::And(v, mask), hn::LoadU(di, w[0] + d));
+    sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<8>(v), mask), hn::LoadU(di, w[1] + d)));
+    if constexpr (K == 4) {
+      sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<16>(v), mask), hn::LoadU(di, w[2] + d)));
+      sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<24>(v), mask), hn::LoadU(di, w[3] + d)));
+    }
+    hn::StoreU(sum, di, out + d);
+  }
+#endif
+  for (; d < d1; ++d) {
+    int32_t sum = 0;
+    for (int t = 0; t < K; ++t) sum += int32_t(s[x0[d] + t]) * w[t][d];
+    out[d] = sum;
+  }
+}
+void HorizontalU8C1Taps(const u8* s, const int32_t* x0, const int32_t* const* w, int taps, Index d0,
+                        Index d1, int32_t* out) {
+  if (taps == 2)
+    HorizontalU8C1<2>(s, x0, w, d0, d1, out);
+  else
+    HorizontalU8C1<4>(s, x0, w, d0, d1, out);
+}
+
 // 2-tap vertical pass: d = clamp((((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1 >> 16) + 2) >> 2).
 void Vertical2U8(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
   Index x = 0;
@@ -147,6 +185,11 @@ HWY_AFTER_NAMESPACE();
 namespace vc::imgproc::detail {
 HWY_EXPORT(Area2x2U8);
 HWY_EXPORT(Vertical2U8);
+HWY_EXPORT(HorizontalU8C1Taps);
+void horizontal_u8_c1_row(const u8* s, const int32_t* x0, const int32_t* const* w, int taps,
+                          Index d0, Index d1, int32_t* out) {
+  HWY_DYNAMIC_DISPATCH(HorizontalU8C1Taps)(s, x0, w, taps, d0, d1, out);
+}
 HWY_EXPORT(Vertical4FloatU8);
 void vertical2_u8_row(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
   HWY_DYNAMIC_DISPATCH(Vertical2U8)(r0, r1, b0, b1, n, d);

@@ -1,5 +1,7 @@
 #pragma once
 // Row kernels of resize with SIMD paths (resize_hwy.cpp). Private to vc::imgproc.
+#include <cstdint>
+
 #include "vc/core/pixel.hpp"
 
 namespace vc::imgproc::detail {
@@ -8,6 +10,12 @@ namespace vc::imgproc::detail {
 // dw pixels: d = (a0 + a1 + b0 + b1 + 2) >> 2 per channel, as cv::resize's INTER_AREA (and
 // INTER_LINEAR at exactly half size) rounds it. ch in 1..4.
 void area2x2_u8_row(const u8* a, const u8* b, u8* d, Index dw, int ch);
+
+// The horizontal pass of one-channel u8 with 2 or 4 taps over outputs [d0, d1):
+// out[d] = sum over t of s[x0[d] + t] × w[t][d] (weights planar, one array per tap).
+// Requires 0 <= x0[d] and x0[d] + 4 <= the row's length for every d in the range.
+void horizontal_u8_c1_row(const u8* s, const int32_t* x0, const int32_t* const* w, int taps,
+                          Index d0, Index d1, int32_t* out);
 
 // The 2-tap vertical pass of u8 resize from 11-bit horizontal sums r0, r1 and 11-bit
 // weights b0, b1 (cv::resize's bit-exact INTER_LINEAR): n values of

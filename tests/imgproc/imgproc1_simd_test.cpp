@@ -178,3 +178,22 @@ TEST(HistogramLanes, U8EqualsReferenceForEveryChannelCountAndBinning) {
       }
   });
 }
+
+TEST(ResizeSimd, OneChannelGathersAndVerticalPassesEqualOpenCvOnEveryTarget) {
+  // The u8 one-channel horizontal pass gathers 4 source bytes per output inside the row and
+  // falls back to the scalar pass near the ends; the vertical passes are SIMD with scalar
+  // tails. Odd sizes up and down, on every target, against cv::resize (bit-exact for u8).
+  auto img = random_image<u8>(203, 61, 1, 91);
+  const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {406, 122}, {150, 61}};
+  for_each_target([&] {
+    for (auto interp : {Interpolation::Linear, Interpolation::Cubic})
+      for (auto sz : sizes) {
+        auto ours = resize<u8>(img.cview(), sz, interp);
+        cv::Mat theirs;
+        cv::resize(as_mat(img), theirs, cv::Size(int(sz.width), int(sz.height)), 0, 0,
+                   vc::test1::cv_interp(interp));
+        EXPECT_EQ(cv::norm(as_mat(ours), theirs, cv::NORM_INF), 0)
+            << to_string(interp) << " " << sz.width << "x" << sz.height;
+      }
+  });
+}
