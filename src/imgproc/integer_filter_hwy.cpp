@@ -30,6 +30,10 @@ void IntFilterRow(const u8* const* rows, D* HWY_RESTRICT out, Index n, const Int
         acc = hn::Add(acc, v);
       else if (w == -1)
         acc = hn::Sub(acc, v);
+      else if (w == 2)
+        acc = hn::Add(acc, hn::Add(v, v));
+      else if (w == -2)
+        acc = hn::Sub(acc, hn::Add(v, v));
       else
         acc = hn::Add(acc, hn::Mul(v, hn::Set(d16, std::int16_t(w))));
     }
