@@ -35,6 +35,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # Library modules, in dependency order (see docs/architecture.md).
 add_subdirectory(src/core)
@@ -57,7 +58,6 @@ install(TARGETS vc_vc EXPORT viscompTargets)
 
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(nlohmann_json REQUIRED)
 add_subdirectory(tools/viscomp)
 
 if(VC_BUILD_TESTS)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# `viscomp render`: built-in shapes and a mesh file render to images of the asked size, the
+# `viscomp render`: built-in shapes, a mesh file and a scene file render to images of the asked size, the
 # depth picture is written, --bench prints its line; bad usage exits 2, a broken or missing
 # model exits 1 with one line on stderr and writes nothing.
 #   bash render.sh /path/to/viscomp /path/to/tests/data
 set -uo pipefail
-viscomp="$1"
+viscomp="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -36,6 +36,25 @@ grep -qE '^bench: render median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ runs=3 
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > "$work/tet.obj"
 "$viscomp" render "$work/tet.obj" -o "$work/tet.png" --size 50x40 2> "$work/err" || fail "obj: $(cat "$work/err")"
 
+# A scene file: its size and objects; a mesh path relative to the file's folder; --size wins.
+mkdir -p "$work/scenes/models"
+cp "$work/tet.obj" "$work/scenes/models/tet.obj"
+cat > "$work/scenes/two.json" <<'JSON'
+{ "render": {"size": [72, 40], "samples": 4},
+  "lights": [{"position": [1, 2, 3, 0], "colour": [1, 0.9, 0.8]}],
+  "objects": [
+    {"shape": "sphere", "material": {"diffuse": [0.9, 0.2, 0.1]}, "transform": [{"translate": [-1.2, 0, 0]}]},
+    {"mesh": "models/tet.obj", "transform": [{"translate": [1, 0, 0]}, {"rotate": [30, 0, 1, 0]}, {"scale": 1.5}]}
+  ] }
+JSON
+(cd / && "$viscomp" render "$work/scenes/two.json" -o "$work/two.png" 2> "$work/err") || fail "scene: $(cat "$work/err")"
+[ "$(png_size "$work/two.png" 2>/dev/null)" = "72x40" ] || fail "scene size $(png_size "$work/two.png")"
+"$viscomp" render "$work/scenes/two.json" -o "$work/two.png" --size 30x20 --shading flat 2> "$work/err" || fail "scene --size: $(cat "$work/err")"
+[ "$(png_size "$work/two.png" 2>/dev/null)" = "30x20" ] || fail "scene --size gives $(png_size "$work/two.png")"
+printf '{"objects": [{"shape": "cube", "materail": {}}]}' > "$work/typo.json"
+printf '{"objects": [{"mesh": "nowhere.obj"}]}' > "$work/nomesh.json"
+printf '{"objects": [' > "$work/cut.json"
+
 # Bad usage: exit 2, nothing written.
 expect_exit() {
   local code="$1"; shift
@@ -61,6 +80,11 @@ expect_exit 1 render "$work/missing.obj" -o "$work/bad.png"
 printf 'ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nend_header\n' > "$work/huge.ply"
 expect_exit 1 render "$work/huge.ply" -o "$work/bad.png"
 expect_exit 1 render "$work/scene.json" -o "$work/bad.png"
+expect_exit 1 render "$work/typo.json" -o "$work/bad.png"
+expect_exit 1 render "$work/nomesh.json" -o "$work/bad.png"
+expect_exit 1 render "$work/cut.json" -o "$work/bad.png"
+grep -q 'objects\[0\].materail' <("$viscomp" render "$work/typo.json" -o "$work/bad.png" 2>&1) \
+  || fail "the typo's JSON path is not named"
 
 [ "$failures" = 0 ] && echo "render: all passed"
 exit $((failures > 0))

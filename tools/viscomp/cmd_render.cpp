@@ -1,5 +1,6 @@
-// viscomp render MODEL|SHAPE -o OUT.png: one mesh through vc::gl (fixed-function OpenGL 1.x on
-// the software pipeline), with gluLookAt/gluPerspective cameras, GL lights and materials.
+// viscomp render MODEL|SHAPE|SCENE.json -o OUT.png: a mesh, a built-in shape or a scene file
+// through vc::scene and vc::gl (fixed-function OpenGL 1.x on the software pipeline), with
+// gluLookAt/gluPerspective cameras, GL lights and materials.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -8,15 +9,16 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "render_model.hpp"
 #include "vc/core/error.hpp"
 #include "vc/io/mesh_io.hpp"
+#include "vc/scene/renderer.hpp"
+#include "vc/scene/scene_file.hpp"
 #include "vc/shapes/shapes.hpp"
 
 namespace vc::cli {
 namespace {
 
-struct RenderOptions {
+struct RenderArgs {
   std::string model, out, size = "800x600", background, eye, center, up, depth_out;
   std::string ambient, diffuse, specular, global_ambient, shading = "gouraud";
   std::vector<std::string> lights, light_colours;
@@ -57,75 +59,98 @@ std::optional<math::Vec4> colour4(const std::string& t, const char* option) {
   return math::Vec4(*v, 1.f);
 }
 
+bool is_scene_file(const std::string& name) {
+  std::string ext = std::filesystem::path(name).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json";
+}
+
 mesh::PolygonMesh load_model(const std::string& name) {
   for (std::string_view s : shapes::shape_names())
     if (name == s) return shapes::solid_by_name(name);
   std::string ext = std::filesystem::path(name).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".json")
-    throw Error(ErrorCode::Unsupported, "render", name, "scene files are not supported yet");
   if (ext != ".obj" && ext != ".ply" && ext != ".stl" && !std::filesystem::exists(name))
-    throw UsageError(fmt::format("'{}' is neither a built-in shape ({}) nor a mesh file", name,
-                                 fmt::join(shapes::shape_names(), ", ")));
+    throw UsageError(fmt::format("'{}' is neither a built-in shape ({}), a mesh file nor a scene",
+                                 name, fmt::join(shapes::shape_names(), ", ")));
   return io::read_mesh(name).mesh;
 }
 
-RenderSettings settings(const RenderOptions& o) {
-  RenderSettings s;
+scene::RenderOptions size_option(const std::string& size, scene::RenderOptions o) {
   long w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(o.size.c_str(), "%ld%c%ld%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 ||
+  if (std::sscanf(size.c_str(), "%ld%c%ld%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 ||
       h < 1 || w > 16384 || h > 16384)
-    throw UsageError("--size: expected WxH with 1 <= W, H <= 16384, got '" + o.size + "'");
-  s.width = w;
-  s.height = h;
+    throw UsageError("--size: expected WxH with 1 <= W, H <= 16384, got '" + size + "'");
+  o.width = w;
+  o.height = h;
+  return o;
+}
+
+// The command line's options over a scene (from a file, or one object): each option given
+// replaces what the scene says; the others leave it as it is.
+void apply_options(const RenderArgs& o, const CLI::App& app, scene::Scene& s,
+                   scene::RenderOptions& r) {
+  auto given = [&](const char* name) { return app.count(name) > 0; };
+  if (given("--size")) r = size_option(o.size, r);
   if (auto b = vec3(o.background, "--background")) s.background = *b;
-  s.eye = vec3(o.eye, "--eye");
-  s.center = vec3(o.center, "--center");
-  s.up = vec3(o.up, "--up");
+  scene::Camera& c = s.camera;
+  if (auto v = vec3(o.eye, "--eye")) c.eye = v;
+  if (auto v = vec3(o.center, "--center")) c.center = v;
+  if (auto v = vec3(o.up, "--up")) c.up = v;
   if (o.fov) {
     if (!(*o.fov > 0.f && *o.fov < 180.f)) throw UsageError("--fov: must be in (0, 180)");
-    s.fov_deg = *o.fov;
+    c.fov_deg = *o.fov;
   }
-  s.near = o.near;
-  s.far = o.far;
-  if (o.ortho && !(*o.ortho > 0.f)) throw UsageError("--ortho: must be > 0");
-  s.ortho_half_height = o.ortho;
+  if (o.near) c.near = o.near;
+  if (o.far) c.far = o.far;
+  if (o.ortho) {
+    if (!(*o.ortho > 0.f)) throw UsageError("--ortho: must be > 0");
+    c.ortho_half_height = o.ortho;
+  }
   if (o.lights.size() > 8) throw UsageError("--light: at most 8 lights");
-  // --light-colour applies to the --light before it: CLI11 keeps each list in order, so the
-  // k-th colour belongs to the light it followed (see the parse callback below).
-  for (const std::string& l : o.lights) {
-    const auto v = floats(l, 4, "--light");
-    s.lights.push_back({math::Vec4(v[0], v[1], v[2], v[3]), math::Vec3(1.f)});
+  if (!o.lights.empty()) {
+    s.lights.clear();
+    for (const std::string& l : o.lights) {
+      const auto v = floats(l, 4, "--light");
+      scene::Light light;
+      light.position = math::Vec4(v[0], v[1], v[2], v[3]);
+      s.lights.push_back(light);
+    }
   }
-  s.ambient = colour4(o.ambient, "--ambient");
-  s.diffuse = colour4(o.diffuse, "--diffuse");
-  s.specular = colour4(o.specular, "--specular");
-  s.global_ambient = colour4(o.global_ambient, "--global-ambient");
   if (o.shininess && !(*o.shininess >= 0.f && *o.shininess <= 128.f))
     throw UsageError("--shininess: must be in [0, 128] (GL's range)");
-  s.shininess = o.shininess;
-  s.shading = o.shading == "flat"    ? gl::ShadeModel::Flat
-              : o.shading == "phong" ? gl::ShadeModel::Phong
-              : o.shading == "blinn" ? gl::ShadeModel::BlinnPhong
-                                     : gl::ShadeModel::Smooth;
-  s.lighting = !o.no_lighting;
-  s.wireframe = o.wireframe;
-  s.cull = !o.no_cull;
-  s.samples = o.samples;
-  return s;
+  // Material options apply to every object (and replace the materials of an OBJ's MTL).
+  for (scene::Object& obj : s.objects) {
+    const bool any = !o.ambient.empty() || !o.diffuse.empty() || !o.specular.empty() || o.shininess;
+    if (any) obj.ranges.clear();
+    if (auto v = colour4(o.ambient, "--ambient")) obj.material.ambient = *v;
+    if (auto v = colour4(o.diffuse, "--diffuse")) obj.material.diffuse = *v;
+    if (auto v = colour4(o.specular, "--specular")) obj.material.specular = *v;
+    if (o.shininess) obj.material.shininess = *o.shininess;
+  }
+  if (auto v = colour4(o.global_ambient, "--global-ambient")) s.global_ambient = *v;
+  if (given("--shading"))
+    r.shading = o.shading == "flat"    ? gl::ShadeModel::Flat
+                : o.shading == "phong" ? gl::ShadeModel::Phong
+                : o.shading == "blinn" ? gl::ShadeModel::BlinnPhong
+                                       : gl::ShadeModel::Smooth;
+  if (o.no_lighting) r.lighting = false;
+  if (o.wireframe) r.wireframe = true;
+  if (o.no_cull) r.cull = false;
+  if (given("--samples")) r.samples = o.samples;
 }
 
 const bool registered = register_command(
     {"render",
-     "Render a mesh file (OBJ, PLY, STL) or a built-in shape with fixed-function OpenGL 1.x "
-     "lighting",
+     "Render a mesh file (OBJ, PLY, STL), a built-in shape or a scene file (JSON, see "
+     "docs/scene.md) with fixed-function OpenGL 1.x lighting",
      "viscomp render teapot -o teapot.png --shading phong --specular 1,1,1 --shininess 40",
      [](CLI::App& app) -> Runner {
-       auto o = std::make_shared<RenderOptions>();
+       auto o = std::make_shared<RenderArgs>();
        app.add_option("MODEL", o->model,
-                      "Mesh file (.obj .ply .stl) or shape: teapot sphere torus cube cone "
-                      "cylinder tetrahedron octahedron dodecahedron icosahedron")
+                      "Mesh file (.obj .ply .stl), scene file (.json) or shape: teapot sphere "
+                      "torus cube cone cylinder tetrahedron octahedron dodecahedron icosahedron")
            ->required();
        app.add_option("-o,--output", o->out, "Output image (PNG unless the extension says)")
            ->required();
@@ -163,7 +188,20 @@ const bool registered = register_command(
        CLI::App* parsed = &app;
        return [o, parsed, light_opt, colour_opt] {
          apply_common_options(o->common);
-         RenderSettings s = settings(*o);
+         scene::Scene sc;
+         scene::RenderOptions ro;
+         if (is_scene_file(o->model)) {
+           scene::SceneFile f = scene::read_scene(o->model);
+           sc = std::move(f.scene);
+           ro = f.options;
+         } else {
+           ro = size_option(o->size, ro);
+           scene::Object obj;
+           obj.name = o->model;
+           obj.mesh = load_model(o->model);
+           sc.objects.push_back(std::move(obj));
+         }
+         apply_options(*o, *parsed, sc, ro);
          // Pair each --light-colour with the --light given before it.
          int light = -1;
          std::size_t colour = 0;
@@ -172,16 +210,14 @@ const bool registered = register_command(
              ++light;
            } else if (opt == colour_opt) {
              if (light < 0) throw UsageError("--light-colour must follow a --light");
-             s.lights[std::size_t(light)].colour =
-                 *vec3(o->light_colours.at(colour++), "--light-colour");
+             const math::Vec4 c(*vec3(o->light_colours.at(colour++), "--light-colour"), 1.f);
+             sc.lights[std::size_t(light)].diffuse = sc.lights[std::size_t(light)].specular = c;
            }
          }
-         const mesh::PolygonMesh model = load_model(o->model);
-         const GlMesh m = gl_mesh(model, s.shading == gl::ShadeModel::Flat);
-         ModelRenderer r(m, s);
+         scene::Renderer r(sc, ro);
          run_timed(
              "render", o->common, [&] { r.draw(); },
-             fmt::format("triangles={}", m.triangle_count()));
+             fmt::format("triangles={}", r.triangle_count()));
          write_output(o->out, AnyImage(r.colour()));
          if (!o->depth_out.empty()) write_output(o->depth_out, AnyImage(r.depth_picture()));
        };

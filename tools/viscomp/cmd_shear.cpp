@@ -4,30 +4,13 @@
 
 namespace vc::cli {
 namespace {
-struct Options : ip1::IoOptions {
-  double kx = 0, ky = 0;
-  std::string interp = "linear", border = "constant";
-};
-const bool registered = register_command(
-    {"shear", "Shear: x' = x + kx y, y' = ky x + y (output grown to fit)",
-     "viscomp shear in.png out.png --kx 0.3", [](CLI::App& app) -> Runner {
-       auto o = std::make_shared<Options>();
-       ip1::add_io(app, *o);
-       app.add_option("--kx", o->kx, "Horizontal shear A")->required();
-       app.add_option("--ky", o->ky, "Vertical shear B (default 0)");
-       app.add_option("--interp", o->interp, "nearest, linear (default), cubic, lanczos");
-       app.add_option("--border", o->border, "Border mode (default constant)");
-       return [o] {
-         imgproc::WarpOptions wo;
-         wo.interp = ip1::parse_interp_option(o->interp);
-         wo.border = ip1::parse_border_option(o->border);
-         ip1::run_image_command("shear", *o, [&](const AnyImage& img) {
-           return ip1::apply_typed("shear", img, [&](auto v) {
-             using T = typename decltype(v)::element_type;
-             return imgproc::shear<T>(v, o->kx, o->ky, wo);
-           });
-         });
-       };
-     }});
+const bool registered = ip1::register_warp_command(
+    "shear", "Shear: x' = x + kx y, y' = ky x + y (output grown to fit)",
+    "viscomp shear in.png out.png --kx 0.3", {"--kx", "Horizontal shear A", true},
+    {"--ky", "Vertical shear B (default 0)", false},
+    [](auto v, double kx, double ky, const imgproc::WarpOptions& wo) {
+      using T = typename decltype(v)::element_type;
+      return imgproc::shear<T>(v, kx, ky, wo);
+    });
 }  // namespace
 }  // namespace vc::cli

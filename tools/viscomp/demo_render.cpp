@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include "demo.hpp"
-#include "render_model.hpp"
 #include "vc/gl/context.hpp"
+#include "vc/io/image_io.hpp"
+#include "vc/scene/renderer.hpp"
+#include "vc/scene/scene_file.hpp"
 #include "vc/shapes/shapes.hpp"
 #if __has_include("vc/glu/tessellator.hpp")
 #include "vc/glu/tessellator.hpp"
@@ -15,28 +17,64 @@
 namespace vc::cli {
 namespace {
 
-RenderSettings teapot_settings(gl::ShadeModel shading) {
-  RenderSettings s;
-  s.width = 320;
-  s.height = 240;
+// The gallery's teapot: copper, lit by a white key light and a dim blue fill light.
+scene::Scene teapot_scene(const mesh::PolygonMesh& m, const math::Vec4& diffuse) {
+  scene::Scene s;
   s.background = math::Vec3(0.12f, 0.12f, 0.15f);
-  s.shading = shading;
-  s.cull = false;  // the teapot is open (its lid rests on the rim): both sides show
-  s.diffuse = math::Vec4(0.75f, 0.45f, 0.2f, 1.f);
-  s.specular = math::Vec4(0.8f, 0.8f, 0.8f, 1.f);
-  s.shininess = 24.f;
-  s.samples = 4;
-  s.lights = {{math::Vec4(2.f, 3.f, 4.f, 0.f), math::Vec3(1.f)},
-              {math::Vec4(-3.f, 1.f, -1.f, 0.f), math::Vec3(0.25f, 0.3f, 0.45f)}};
+  scene::Object o;
+  o.mesh = m;
+  o.material.diffuse = diffuse;
+  o.material.specular = math::Vec4(0.8f, 0.8f, 0.8f, 1.f);
+  o.material.shininess = 24.f;
+  s.objects.push_back(std::move(o));
+  scene::Light key, fill;
+  key.position = math::Vec4(2.f, 3.f, 4.f, 0.f);
+  fill.position = math::Vec4(-3.f, 1.f, -1.f, 0.f);
+  fill.diffuse = fill.specular = math::Vec4(0.25f, 0.3f, 0.45f, 1.f);
+  s.lights = {key, fill};
   return s;
 }
 
-Image<u8> render(const mesh::PolygonMesh& m, const RenderSettings& s, bool depth = false) {
-  const GlMesh g = gl_mesh(m, s.shading == gl::ShadeModel::Flat);
-  ModelRenderer r(g, s);
+scene::RenderOptions options(gl::ShadeModel shading, Index w = 320, Index h = 240) {
+  scene::RenderOptions o;
+  o.width = w;
+  o.height = h;
+  o.shading = shading;
+  o.cull = false;  // the teapot is open (its lid rests on the rim): both sides show
+  o.samples = 4;
+  return o;
+}
+
+Image<u8> draw(const scene::Scene& sc, const scene::RenderOptions& o, bool depth = false) {
+  scene::Renderer r(sc, o);
   r.draw();
   return depth ? r.depth_picture() : r.colour();
 }
+
+// A scene file, as `viscomp render still_life.json -o out.png` reads it (docs/scene.md).
+constexpr const char* kStillLife = R"({
+  "camera": {"eye": [3.2, 2.4, 5.0], "center": [0, 0.35, 0], "fov": 40},
+  "background": [0.1, 0.11, 0.14],
+  "render": {"size": [480, 320], "shading": "phong", "samples": 4},
+  "lights": [
+    {"position": [3, 5, 4, 1], "colour": [1, 0.95, 0.85]},
+    {"position": [-4, 2, -1, 0], "colour": [0.2, 0.25, 0.4]}
+  ],
+  "objects": [
+    {"name": "table", "shape": "cube",
+     "material": {"diffuse": [0.45, 0.32, 0.2], "specular": [0.1, 0.1, 0.1], "shininess": 8},
+     "transform": [{"translate": [0, -0.55, 0]}, {"scale": [3.2, 0.1, 2.2]}]},
+    {"name": "teapot", "shape": "teapot",
+     "material": {"diffuse": [0.75, 0.45, 0.2], "specular": [0.9, 0.9, 0.9], "shininess": 40},
+     "transform": [{"translate": [-0.5, 0.0, 0]}, {"rotate": [-30, 0, 1, 0]}, {"scale": 0.55}]},
+    {"name": "ball", "shape": "sphere",
+     "material": {"diffuse": [0.2, 0.45, 0.8], "specular": [1, 1, 1], "shininess": 90},
+     "transform": [{"translate": [1.1, -0.15, 0.6]}, {"scale": 0.35}]},
+    {"name": "gem", "shape": "icosahedron",
+     "material": {"diffuse": [0.3, 0.75, 0.4], "specular": [0.6, 0.6, 0.6], "shininess": 30},
+     "transform": [{"translate": [0.9, -0.2, -0.7]}, {"rotate": [20, 1, 0, 1]}, {"scale": 0.3}]}
+  ]
+})";
 
 #ifdef VC_DEMO_HAS_TESSELLATOR
 // A concave outline (a "C" shape) with a square hole, tessellated with the odd winding rule and
@@ -77,34 +115,42 @@ Image<u8> tessellated_polygon() {
 const bool registered = register_demo_section(
     {"Rendering: fixed-function OpenGL (vc::gl)", 60, [](DemoGallery& g) {
        const mesh::PolygonMesh teapot = shapes::solid_teapot(1.f, 10);
-       const GlMesh tm = gl_mesh(teapot, false);
-       RenderSettings wire = teapot_settings(gl::ShadeModel::Smooth);
+       const math::Vec4 copper(0.75f, 0.45f, 0.2f, 1.f);
+       const scene::Scene pot = teapot_scene(teapot, copper);
+       scene::Scene wire_pot = teapot_scene(teapot, math::Vec4(0.9f, 0.9f, 0.8f, 1.f));
+       scene::RenderOptions wire = options(gl::ShadeModel::Smooth);
        wire.wireframe = true;
        wire.lighting = false;
-       wire.diffuse = math::Vec4(0.9f, 0.9f, 0.8f, 1.f);
        g.add("Teapot, wireframe (glPolygonMode GL_LINE)", "render_teapot_wire.png",
-             AnyImage(render(teapot, wire)), fmt::format("{} triangles", tm.triangle_count()));
+             AnyImage(draw(wire_pot, wire)),
+             fmt::format("{} triangles", scene::gl_mesh(teapot, false).triangle_count()));
        g.add("Teapot, flat shading (GL_FLAT, face normals)", "render_teapot_flat.png",
-             AnyImage(render(teapot, teapot_settings(gl::ShadeModel::Flat))),
-             "one lit colour per triangle");
+             AnyImage(draw(pot, options(gl::ShadeModel::Flat))), "one lit colour per triangle");
        g.add("Teapot, Gouraud shading (GL_SMOOTH)", "render_teapot_gouraud.png",
-             AnyImage(render(teapot, teapot_settings(gl::ShadeModel::Smooth))),
+             AnyImage(draw(pot, options(gl::ShadeModel::Smooth))),
              "GL 1.x lighting per vertex, colours interpolated");
        g.add("Teapot, Phong shading (per pixel)", "render_teapot_phong.png",
-             AnyImage(render(teapot, teapot_settings(gl::ShadeModel::Phong))),
+             AnyImage(draw(pot, options(gl::ShadeModel::Phong))),
              "the same lighting equation per fragment, reflection-vector highlights");
        g.add("Teapot, depth buffer", "render_teapot_depth.png",
-             AnyImage(render(teapot, teapot_settings(gl::ShadeModel::Smooth), true)),
+             AnyImage(draw(pot, options(gl::ShadeModel::Smooth), true)),
              "window z, nearest black, background white");
        const char* names[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
        for (const char* n : names) {
-         RenderSettings s = teapot_settings(gl::ShadeModel::Flat);
-         s.width = 200;
-         s.height = 200;
-         s.cull = true;
-         s.diffuse = math::Vec4(0.35f, 0.6f, 0.9f, 1.f);
+         const scene::Scene solid =
+             teapot_scene(shapes::solid_by_name(n), math::Vec4(0.35f, 0.6f, 0.9f, 1.f));
+         scene::RenderOptions o = options(gl::ShadeModel::Flat, 200, 200);
+         o.cull = true;
          g.add(fmt::format("Platonic solid: {}", n), fmt::format("render_{}.png", n),
-               AnyImage(render(shapes::solid_by_name(n), s)), "flat shaded, two lights");
+               AnyImage(draw(solid, o)), "flat shaded, two lights");
+       }
+       {
+         const scene::SceneFile f = scene::parse_scene(kStillLife, "still_life.json", ".");
+         io::write_file_atomic(g.out_dir() + "/still_life.json",
+                               std::as_bytes(std::span(std::string_view(kStillLife))));
+         g.add("A scene file: four objects, two lights (vc::scene)", "render_still_life.png",
+               AnyImage(draw(f.scene, f.options)),
+               "still_life.json: viscomp render still_life.json -o still_life.png");
        }
 #ifdef VC_DEMO_HAS_TESSELLATOR
        g.add("Concave polygon with a hole, tessellated (vc::glu)", "render_tessellated.png",

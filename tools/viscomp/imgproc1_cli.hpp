@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "vc/core/border.hpp"
 #include "vc/imgproc/interpolation.hpp"
+#include "vc/imgproc/warp.hpp"
 
 namespace vc::cli::ip1 {
 
@@ -99,6 +100,39 @@ inline Border parse_border_option(const std::string& name) {
     throw UsageError("unknown --border '" + name +
                      "' (constant|replicate|reflect|reflect101|wrap)");
   return *b;
+}
+
+// Registers a geometric-transform subcommand with two numbers (e.g. --kx/--ky, --dx/--dy),
+// --interp and --border: warp(view, a, b, options) makes the output image.
+struct NumberOption {
+  const char* flag;
+  const char* help;
+  bool required;
+};
+template <class Warp>
+bool register_warp_command(const char* name, const char* summary, const char* example,
+                           NumberOption a, NumberOption b, Warp warp) {
+  struct Options : IoOptions {
+    double a = 0, b = 0;
+    std::string interp = "linear", border = "constant";
+  };
+  return register_command(
+      {name, summary, example, [=](CLI::App& app) -> Runner {
+         auto o = std::make_shared<Options>();
+         add_io(app, *o);
+         app.add_option(a.flag, o->a, a.help)->required(a.required);
+         app.add_option(b.flag, o->b, b.help)->required(b.required);
+         app.add_option("--interp", o->interp, "nearest, linear (default), cubic, lanczos");
+         app.add_option("--border", o->border, "Border mode (default constant)");
+         return [o, name, warp] {
+           imgproc::WarpOptions wo;
+           wo.interp = parse_interp_option(o->interp);
+           wo.border = parse_border_option(o->border);
+           run_image_command(name, *o, [&](const AnyImage& img) {
+             return apply_typed(name, img, [&](auto v) { return warp(v, o->a, o->b, wo); });
+           });
+         };
+       }});
 }
 
 }  // namespace vc::cli::ip1
