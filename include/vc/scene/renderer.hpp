@@ -31,7 +31,8 @@ ResolvedCamera resolve_camera(const Scene& scene, float aspect);
 class Renderer {
  public:
   // Validates the scene and options (vc::Error naming "render" and the argument) and converts
-  // the meshes once; draw() may then be called many times (benchmarks).
+  // the meshes once; draw() may then be called many times (benchmarks). The renderer keeps a
+  // reference to the scene (for the model matrices): the scene must outlive it.
   Renderer(const Scene& scene, const RenderOptions& options);
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
