@@ -27,8 +27,10 @@ demo: build
 test: build
 	@scripts/run-tests.sh $(BUILD)
 
+# Mesa's one-off allocations are suppressed (tests/lsan.supp); UBSan stops at its first report.
 asan:
-	@$(MAKE) --no-print-directory test PRESET=asan BENCH=OFF
+	@LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(MAKE) --no-print-directory test PRESET=asan BENCH=OFF
 
 fuzz:
 	@scripts/run-fuzzers.sh $(FUZZ_SECONDS)

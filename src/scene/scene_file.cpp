@@ -182,7 +182,10 @@ math::Mat4 read_transform(const Reader& r, const Json& j, const std::string& p) 
       r.fail(
           q,
           "expected one of {\"translate\": …}, {\"rotate\": …}, {\"scale\": …}, {\"matrix\": …}");
-    const auto& [key, value] = *step.items().begin();
+    // (Not items(): its proxy is a temporary, and a reference into it would dangle.)
+    const auto only = step.begin();
+    const std::string key = only.key();
+    const Json& value = only.value();
     const std::string qk = q + "." + key;
     if (key == "translate") {
       m = m * math::translate(r.vec3(value, qk));

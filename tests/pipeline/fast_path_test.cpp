@@ -97,7 +97,9 @@ struct Bytes {
   std::vector<u16> overdraw;
   bool operator==(const Bytes& o) const {
     const auto same_f = [](const std::vector<float>& a, const std::vector<float>& b) {
-      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * 4) == 0;
+      // memcmp of an empty vector's data() would pass a null pointer (undefined behaviour).
+      return a.size() == b.size() &&
+             (a.empty() || std::memcmp(a.data(), b.data(), a.size() * 4) == 0);
     };
     return colour == o.colour && same_f(colour32, o.colour32) && same_f(depth, o.depth) &&
            stencil == o.stencil && overdraw == o.overdraw;
