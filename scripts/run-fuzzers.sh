@@ -38,7 +38,7 @@ seed scene scene.json '{"camera": {"eye": [1, 2, 3], "fov": 40}, "render": {"siz
 
 run_one() {
   local format="$1"
-  if "$build/fuzz_$format" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "$build/tests/fuzz/fuzz_$format" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/${format}-" \
       "$build/corpus/$format" "$build/seeds/$format" > "$build/fuzz_$format.log" 2>&1; then
     echo "fuzz_$format: ${seconds} s, $(grep -E 'stat::number_of_executed_units' "$build/fuzz_$format.log" | awk '{print $2}') runs, no problem"
