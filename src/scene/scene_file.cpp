@@ -305,10 +305,11 @@ SceneFile parse_scene(std::string_view text, const std::string& name,
   Json j;
   try {
     j = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message names the byte offset; keep only its reason.
+  } catch (const Json::exception& e) {
+    // A syntax error (parse_error) or a number too large for a double (out_of_range, found
+    // by fuzz_scene); nlohmann's message starts with its exception id: keep the reason.
     std::string what = e.what();
-    if (const auto k = what.find("parse error"); k != std::string::npos) what = what.substr(k);
+    if (const auto k = what.find("] "); k != std::string::npos) what = what.substr(k + 2);
     r.fail("", "not valid JSON: " + what);
   }
   r.expect_object(j, "", {"camera", "lights", "objects", "background", "global_ambient", "render"});

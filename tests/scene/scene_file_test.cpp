@@ -154,6 +154,8 @@ TEST(SceneFile, ErrorsNameTheFileAndThePath) {
   const Case cases[] = {
       {R"({"objects": [)", "not valid JSON"},
       {R"([1, 2])", "expected an object"},
+      {R"({"objects": [{"shape": "cube", "material": {"shininess": 2e476}}]})",
+       "not valid JSON"},  // a number beyond double's range (found by fuzz_scene)
       {R"({})", "missing key \"objects\""},
       {R"({"objects": []})", "objects: expected a non-empty array"},
       {R"({"objects": [{"shape": "cube", "materail": {}}]})", "objects[0].materail: unknown key"},
