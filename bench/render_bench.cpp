@@ -8,7 +8,7 @@
 // ones; a frame is clear + draw + finish (Mesa's glFinish includes OSMesa's colour copy; ours
 // includes nothing more, the frame is in our framebuffer). Medians are printed per frame.
 //
-//   render_bench [frames=10]
+//   render_bench [frames=10] [--ours | --mesa]   (one side alone, for profiling it)
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -163,18 +163,28 @@ double mesa_in_child(const Scene& s, int lp_threads, int frames) {
 
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
+  const bool ours_only = argc > 2 && std::string(argv[2]) == "--ours";
+  const bool mesa_only = argc > 2 && std::string(argv[2]) == "--mesa";
   std::vector<Scene> scenes;
   scenes.push_back(make_scene("teapot", vc::shapes::solid_by_name("teapot")));
   scenes.push_back(make_scene("sphere_1M", vc::shapes::solid_sphere(1.f, 1000, 500)));
   std::printf("%-10s %9s %8s %12s %12s %8s\n", "scene", "triangles", "threads", "vc_gl_ms",
               "llvmpipe_ms", "ratio");
+  // Every Mesa run first, each in a child forked before this process has drawn anything: a
+  // child forked later inherits our heap copy-on-write, and its allocations landing on our
+  // freed pages made llvmpipe up to 4× slower (page copies, not Mesa's own work).
+  constexpr std::pair<int, int> kSettings[] = {{1, 0}, {2, 2}};  // ours threads, LP_NUM_THREADS
+  std::vector<double> mesa;
+  for (const Scene& s : scenes)
+    for (const auto& [ours_threads, lp] : kSettings)
+      mesa.push_back(ours_only ? 0.0 : mesa_in_child(s, lp, frames));
+  std::size_t k = 0;
   for (const Scene& s : scenes) {
-    for (const auto& [ours_threads, lp] : {std::pair{1, 0}, std::pair{2, 2}}) {
-      // Mesa first, in its child, so the parent's TBB workers do not compete with it.
-      const double mesa = mesa_in_child(s, lp, frames);
-      const double ours = ours_ms(s, ours_threads, frames);
+    for (const auto& [ours_threads, lp] : kSettings) {
+      const double theirs = mesa[k++];
+      const double ours = mesa_only ? 0.0 : ours_ms(s, ours_threads, frames);
       std::printf("%-10s %9zu %8d %12.2f %12.2f %8.3f\n", s.name.c_str(), s.indices.size() / 3,
-                  ours_threads, ours, mesa, mesa > 0 ? ours / mesa : 0.0);
+                  ours_threads, ours, theirs, theirs > 0 ? ours / theirs : 0.0);
       std::fflush(stdout);
     }
   }

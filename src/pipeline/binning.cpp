@@ -13,7 +13,9 @@ void init_bins(detail::Frame& f, Index w, Index h) {
 }
 
 void init_chunk_bins(const detail::Frame& f, detail::FrameChunk& c) {
-  c.bins.assign(std::size_t(f.tiles_x * f.tiles_y), {});
+  // Bins keep their capacity from earlier draws (see DrawScratch): only their count changes.
+  c.bins.resize(std::size_t(f.tiles_x * f.tiles_y));
+  for (auto& b : c.bins) b.clear();
 }
 
 namespace {

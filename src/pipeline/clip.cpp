@@ -26,22 +26,6 @@ ClipPlanes make_clip_planes(const DrawState& s) {
   return p;
 }
 
-namespace {
-constexpr int kWPlane = 6;
-inline float distance(const ClipPlanes& p, int i, const float* v) {
-  const Vec4& e = p.eq[i];
-  const float d = e.x * v[0] + e.y * v[1] + e.z * v[2] + e.w * v[3];
-  return i == kWPlane ? d - kMinClipW : d;
-}
-}  // namespace
-
-unsigned outcode(const ClipPlanes& planes, const float* v) {
-  unsigned code = 0;
-  for (int i = 0; i < planes.count; ++i)
-    if (!(distance(planes, i, v) >= 0.f)) code |= 1u << i;  // NaN counts as outside
-  return code;
-}
-
 int clip_polygon(const ClipPlanes& planes, unsigned mask, const float* in, int n, int stride,
                  float* out, float* scratch) {
   // Ping-pong between out and scratch so the result ends in `out`.
@@ -57,7 +41,7 @@ int clip_polygon(const ClipPlanes& planes, unsigned mask, const float* in, int n
     for (int k = 0; k < count; ++k) {
       const float* a = src + k * stride;
       const float* b = src + ((k + 1) % count) * stride;
-      const float da = distance(planes, i, a), db = distance(planes, i, b);
+      const float da = clip_distance(planes, i, a), db = clip_distance(planes, i, b);
       const bool ina = da >= 0.f, inb = db >= 0.f;
       if (ina) {
         if (m >= kMaxClipVertices) return 0;
@@ -90,7 +74,7 @@ bool clip_line(const ClipPlanes& planes, unsigned mask, const float* a, const fl
   t1 = 1.f;
   for (int i = 0; i < planes.count; ++i) {
     if (!(mask & (1u << i))) continue;
-    const float da = distance(planes, i, a), db = distance(planes, i, b);
+    const float da = clip_distance(planes, i, a), db = clip_distance(planes, i, b);
     if (da < 0.f && db < 0.f) return false;
     if (da >= 0.f && db >= 0.f) continue;
     const float t = da / (da - db);

@@ -27,6 +27,11 @@ bool use_reference_rasteriser() {
   return g_reference.load();
 }
 
+DrawScratch& draw_scratch() {
+  thread_local DrawScratch scratch;
+  return scratch;
+}
+
 RasterTargets make_targets(Framebuffer& fb) {
   RasterTargets t;
   t.width = fb.width();
@@ -45,3 +50,9 @@ RasterTargets make_targets(Framebuffer& fb) {
 }
 
 }  // namespace vc::pipeline::detail
+
+namespace vc::pipeline {
+void release_draw_memory() {
+  detail::draw_scratch() = detail::DrawScratch{};
+}
+}  // namespace vc::pipeline

@@ -35,6 +35,24 @@ PixelRect frame_clip(const DrawState& s, Index w, Index h) {
   return fb;
 }
 
+// The window position of a vertex inside the clip volume, and its snapped copy.
+void snap(const float* v, const Viewport& vp, ProjectedVertex& p) {
+  p.w = to_window(v, vp);
+  p.X = to_fixed(p.w.x);
+  p.Y = to_fixed(p.w.y);
+}
+
+ProjectedVertex project(const float* v, const ClipPlanes& planes, const Viewport& vp) {
+  ProjectedVertex p{};
+  if (!finite_position(v)) {
+    p.code = kNonFinite;
+    return p;
+  }
+  p.code = outcode(planes, v);
+  if (p.code == 0) snap(v, vp, p);
+  return p;
+}
+
 // The front end of one chunk of primitives: writes into its own FrameChunk, reads only shared
 // immutable data, so chunks run in parallel.
 class FrontEnd {
@@ -57,14 +75,15 @@ class FrontEnd {
 
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t prov,
                 std::uint8_t edges) {
-    const float* v[3] = {vb_.at(a), vb_.at(b), vb_.at(c)};
-    if (!finite_position(v[0]) || !finite_position(v[1]) || !finite_position(v[2])) return;
-    const unsigned c0 = outcode(planes_, v[0]), c1 = outcode(planes_, v[1]),
-                   c2 = outcode(planes_, v[2]);
+    const ProjectedVertex* p[3] = {&frame_.projected[a], &frame_.projected[b],
+                                   &frame_.projected[c]};
+    const unsigned c0 = p[0]->code, c1 = p[1]->code, c2 = p[2]->code;
+    if ((c0 | c1 | c2) & kNonFinite) return;
     if (c0 & c1 & c2) return;  // all outside one plane
+    const float* v[3] = {vb_.at(a), vb_.at(b), vb_.at(c)};
     const float* pv = vb_.at(prov);
     if ((c0 | c1 | c2) == 0) {
-      emit_triangle(v, pv, edges);
+      emit_triangle(v, p, pv, edges);
       return;
     }
     float* in = poly_.data();
@@ -73,12 +92,15 @@ class FrontEnd {
     for (int i = 0; i < 3; ++i)
       std::memcpy(in + i * stride_, v[i], sizeof(float) * std::size_t(stride_));
     const int m = clip_polygon(planes_, c0 | c1 | c2, in, 3, stride_, out, scratch);
+    ProjectedVertex pc[kMaxClipVertices];
+    for (int i = 0; i < m; ++i) snap(out + i * stride_, s_.viewport, pc[i]);
     for (int i = 1; i + 1 < m; ++i) {
       const float* t[3] = {out, out + i * stride_, out + (i + 1) * stride_};
+      const ProjectedVertex* tp[3] = {&pc[0], &pc[i], &pc[i + 1]};
       std::uint8_t e = 2;
       if (i == 1) e |= 1;
       if (i + 2 == m) e |= 4;
-      emit_triangle(t, pv, e);
+      emit_triangle(t, tp, pv, e);
     }
   }
 
@@ -96,10 +118,13 @@ class FrontEnd {
     return (i < 64 && (flat_ >> i) & 1) ? pv[4 + i] : v[4 + i];
   }
 
-  void emit_triangle(const float* const v[3], const float* pv, std::uint8_t edges) {
-    WindowVertex w[3] = {to_window(v[0], s_.viewport), to_window(v[1], s_.viewport),
-                         to_window(v[2], s_.viewport)};
-    const std::int64_t area2 = fixed_area2(w[0], w[1], w[2]);
+  // v: the clip-space vertices (for their varyings), p: the same projected.
+  void emit_triangle(const float* const v[3], const ProjectedVertex* const p[3], const float* pv,
+                     std::uint8_t edges) {
+    const WindowVertex w[3] = {p[0]->w, p[1]->w, p[2]->w};
+    const std::int64_t X[3] = {p[0]->X, p[1]->X, p[2]->X};
+    const std::int64_t Y[3] = {p[0]->Y, p[1]->Y, p[2]->Y};
+    const std::int64_t area2 = fixed_area2(X, Y);
     if (area2 == 0) return;  // degenerate after snapping: covers no sample
     const bool front = is_front_facing(area2, s_.front_face);
     if (is_culled(front, s_.cull)) return;
@@ -115,10 +140,12 @@ class FrontEnd {
     int order[3] = {0, 1, 2};
     if (area2 < 0) std::swap(order[1], order[2]);
     const WindowVertex ww[3] = {w[order[0]], w[order[1]], w[order[2]]};
+    const std::int64_t XX[3] = {X[order[0]], X[order[1]], X[order[2]]};
+    const std::int64_t YY[3] = {Y[order[0]], Y[order[1]], Y[order[2]]};
     const float offset =
         s_.polygon_offset ? polygon_offset(ww, s_.offset_factor, s_.offset_units) : 0.f;
     TriangleSetup t;
-    if (!setup_triangle(ww, offset, view_clip_, t)) return;
+    if (!setup_triangle(ww, XX, YY, offset, view_clip_, t)) return;
     t.front = front;
     t.varyings = std::uint32_t(f_.varyings.size());
     const float* v0 = v[order[0]];
@@ -244,9 +271,21 @@ void build_frame(const DrawState& state, Index fb_width, Index fb_height,
   const std::size_t chunk = std::max<std::size_t>(1024, (count + 63) / 64);
   const std::size_t chunks = std::max<std::size_t>(1, (count + chunk - 1) / chunk);
   frame.chunks.resize(chunks);
+  if (prims.kind == PrimitiveClass::Triangles) {
+    const ClipPlanes planes = make_clip_planes(state);
+    const std::size_t n =
+        vertices.stride > 0 ? vertices.data.size() / std::size_t(vertices.stride) : 0;
+    frame.projected.resize(n);
+    parallel_for(0, Index(n), 8192, [&](Index b, Index e) {
+      for (Index i = b; i < e; ++i)
+        frame.projected[std::size_t(i)] =
+            project(vertices.at(std::size_t(i)), planes, state.viewport);
+    });
+  }
   parallel_for(0, Index(chunks), 1, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c) {
       FrameChunk& out = frame.chunks[std::size_t(c)];
+      out.clear();
       FrontEnd fe(state, vertices, flat_mask, frame, out);
       const std::size_t p0 = std::size_t(c) * chunk, p1 = std::min(count, p0 + chunk);
       switch (prims.kind) {

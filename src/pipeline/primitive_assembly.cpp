@@ -1,5 +1,6 @@
 #include "vc/pipeline/primitive_assembly.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "vc/core/error.hpp"
@@ -27,7 +28,10 @@ struct Assembler {
 
   void tri(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t provoking,
            std::uint8_t edges = 7) {
-    out.indices.insert(out.indices.end(), {a, b, c, provoking});
+    out.indices.push_back(a);
+    out.indices.push_back(b);
+    out.indices.push_back(c);
+    out.indices.push_back(provoking);
     out.edge_flags.push_back(edges);
   }
   void line(std::uint32_t a, std::uint32_t b) { out.indices.insert(out.indices.end(), {a, b}); }
@@ -92,9 +96,54 @@ struct Assembler {
 
 }  // namespace
 
+namespace {
+// An upper bound of the index count assemble_primitives writes for n input indices.
+std::size_t assembled_size(Topology t, std::size_t n) {
+  switch (primitive_class(t)) {
+    case PrimitiveClass::Points:
+      return n;
+    case PrimitiveClass::Lines:
+      return 2 * n + 2;
+    case PrimitiveClass::Triangles:
+      return t == Topology::Triangles ? 4 * (n / 3) + 4 : 8 * n;
+  }
+  return 0;
+}
+}  // namespace
+
 AssembledPrimitives assemble_primitives(Topology topology, std::span<const std::uint32_t> indices,
                                         std::optional<std::uint32_t> restart,
                                         std::size_t vertex_count, const char* op) {
+  AssembledPrimitives out;
+  assemble_primitives(topology, indices, restart, vertex_count, op, out);
+  return out;
+}
+
+void assemble_primitives(Topology topology, std::span<const std::uint32_t> indices,
+                         std::optional<std::uint32_t> restart, std::size_t vertex_count,
+                         const char* op, AssembledPrimitives& out) {
+  if (topology == Topology::Triangles && !restart && vertex_count <= 0xffffffffu) {
+    // The common case in a straight loop: (a, b, c) -> (a, b, c, c), every edge a boundary
+    // edge. The buffers are resized, not cleared first, so kept capacity is not zeroed again.
+    const auto limit = std::uint32_t(vertex_count);
+    bool in_range = true;
+    for (const std::uint32_t v : indices) in_range &= v < limit;
+    if (in_range) {
+      const std::size_t m = indices.size() / 3;
+      out.kind = PrimitiveClass::Triangles;
+      out.indices.resize(4 * m);
+      out.edge_flags.resize(m);
+      std::fill(out.edge_flags.begin(), out.edge_flags.end(), std::uint8_t(7));
+      std::uint32_t* d = out.indices.data();
+      const std::uint32_t* s = indices.data();
+      for (std::size_t k = 0; k < m; ++k) {
+        d[4 * k] = s[3 * k];
+        d[4 * k + 1] = s[3 * k + 1];
+        d[4 * k + 2] = d[4 * k + 3] = s[3 * k + 2];
+      }
+      return;
+    }
+  }
   for (std::size_t i = 0; i < indices.size(); ++i) {
     const std::uint32_t v = indices[i];
     if (restart && v == *restart) continue;
@@ -103,8 +152,11 @@ AssembledPrimitives assemble_primitives(Topology topology, std::span<const std::
                     "index " + std::to_string(v) + " at position " + std::to_string(i) +
                         " is out of range for " + std::to_string(vertex_count) + " vertices");
   }
-  AssembledPrimitives out;
   out.kind = primitive_class(topology);
+  out.indices.clear();
+  out.edge_flags.clear();
+  out.indices.reserve(assembled_size(topology, indices.size()));
+  out.edge_flags.reserve(out.indices.capacity() / 4);
   Assembler a{topology, out};
   std::size_t start = 0;
   for (std::size_t i = 0; i <= indices.size(); ++i) {
@@ -113,7 +165,6 @@ AssembledPrimitives assemble_primitives(Topology topology, std::span<const std::
       start = i + 1;
     }
   }
-  return out;
 }
 
 }  // namespace vc::pipeline

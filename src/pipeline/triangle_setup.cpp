@@ -7,15 +7,10 @@ namespace vc::pipeline {
 
 using detail::kSubPixel;
 
-std::int64_t to_fixed(float v) {
-  return std::llrint(double(v) * double(kSubPixel));
-}
-
 std::int64_t fixed_area2(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2) {
-  const std::int64_t x0 = to_fixed(v0.x), y0 = to_fixed(v0.y);
-  const std::int64_t x1 = to_fixed(v1.x), y1 = to_fixed(v1.y);
-  const std::int64_t x2 = to_fixed(v2.x), y2 = to_fixed(v2.y);
-  return (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+  const std::int64_t X[3] = {to_fixed(v0.x), to_fixed(v1.x), to_fixed(v2.x)};
+  const std::int64_t Y[3] = {to_fixed(v0.y), to_fixed(v1.y), to_fixed(v2.y)};
+  return fixed_area2(X, Y);
 }
 
 namespace {
@@ -38,13 +33,18 @@ bool setup_triangle(const WindowVertex v[3], float z_offset, const detail::Pixel
     X[i] = to_fixed(v[i].x);
     Y[i] = to_fixed(v[i].y);
   }
+  return setup_triangle(v, X, Y, z_offset, clip, t);
+}
+
+bool setup_triangle(const WindowVertex v[3], const std::int64_t X[3], const std::int64_t Y[3],
+                    float z_offset, const detail::PixelRect& clip, detail::TriangleSetup& t) {
   // Edge i runs from vertex i+1 to vertex i+2 (opposite vertex i).
   for (int i = 0; i < 3; ++i) {
     const int a = (i + 1) % 3, b = (i + 2) % 3;
     const std::int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
     // E(P) = dx (P.y - a.y) - dy (P.x - a.x)
-    t.a[i] = -dy;
-    t.b[i] = dx;
+    t.a[i] = std::int32_t(-dy);
+    t.b[i] = std::int32_t(dx);
     t.c[i] = dy * X[a] - dx * Y[a];
     // Counter-clockwise in y-up space: a left edge runs downwards (dy < 0), a bottom edge
     // runs to the right (dy == 0, dx > 0).

@@ -25,22 +25,34 @@ for f in "$work"/corpus/valid/*; do
   fi
 done
 
-count=0
-for f in "$work"/corpus/bad/*; do
-  count=$((count + 1))
-  name="$(basename "$f")"
-  args=("${probe[@]}" "$f")
-  [ "${probe[0]}" = convert ] && args+=("$work/out.png")
-  timeout 10 "$viscomp" "${args[@]}" > /dev/null 2> "$work/err"
-  rc=$?
-  lines=$(wc -l < "$work/err")
-  if [ "$rc" -ne 1 ]; then
-    fail "$name: exit $rc (want 1): $(head -c 300 "$work/err")"
-  elif [ "$lines" -ne 1 ]; then
-    fail "$name: $lines lines on stderr (want 1)"
-  elif ! grep -qF "$name" "$work/err"; then
-    fail "$name: the message does not name the file: $(cat "$work/err")"
-  fi
+# The bad files are checked in one shard per core (under ASan each start of viscomp costs a
+# few tenths of a second, and there are a thousand files); each shard logs its failures.
+check_bad() {  # check_bad SHARD NSHARDS: the files whose position % NSHARDS == SHARD
+  local shard="$1" nshards="$2" i=0 f name rc lines err="$work/err.$1"
+  for f in "$work"/corpus/bad/*; do
+    i=$((i + 1))
+    [ $((i % nshards)) -eq "$shard" ] || continue
+    name="$(basename "$f")"
+    local args=("${probe[@]}" "$f")
+    [ "${probe[0]}" = convert ] && args+=("$work/out.$shard.png")
+    timeout 10 "$viscomp" "${args[@]}" > /dev/null 2> "$err"
+    rc=$?
+    lines=$(wc -l < "$err")
+    if [ "$rc" -ne 1 ]; then
+      echo "FAIL: $name: exit $rc (want 1): $(head -c 300 "$err")"
+    elif [ "$lines" -ne 1 ]; then
+      echo "FAIL: $name: $lines lines on stderr (want 1)"
+    elif ! grep -qF "$name" "$err"; then
+      echo "FAIL: $name: the message does not name the file: $(cat "$err")"
+    fi
+  done > "$work/failures.$shard"
+}
+nshards=$(nproc 2>/dev/null || echo 2)
+for ((s = 0; s < nshards; s++)); do check_bad "$s" "$nshards" & done
+wait
+count=$(find "$work"/corpus/bad -maxdepth 1 -type f | wc -l)
+for ((s = 0; s < nshards; s++)); do
+  while IFS= read -r line; do fail "${line#FAIL: }"; done < "$work/failures.$s"
 done
 
 # A failed conversion writes nothing.

@@ -101,8 +101,13 @@ inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec
     if (scale == 0.f) continue;
     const float n_dot_vp = dot(n, vp);
     Vec3 term = m.ambient.xyz() * l.ambient;
-    if (n_dot_vp > 0.f) {
-      term += n_dot_vp * (m.diffuse.xyz() * l.diffuse);
+    // A zero specular product adds +0 (whenever the power is finite, which it is for unit
+    // normals): skip its half vector and power, the dearest part of the equation (GL's default
+    // material has no specular).
+    const Vec3 specular = m.specular.xyz() * l.specular;
+    const bool has_specular = specular.x != 0.f || specular.y != 0.f || specular.z != 0.f;
+    if (n_dot_vp > 0.f) term += n_dot_vp * (m.diffuse.xyz() * l.diffuse);
+    if (n_dot_vp > 0.f && has_specular) {
       float s_dot;
       if constexpr (S == Specular::BlinnHalfVector) {
         s_dot = dot(n, normalize(vp + to_eye));
@@ -110,7 +115,8 @@ inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec
         const Vec3 r = 2.f * n_dot_vp * n - vp;
         s_dot = dot(r, to_eye);
       }
-      if (s_dot > 0.f) term += std::pow(s_dot, m.shininess) * (m.specular.xyz() * l.specular);
+      // pow(x, 0) is 1 exactly.
+      if (s_dot > 0.f) term += (m.shininess == 0.f ? 1.f : std::pow(s_dot, m.shininess)) * specular;
     }
     c += scale * term;
   }

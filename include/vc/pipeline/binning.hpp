@@ -11,7 +11,7 @@ namespace vc::pipeline {
 
 // Sets the frame's tile grid.
 void init_bins(detail::Frame& frame, Index fb_width, Index fb_height);
-// Gives a chunk one empty bin per tile of the frame.
+// Gives a chunk one empty bin per tile of the frame (reusing the bins it has).
 void init_chunk_bins(const detail::Frame& frame, detail::FrameChunk& chunk);
 
 // Appends primitive `id` (of `chunk`) with pixel box `box` to the chunk's bins it touches;

@@ -34,8 +34,22 @@ math::Vec2 guard_band(const Viewport& viewport);
 // The clip planes of a draw: frustum z, guard-band x/y, w > 0, then the user planes.
 ClipPlanes make_clip_planes(const DrawState& state);
 
-// Bit i set when vertex `clip_pos` is outside plane i.
-unsigned outcode(const ClipPlanes& planes, const float* clip_pos);
+inline constexpr int kWClipPlane = 6;  // the w >= kMinClipW plane
+
+// The signed distance of clip-space position v from plane i (>= 0 inside).
+inline float clip_distance(const ClipPlanes& p, int i, const float* v) {
+  const math::Vec4& e = p.eq[i];
+  const float d = e.x * v[0] + e.y * v[1] + e.z * v[2] + e.w * v[3];
+  return i == kWClipPlane ? d - kMinClipW : d;
+}
+
+// Bit i set when vertex `clip_pos` is outside plane i (NaN counts as outside).
+inline unsigned outcode(const ClipPlanes& planes, const float* clip_pos) {
+  unsigned code = 0;
+  for (int i = 0; i < planes.count; ++i)
+    if (!(clip_distance(planes, i, clip_pos) >= 0.f)) code |= 1u << i;
+  return code;
+}
 
 // Clips the convex polygon `in` (n vertices of `stride` floats, position first) against the
 // planes in `mask`, writing at most kMaxClipVertices vertices to `out` (room for

@@ -74,6 +74,19 @@ void rasterise_frame(const RasterJob<P>& job, CompareFunc df) {
 
 RasterTargets make_targets(Framebuffer& fb);
 
+// The working memory of a draw (shaded vertices, primitives, the binned frame), kept per
+// thread from one draw to the next: a frame of a million triangles would otherwise map,
+// fault in and free a few hundred MB on every call. Draws do not nest, so one per thread is
+// enough; release_draw_memory() gives it back.
+struct DrawScratch {
+  std::vector<std::uint32_t> sequence;  // 0, 1, 2, ... for non-indexed draws
+  std::vector<std::uint8_t> used;       // indexed draws: which vertices are referenced
+  AssembledPrimitives prims;
+  VertexBuffer vertices;
+  Frame frame;
+};
+DrawScratch& draw_scratch();
+
 // Test hook: when on, draws use the scalar reference loops of the rasteriser (and front end)
 // instead of the fast paths, so that tests can compare the two byte for byte. Off by default;
 // not meant for anything but tests.
@@ -86,17 +99,18 @@ void draw_indices(Framebuffer& fb, const DrawState& state, const P& program,
                   const typename P::Uniforms& uniforms) {
   constexpr const char* op = "pipeline::draw";
   check_draw(fb, state, varying_floats<P>(), vertices.size(), op);
-  AssembledPrimitives prims =
-      assemble_primitives(state.topology, indices, indexed ? state.primitive_restart : std::nullopt,
-                          vertices.size(), op);
-  std::vector<std::uint8_t> used;
+  DrawScratch& scratch = draw_scratch();
+  AssembledPrimitives& prims = scratch.prims;
+  assemble_primitives(state.topology, indices, indexed ? state.primitive_restart : std::nullopt,
+                      vertices.size(), op, prims);
+  std::vector<std::uint8_t>& used = scratch.used;
   if (indexed) {
     used.assign(vertices.size(), 0);
     for (std::uint32_t i : prims.indices) used[i] = 1;
   }
-  VertexBuffer vb;
+  VertexBuffer& vb = scratch.vertices;
   run_vertex_stage(program, vertices, uniforms, indexed ? &used : nullptr, vb);
-  Frame frame;
+  Frame& frame = scratch.frame;
   build_frame(state, fb.width(), fb.height(), vb, prims, flat_mask_of<P>(), frame);
   if (frame.empty()) return;
   RasterJob<P> job{program, uniforms, frame, state, make_targets(fb)};
@@ -120,11 +134,20 @@ void draw(Framebuffer& fb, const DrawState& state, const P& program, std::span<c
           const typename P::Uniforms& uniforms) {
   check_arg(vertices.size() < (std::size_t(1) << 31), "pipeline::draw", "vertices",
             "more than 2^31 vertices");
-  std::vector<std::uint32_t> seq(vertices.size());
-  std::iota(seq.begin(), seq.end(), 0u);
-  detail::draw_indices(fb, state, program, vertices, std::span<const std::uint32_t>(seq), false,
+  // The sequence only grows, and always holds 0, 1, 2, ... up to its size.
+  std::vector<std::uint32_t>& seq = detail::draw_scratch().sequence;
+  if (seq.size() < vertices.size()) {
+    const std::size_t old = seq.size();
+    seq.resize(vertices.size());
+    std::iota(seq.begin() + std::ptrdiff_t(old), seq.end(), std::uint32_t(old));
+  }
+  detail::draw_indices(fb, state, program, vertices,
+                       std::span<const std::uint32_t>(seq.data(), vertices.size()), false,
                        uniforms);
 }
+
+// Frees the memory this thread's draws keep for the next draw (see detail::DrawScratch).
+void release_draw_memory();
 
 // Draws the vertices named by `indices` (u16 or u32) with state.topology and
 // state.primitive_restart. Every index other than the restart value must be < vertices.size().

@@ -37,5 +37,9 @@ struct AssembledPrimitives {
 AssembledPrimitives assemble_primitives(Topology topology, std::span<const std::uint32_t> indices,
                                         std::optional<std::uint32_t> restart,
                                         std::size_t vertex_count, const char* op);
+// The same into `out`, whose buffers are reused (a draw keeps them from one call to the next).
+void assemble_primitives(Topology topology, std::span<const std::uint32_t> indices,
+                         std::optional<std::uint32_t> restart, std::size_t vertex_count,
+                         const char* op, AssembledPrimitives& out);
 
 }  // namespace vc::pipeline

@@ -85,6 +85,7 @@ class TileRasteriser {
   using V = typename P::Varyings;
   static constexpr int N = varying_floats<P>();
   static constexpr bool kEarlyZ = !P::may_discard && !P::writes_depth;
+  static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
   explicit TileRasteriser(const RasterJob<P>& job) : j_(job), t_(job.targets) {}
@@ -96,7 +97,13 @@ class TileRasteriser {
     for (const FrameChunk& c : f.chunks) {
       const auto& bin = c.bins[std::size_t(tile)];
       const float* vary = c.varyings.data();
-      for (std::uint32_t id : bin) {
+      if (c.lines.empty() && c.points.empty() && !j_.reference) {
+        // Triangles only: a primitive's id is its index in c.triangles (they are appended
+        // together), so the PrimRef lookup is skipped.
+        triangles_only(c, bin, tile_rect, vary);
+        continue;
+      }
+      for (const std::uint32_t id : bin) {
         const PrimRef& p = c.prims[id];
         switch (p.kind) {
           case PrimKind::Triangle:
@@ -244,7 +251,7 @@ class TileRasteriser {
       e[i][0] = e0;
       e[i][1] = e0 + t.a[i] * kSubPixel;
       e[i][2] = e0 + t.b[i] * kSubPixel;
-      e[i][3] = e0 + (t.a[i] + t.b[i]) * kSubPixel;
+      e[i][3] = e0 + (std::int64_t(t.a[i]) + t.b[i]) * kSubPixel;
     }
     unsigned mask = 0;
     for (int k = 0; k < 4; ++k) {
@@ -287,6 +294,24 @@ class TileRasteriser {
     }
     for (int k = 0; k < 4; ++k)
       if (mask & (1u << k)) shade(quad, k, qx + (k & 1), qy + (k >> 1), z[k], iw[k], t.front);
+  }
+
+  void triangles_only(const FrameChunk& c, const std::vector<std::uint32_t>& bin,
+                      const PixelRect& tile, const float* vary) const {
+    const TriangleSetup* tris = c.triangles.data();
+    const std::size_t n = bin.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      // Small triangles are latency-bound on fetching their set-up: ask for the set-ups a few
+      // places ahead in the bin, and for the varyings of nearer ones (whose set-up is in
+      // cache by then). Hints only; they change no result.
+      if (k + kPrefetchAhead < n) {
+        const char* ts = reinterpret_cast<const char*>(tris + bin[k + kPrefetchAhead]);
+        for (std::size_t b = 0; b < sizeof(TriangleSetup); b += 64) __builtin_prefetch(ts + b);
+      }
+      if (k + kPrefetchAhead / 2 < n)
+        __builtin_prefetch(vary + tris[bin[k + kPrefetchAhead / 2]].varyings);
+      triangle_fast(tris[bin[k]], tile, vary);
+    }
   }
 
   // ---- The fast paths. Each computes the same values as the reference code above (the same
@@ -382,12 +407,15 @@ class TileRasteriser {
       step_y[i] = I(t.b[i] * kSubPixel);
       bias[i] = I(t.bias[i]);
     }
+    // A box within one block (most triangles of a dense mesh) skips the block test: it could
+    // only reject a block the quads' own edge tests find empty anyway, or mark it full.
+    const bool one_block = r.x1 - qx0 < 8 && r.y1 - qy0 < 8;
     for (int by = qy0; by <= r.y1; by += 8)
       for (int bx = qx0; bx <= r.x1; bx += 8) {
         const int bx1 = std::min(bx + 7, r.x1), by1 = std::min(by + 7, r.y1);
-        bool full = true;
+        bool full = !one_block;
         bool empty = false;
-        for (int i = 0; i < 3 && !empty; ++i) {
+        for (int i = 0; i < 3 && !empty && !one_block; ++i) {
           const std::int64_t hx = (t.a[i] >= 0 ? bx1 : bx) * kSubPixel + kSubPixel / 2;
           const std::int64_t hy = (t.b[i] >= 0 ? by1 : by) * kSubPixel + kSubPixel / 2;
           const std::int64_t lx = (t.a[i] >= 0 ? bx : bx1) * kSubPixel + kSubPixel / 2;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vc/core/pixel.hpp"
+#include "vc/pipeline/viewport.hpp"
 
 namespace vc::pipeline::detail {
 
@@ -33,14 +34,20 @@ struct PixelRect {
 // counter-clockwise in window space after setup). A sample is covered when
 // E_i - bias[i] >= 0 for all i: bias 0 on edges the top-left (here: left or bottom, y up)
 // rule gives to this triangle, 1 elsewhere.
+// a = -dy and b = dx are differences of snapped window coordinates, which clipping keeps within
+// 2^25 (kMaxFramebufferSide and the guard band), so they are stored in 32 bits; c = dy X - dx Y
+// needs 64. The layout is kept small (104 bytes, not 144): a dense mesh's rasteriser time is
+// mostly fetching set-ups. Products with a and b are formed in 64 bits (the other operand is).
 struct TriangleSetup {
-  std::int64_t a[3], b[3], c[3], bias[3];
   PixelRect box;
-  float inv_area;      // 1 / (E_0 + E_1 + E_2)
-  float z0, dz1, dz2;  // window depth at vertex 0 (offset applied), z1 - z0, z2 - z0
-  float iw[3];         // 1 / w_clip per vertex
+  std::int64_t c[3];
+  std::int32_t a[3], b[3];
+  std::uint8_t bias[3];
   bool front;
   bool small;              // edge values near the triangle fit in int32 (see rasterise.hpp)
+  float inv_area;          // 1 / (E_0 + E_1 + E_2)
+  float z0, dz1, dz2;      // window depth at vertex 0 (offset applied), z1 - z0, z2 - z0
+  float iw[3];             // 1 / w_clip per vertex
   std::uint32_t varyings;  // offset into Frame::varyings: v0[n], v1 - v0[n], v2 - v0[n]
 };
 
@@ -66,6 +73,17 @@ struct PrimRef {
 
 inline constexpr int kTileSize = 64;
 
+// A shaded vertex after the per-vertex half of the front end, computed once however many
+// primitives share it: its outcode against the clip planes (kNonFinite when a coordinate is
+// NaN or infinite) and, when it is inside every plane, its window position and that position
+// snapped to fixed point.
+inline constexpr unsigned kNonFinite = 1u << 31;
+struct ProjectedVertex {
+  WindowVertex w;
+  std::int64_t X, Y;
+  unsigned code;
+};
+
 // The primitives of one run of consecutive input primitives, set up and binned by one task of
 // the front end; bins hold ids into this chunk's prims, in submission order.
 struct FrameChunk {
@@ -75,6 +93,15 @@ struct FrameChunk {
   std::vector<PrimRef> prims;
   std::vector<float> varyings;
   std::vector<std::vector<std::uint32_t>> bins;  // tiles_x · tiles_y
+  // Empties the chunk but keeps every buffer's capacity for the next draw.
+  void clear() {
+    triangles.clear();
+    lines.clear();
+    points.clear();
+    prims.clear();
+    varyings.clear();
+    for (auto& b : bins) b.clear();
+  }
 };
 
 // Everything the rasteriser needs for one draw. The front end cuts the primitive list into
@@ -84,7 +111,8 @@ struct Frame {
   int varying_count = 0;
   int tiles_x = 0, tiles_y = 0;
   std::vector<FrameChunk> chunks;
-  PixelRect clip;  // framebuffer ∩ scissor
+  std::vector<ProjectedVertex> projected;  // one per shaded vertex (triangle draws)
+  PixelRect clip;                          // framebuffer ∩ scissor
   bool empty() const {
     for (const FrameChunk& c : chunks)
       if (!c.prims.empty()) return false;
