@@ -18,7 +18,7 @@ struct Frame3 {
   std::vector<u8> stencil;
 };
 
-Frame3 render(int threads) {
+Frame3 render(int threads, int triangles = 3000) {
   set_threads(threads);
   const int W = 333, H = 250;
   Framebuffer fb(W, H);
@@ -26,7 +26,7 @@ Frame3 render(int threads) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<float> p(-1.2f, 1.2f), z(-0.9f, 0.9f), c(0.f, 1.f);
   std::vector<ColourVertex> v;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < triangles; ++i) {
     const float cx = p(rng), cy = p(rng), cz = z(rng);
     const float s = 0.02f + 0.3f * c(rng) * c(rng);
     for (int k = 0; k < 3; ++k)
@@ -44,12 +44,31 @@ Frame3 render(int threads) {
   draw_vec<ColourProgram>(fb, s, v);
   s.topology = Topology::Lines;
   draw_vec<ColourProgram>(fb, s, v);
+  // Indexed, every third vertex unreferenced: the vertex stage shades only the others.
+  std::vector<std::uint32_t> idx;
+  for (std::uint32_t i = 0; i + 4 < v.size(); i += 3) idx.insert(idx.end(), {i, i + 1, i + 4});
+  s.topology = Topology::Triangles;
+  s.blend.enabled = false;
+  draw_indexed(fb, s, ColourProgram{}, std::span<const ColourVertex>(v),
+               std::span<const std::uint32_t>(idx), ColourProgram::Uniforms{});
   Frame3 f;
   f.colour.assign(fb.colour8(0), fb.colour8(0) + W * H * 4);
   f.depth.assign(fb.depth(), fb.depth() + W * H);
   f.stencil.assign(fb.stencil(), fb.stencil() + W * H);
   set_threads(0);
   return f;
+}
+
+// A draw reuses the memory of earlier draws on its thread (detail::DrawScratch): what a
+// larger, different draw left behind must change no byte of the next.
+TEST(Determinism, MemoryKeptFromEarlierDrawsChangesNothing) {
+  release_draw_memory();
+  const Frame3 fresh = render(1, 400);
+  render(1, 3000);
+  const Frame3 reused = render(1, 400);
+  EXPECT_TRUE(fresh.colour == reused.colour);
+  EXPECT_EQ(std::memcmp(fresh.depth.data(), reused.depth.data(), fresh.depth.size() * 4), 0);
+  EXPECT_TRUE(fresh.stencil == reused.stencil);
 }
 
 TEST(Determinism, IdenticalBytesAt1_2_7Threads) {
