@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -378,9 +379,12 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
   return ms;
 }
 
-// Runs run_mesa in a fresh child with the given environment; returns ms or -1.
-double mesa_in_child(const Scene& s, const Texture2D& tex, int frames, const char* driver,
-                     const char* lp_threads) {
+// Runs run_mesa in a fresh child with the given environment; returns ms or -1. The child
+// builds its own scene: a child inherits this process's heap copy-on-write, and Mesa's
+// allocations landing on pages we freed cost a page copy each (it made llvmpipe up to 4×
+// slower once we had drawn), so every Mesa run happens before we draw anything.
+double mesa_in_child(const std::function<Scene()>& make, const Texture2D& tex, int frames,
+                     const char* driver, const char* lp_threads) {
   int fd[2];
   if (pipe(fd) != 0) return -1;
   const pid_t pid = fork();
@@ -388,7 +392,7 @@ double mesa_in_child(const Scene& s, const Texture2D& tex, int frames, const cha
     close(fd[0]);
     setenv("GALLIUM_DRIVER", driver, 1);
     setenv("LP_NUM_THREADS", lp_threads, 1);
-    const double ms = run_mesa(s, tex, frames);
+    const double ms = run_mesa(make(), tex, frames);
     if (write(fd[1], &ms, sizeof ms) != sizeof ms) _exit(1);
     _exit(0);
   }
@@ -429,17 +433,26 @@ int main(int argc, char** argv) {
                                                 [] { return quads_scene("blend", false, true); }};
   std::printf("%-20s %7s %10s %12s %8s%s\n", "scene", "threads", "ours ms", "llvmpipe ms", "ratio",
               softpipe ? "  softpipe ms   ratio" : "");
-  for (auto& make : scenes) {
-    const Scene s = make();
-    if (!only.empty() && s.name != only) continue;
+  // The scenes' names, without building them here (see mesa_in_child).
+  const std::vector<std::string> names = {"triangles",         "small triangles",    "fill",
+                                          "textured bilinear", "textured trilinear", "blend"};
+  // Mesa first (see mesa_in_child): llvmpipe at 1 and 2 threads, softpipe at 1, per scene.
+  std::vector<std::array<double, 3>> mesa(scenes.size(), {0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (!only.empty() && names[i] != only) continue;
+    mesa[i][0] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "0");
+    mesa[i][1] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "2");
+    if (softpipe)
+      mesa[i][2] = mesa_in_child(scenes[i], tex, std::max(1, frames / 2), "softpipe", "0");
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (!only.empty() && names[i] != only) continue;
+    const Scene s = scenes[i]();
     for (int t : {1, 2}) {
       const double ours = run_ours(s, tex, t, frames);
-      const double lp = mesa_in_child(s, tex, frames, "llvmpipe", t == 1 ? "0" : "2");
+      const double lp = mesa[i][t == 1 ? 0 : 1];
       std::printf("%-20s %7d %10.2f %12.2f %8.2f", s.name.c_str(), t, ours, lp, ours / lp);
-      if (softpipe && t == 1) {
-        const double sp = mesa_in_child(s, tex, std::max(1, frames / 2), "softpipe", "0");
-        std::printf("  %11.2f %7.2f", sp, ours / sp);
-      }
+      if (softpipe && t == 1) std::printf("  %11.2f %7.2f", mesa[i][2], ours / mesa[i][2]);
       std::printf("\n");
       std::fflush(stdout);
     }

@@ -62,8 +62,20 @@ Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filt
   const float uu = u - 0.5f, vv = v - 0.5f;
   const int i0 = floor_to_int(uu), j0 = floor_to_int(vv);
   const float a = uu - std::floor(uu), b = vv - std::floor(vv);
-  const Vec4 t00 = texel(t, s, level, i0, j0), t10 = texel(t, s, level, i0 + 1, j0);
-  const Vec4 t01 = texel(t, s, level, i0, j0 + 1), t11 = texel(t, s, level, i0 + 1, j0 + 1);
+  const Index w = t.width(level), h = t.height(level);
+  Vec4 t00, t10, t01, t11;
+  if (i0 >= 0 && j0 >= 0 && i0 + 1 < w && j0 + 1 < h) {
+    // The footprint is inside the level, where every wrap mode maps i to i: read directly.
+    t00 = t.fetch(level, i0, j0);
+    t10 = t.fetch(level, i0 + 1, j0);
+    t01 = t.fetch(level, i0, j0 + 1);
+    t11 = t.fetch(level, i0 + 1, j0 + 1);
+  } else {
+    t00 = texel(t, s, level, i0, j0);
+    t10 = texel(t, s, level, i0 + 1, j0);
+    t01 = texel(t, s, level, i0, j0 + 1);
+    t11 = texel(t, s, level, i0 + 1, j0 + 1);
+  }
   return (t00 * (1.f - a) + t10 * a) * (1.f - b) + (t01 * (1.f - a) + t11 * a) * b;
 }
 
