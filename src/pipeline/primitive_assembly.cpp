@@ -105,7 +105,8 @@ std::size_t assembled_size(Topology t, std::size_t n) {
     case PrimitiveClass::Lines:
       return 2 * n + 2;
     case PrimitiveClass::Triangles:
-      return t == Topology::Triangles ? 4 * (n / 3) + 4 : 8 * n;
+      // Strips, fans, quads and polygons write at most 4 indices per input index.
+      return t == Topology::Triangles ? 4 * (n / 3) + 4 : 4 * n + 4;
   }
   return 0;
 }
