@@ -128,6 +128,26 @@ void ThresholdF32(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
   ThresholdRow<f32>(s, d, n, t, mx, mode);
 }
 
+// s - m > -delta in 16-bit lanes (the difference needs 9 bits); delta is clamped to
+// ±256 first, which leaves every compare of a 9-bit difference unchanged.
+void AdaptiveCompareU8(const u8* s, const u8* m, u8* d, Index n, int delta, bool binary, u8 on) {
+  const hn::ScalableTag<int16_t> di;
+  const hn::Rebind<uint8_t, decltype(di)> d8;
+  const Index lanes = Index(hn::Lanes(di));
+  const auto limit = hn::Set(di, int16_t(-std::clamp(delta, -256, 256)));
+  const auto von = hn::Set(di, int16_t(on));
+  Index i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const auto diff = hn::Sub(
+        hn::BitCast(di, hn::PromoteTo(hn::RebindToUnsigned<decltype(di)>(), hn::LoadU(d8, s + i))),
+        hn::BitCast(di, hn::PromoteTo(hn::RebindToUnsigned<decltype(di)>(), hn::LoadU(d8, m + i))));
+    const auto above = hn::Gt(diff, limit);
+    const auto r = binary ? hn::IfThenElseZero(above, von) : hn::IfThenZeroElse(above, von);
+    hn::StoreU(hn::DemoteTo(d8, r), d8, d + i);
+  }
+  for (; i < n; ++i) d[i] = adaptive_compare_u8_value(s[i], m[i], delta, binary, on);
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -139,6 +159,7 @@ HWY_EXPORT(ScaleAddU8);
 HWY_EXPORT(ThresholdU8);
 HWY_EXPORT(ThresholdU16);
 HWY_EXPORT(ThresholdF32);
+HWY_EXPORT(AdaptiveCompareU8);
 
 u8 scale_add_u8_value(u8 v, float gain, float bias) {
   float t = float(v) * gain;
@@ -164,6 +185,10 @@ void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
 }
 void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
   HWY_DYNAMIC_DISPATCH(ThresholdF32)(s, d, n, t, mx, mode);
+}
+void adaptive_compare_u8_row(const u8* s, const u8* m, u8* d, Index n, int delta, bool binary,
+                             u8 on) {
+  HWY_DYNAMIC_DISPATCH(AdaptiveCompareU8)(s, m, d, n, delta, binary, on);
 }
 }  // namespace vc::imgproc::detail
 #endif

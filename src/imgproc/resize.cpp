@@ -23,10 +23,6 @@ struct Axis {
   std::vector<Index> start;  // first tap's source index (may be < 0 or beyond the edge)
   std::vector<float> wf;     // taps weights per output index
   std::vector<int> wi;       // the same in 11-bit fixed point
-  // For the SIMD one-channel u8 pass: start and weights as planar int32 arrays, and the
-  // outputs [gather_lo, gather_hi) whose 4 bytes from start lie inside a row of src_n.
-  std::vector<int32_t> start32, wplanar;
-  Index gather_lo = 0, gather_hi = 0;
 };
 
 // clamp_edges: OpenCV pins the position to the edge pixel (weight 0 on the neighbour) for
@@ -66,24 +62,6 @@ Axis make_axis(Index src_n, Index dst_n, Interpolation interp, bool clamp_edges)
       linear_weights(f, w);
     for (int t = 0; t < k; ++t) a.wi[std::size_t(d) * k + t] = saturate<s16>(w[t] * kCoefScale);
     a.start[std::size_t(d)] = s - (half - 1);
-  }
-  if (k == 2 || k == 4) {
-    a.start32.resize(std::size_t(dst_n));
-    a.wplanar.resize(std::size_t(dst_n) * k);
-    auto fits = [&](Index d) {
-      return a.start[std::size_t(d)] >= 0 && a.start[std::size_t(d)] + 4 <= src_n;
-    };
-    Index lo = 0, hi = dst_n;
-    while (lo < hi && !fits(lo)) ++lo;
-    while (hi > lo && !fits(hi - 1)) --hi;
-    for (Index d = lo; d < hi; ++d)
-      if (!fits(d)) hi = lo;  // not one run: leave it all to the scalar pass
-    a.gather_lo = lo, a.gather_hi = hi;
-    for (Index d = 0; d < dst_n; ++d) {
-      a.start32[std::size_t(d)] = int32_t(std::clamp<Index>(a.start[std::size_t(d)], 0, src_n));
-      for (int t = 0; t < k; ++t)
-        a.wplanar[std::size_t(t) * dst_n + d] = a.wi[std::size_t(d) * k + t];
-    }
   }
   return a;
 }
@@ -144,18 +122,6 @@ void horizontal_fixed(const T* s, Index sw, const Axis& ax, Index d_begin, Index
 
 template <class T, class W, int K>
 void horizontal_k(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* out) {
-  if constexpr (std::is_same_v<T, u8> && (K == 2 || K == 4)) {
-    if (ch == 1) {
-      // SIMD gathers inside the row (resize_hwy.cpp), the scalar pass at both ends.
-      const Index lo = ax.gather_lo, hi = ax.gather_hi;
-      const int32_t* w[4] = {};
-      for (int t = 0; t < K; ++t) w[t] = ax.wplanar.data() + std::size_t(t) * dw;
-      horizontal_fixed<T, W, K, 1>(s, sw, ax, 0, lo, out);
-      detail::horizontal_u8_c1_row(s, ax.start32.data(), w, K, lo, hi, out);
-      horizontal_fixed<T, W, K, 1>(s, sw, ax, hi, dw, out);
-      return;
-    }
-  }
   switch (ch) {
     case 1:
       return horizontal_fixed<T, W, K, 1>(s, sw, ax, 0, dw, out);
@@ -182,21 +148,160 @@ void horizontal_fast(const T* s, Index sw, int ch, const Axis& ax, Index dw, W* 
   }
 }
 
-// Vertical pass of u8 from 11-bit × 11-bit integers, as cv::resize computes it. The
-// 2-tap kernels (linear, and area when enlarging) use ((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1
-// >> 16) rounded from 2 more bits, for every column. Cubic: OpenCV's vector code (8 values at
+// For the SIMD u8 horizontal pass (2 or 4 taps): per output element j = d·ch + c its first
+// source byte off[j] = start[d]·ch + c, its weights planar (w[t·n + j]), and the elements
+// [lo, hi) whose gathers (resize_kernels.hpp) stay inside the source row.
+struct Elements {
+  std::vector<int32_t> off, w;
+  Index lo = 0, hi = 0;
+  // The shuffle blocks of [lo, hi) (resize_kernels.hpp's HorizontalPlan).
+  Index blocks = 0;
+  std::vector<int32_t> base;
+  std::vector<u8> masks, ok;
+  std::vector<int16_t> wpairs;
+};
+
+// Cuts [lo, hi) into blocks of 16 / taps elements whose tap bytes lie within 16 bytes of
+// the block's lowest source byte (true of every block when enlarging), and writes each
+// block's shuffle masks and paired weights.
+void plan_blocks(Elements& e, Index src_n, int ch, int k) {
+  const Index L = 16 / k, row = src_n * ch;
+  const Index n = Index(e.off.size());
+  e.blocks = (e.hi - e.lo) / L;
+  e.base.assign(std::size_t(e.blocks), 0);
+  e.ok.assign(std::size_t(e.blocks), 0);
+  e.masks.assign(std::size_t(e.blocks) * 32, 0x80);
+  e.wpairs.assign(std::size_t(e.blocks) * 16, 0);
+  for (Index b = 0; b < e.blocks; ++b) {
+    const Index j0 = e.lo + b * L;
+    int32_t base = e.off[std::size_t(j0)];
+    for (Index i = 1; i < L; ++i) base = std::min(base, e.off[std::size_t(j0 + i)]);
+    bool ok = base + 16 <= row;
+    for (int h = 0; h < 2; ++h)
+      for (int m = 0; m < 8; ++m) {
+        // Lane m of half h: element i's tap t (2 taps: elements 4h.., 4 taps: taps 2h..).
+        const Index i = k == 2 ? 4 * h + m / 2 : m / 2;
+        const int t = k == 2 ? m % 2 : 2 * h + m % 2;
+        const Index j = j0 + i;
+        const Index idx = e.off[std::size_t(j)] + t * ch - base;
+        ok = ok && idx < 16;
+        e.masks[std::size_t(32 * b + 16 * h + 2 * m)] = u8(std::min<Index>(idx, 15));
+        e.wpairs[std::size_t(16 * b + 8 * h + m)] = int16_t(e.w[std::size_t(t * n + j)]);
+      }
+    e.base[std::size_t(b)] = base;
+    e.ok[std::size_t(b)] = ok;
+  }
+}
+
+Elements make_elements(const Axis& a, Index src_n, int ch) {
+  Elements e;
+  const int k = a.taps;
+  const Index n = Index(a.start.size()) * ch;
+  const Index span = 4 * (((k - 1) * ch) / 4 + 1), row = src_n * ch;
+  e.off.resize(std::size_t(n));
+  e.w.resize(std::size_t(n) * k);
+  // Whole pixels (all their channels) so that the run is one interval.
+  const Index dn = Index(a.start.size());
+  auto fits = [&](Index d) {
+    const Index x0 = a.start[std::size_t(d)];
+    return x0 >= 0 && x0 * ch + (ch - 1) + span <= row;
+  };
+  Index lo = 0, hi = dn;
+  while (lo < hi && !fits(lo)) ++lo;
+  while (hi > lo && !fits(hi - 1)) --hi;
+  for (Index d = lo; d < hi; ++d)
+    if (!fits(d)) hi = lo;  // not one run: leave it all to the scalar pass
+  lo *= ch, hi *= ch;
+  e.lo = lo, e.hi = hi;
+  for (Index j = 0; j < n; ++j) {
+    const std::size_t d = std::size_t(j / ch);
+    e.off[std::size_t(j)] = int32_t(std::clamp<Index>(a.start[d], 0, src_n) * ch + j % ch);
+    for (int t = 0; t < k; ++t) e.w[std::size_t(t * n + j)] = a.wi[d * k + t];
+  }
+  plan_blocks(e, src_n, ch, k);
+  return e;
+}
+
+// The u8 horizontal pass by its definition over output elements [j0, j1): the sum over taps
+// of source × 11-bit weight, source indices clamped to the row. W = int16_t keeps sum >> 4,
+// all that the 2-tap vertical pass uses of it.
+template <class W>
+void horizontal_u8_elements(const u8* s, Index sw, int ch, const Axis& ax, Index j0, Index j1,
+                            W* out) {
+  const int k = ax.taps;
+  for (Index j = j0; j < j1; ++j) {
+    const Index d = j / ch, c = j % ch, x0 = ax.start[std::size_t(d)];
+    int sum = 0;
+    for (int t = 0; t < k; ++t)
+      sum += int(s[std::clamp<Index>(x0 + t, 0, sw - 1) * ch + c]) * ax.wi[std::size_t(d * k + t)];
+    out[j] = std::is_same_v<W, int16_t> ? W(sum >> 4) : W(sum);
+  }
+}
+
+// One source row's horizontal pass: the reference, or the fast paths (SIMD gathers inside
+// the row for u8 with 2 or 4 taps, the unrolled scalar passes otherwise).
+template <class T, class W>
+void horizontal_row(const T* s, Index sw, int ch, const Axis& ax, const Elements* el, Index dw,
+                    W* out, bool simd) {
+  if constexpr (std::is_same_v<T, u8>) {
+    const Index n = dw * ch;
+    if (!simd) return horizontal_u8_elements<W>(s, sw, ch, ax, 0, n, out);
+    if (el) {
+      const int32_t* w[4] = {};
+      for (int t = 0; t < ax.taps; ++t) w[t] = el->w.data() + std::size_t(t) * n;
+      detail::HorizontalPlan plan;
+      plan.off = el->off.data(), plan.w = w, plan.lo = el->lo, plan.hi = el->hi;
+      plan.blocks = el->blocks, plan.base = el->base.data(), plan.masks = el->masks.data();
+      plan.wpairs = el->wpairs.data(), plan.ok = el->ok.data();
+      horizontal_u8_elements<W>(s, sw, ch, ax, 0, el->lo, out);
+      if constexpr (std::is_same_v<W, int16_t>)
+        detail::horizontal_u8_row(s, plan, ax.taps, ch, nullptr, out);
+      else
+        detail::horizontal_u8_row(s, plan, ax.taps, ch, out, nullptr);
+      horizontal_u8_elements<W>(s, sw, ch, ax, el->hi, n, out);
+      return;
+    }
+    if constexpr (std::is_same_v<W, int>)
+      horizontal_fast<T, W>(s, sw, ch, ax, dw, out);
+    else
+      horizontal_u8_elements<W>(s, sw, ch, ax, 0, n, out);
+  } else {
+    if (simd)
+      horizontal_fast<T, W>(s, sw, ch, ax, dw, out);
+    else
+      horizontal<T, W>(s, sw, ch, ax, dw, out);
+  }
+}
+
+// The 2-tap u8 vertical pass (linear, and area when enlarging) from the int16 sums >> 4:
+// ((r0 b0) >> 16) + ((r1 b1) >> 16), rounded from 2 more bits, as cv::resize for every column.
+void vertical2_u8(const int16_t* r0, const int16_t* r1, const int* b, Index n, u8* d, bool simd) {
+  if (simd) return detail::vertical2_s16_u8_row(r0, r1, b[0], b[1], n, d);
+  for (Index x = 0; x < n; ++x) {
+    const int v = ((r0[x] * b[0]) >> 16) + ((r1[x] * b[1]) >> 16);
+    d[x] = u8(std::clamp((v + 2) >> 2, 0, 255));
+  }
+}
+
+// Vertical pass of u8 (4 and 8 taps) from 11-bit × 11-bit integers, as cv::resize computes
+// it. Cubic: OpenCV's vector code (8 values at
 // a time) sums in float, S0 b0 + (S1 b1 + (S2 b2 + S3 b3)), rounded to nearest; its scalar
 // tail rounds the exact 22-bit sum. Both are reproduced, split at the same column. Lanczos:
 // the exact 22-bit sum throughout.
-void vertical_u8(const int* const* rows, const int* b, int k, Index n, u8* d,
-                 Interpolation interp) {
+void vertical_u8(const int* const* rows, const int* b, int k, Index n, u8* d, Interpolation interp,
+                 bool simd) {
   Index x = 0;
-  if (k == 2) {
-    // SIMD row (resize_hwy.cpp) of ((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1 >> 16), rounded.
-    detail::vertical2_u8_row(rows[0], rows[1], b[0], b[1], n, d);
-    return;
-  }
-  if (interp == Interpolation::Cubic) {
+  if (interp == Interpolation::Cubic && !simd) {
+    const float scale = 1.f / float(kCoefScale * kCoefScale);
+    const float f[4] = {float(b[0]) * scale, float(b[1]) * scale, float(b[2]) * scale,
+                        float(b[3]) * scale};
+    for (; x < n / 8 * 8; ++x) {
+      const float v =
+          float(rows[0][x]) * f[0] +
+          (float(rows[1][x]) * f[1] + (float(rows[2][x]) * f[2] + float(rows[3][x]) * f[3]));
+      d[x] = v <= 0 ? u8(0) : v >= 255 ? u8(255) : u8(std::nearbyint(v));
+    }
+  } else if (interp == Interpolation::Cubic) {
     const float scale = 1.f / float(kCoefScale * kCoefScale);
     const float f[4] = {float(b[0]) * scale, float(b[1]) * scale, float(b[2]) * scale,
                         float(b[3]) * scale};
@@ -227,41 +332,65 @@ void vertical_float(const float* const* rows, const float* b, int k, Index n, T*
   }
 }
 
-template <class T>
-void resize_separable(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
-  using W = std::conditional_t<std::is_same_v<T, u8>, int, float>;
+// The separable kernels. W: the horizontal results (int16 sums >> 4 for 2-tap u8, int for
+// other u8, float for u16/f32). simd = false is the reference: the scalar passes by their
+// definitions, on the calling thread.
+template <class T, class W>
+void resize_separable_as(ImageView<const T> src, ImageView<T> dst, Interpolation interp,
+                         bool simd) {
   const Index sw = src.width(), sh = src.height(), dw = dst.width(), dh = dst.height();
   const int ch = src.channels();
   const Axis ax = make_axis(sw, dw, interp, true);
   const Axis ay = make_axis(sh, dh, interp, false);
   const int k = ay.taps;
   const Index n = dw * ch;
+  Elements el;
+  const bool gathers = std::is_same_v<T, u8> && simd && (k == 2 || k == 4);
+  if (gathers) el = make_elements(ax, sw, ch);
+  auto band = [&](Index y0, Index y1) {
+    // Horizontal results of the source rows this chunk needs, computed once each.
+    const Index r0 = std::clamp<Index>(ay.start[std::size_t(y0)], 0, sh - 1);
+    const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
+    // Per-thread scratch kept between calls: a fresh buffer of this size would come from
+    // mmap and page-fault on every chunk.
+    thread_local std::vector<W> scratch;
+    scratch.resize(std::max(scratch.size(), std::size_t((r1 - r0 + 1) * n)));
+    W* buf = scratch.data();
+    for (Index r = r0; r <= r1; ++r)
+      horizontal_row<T, W>(src.row(r), sw, ch, ax, gathers ? &el : nullptr, dw,
+                           &buf[std::size_t((r - r0) * n)], simd);
+    const W* rows[8];
+    for (Index y = y0; y < y1; ++y) {
+      for (int t = 0; t < k; ++t) {
+        const Index r = std::clamp<Index>(ay.start[std::size_t(y)] + t, 0, sh - 1);
+        rows[t] = &buf[std::size_t((r - r0) * n)];
+      }
+      T* d = dst.row(y);
+      const std::size_t wy = std::size_t(y) * k;
+      if constexpr (std::is_same_v<W, int16_t>)
+        vertical2_u8(rows[0], rows[1], &ay.wi[wy], n, d, simd);
+      else if constexpr (std::is_same_v<T, u8>)
+        vertical_u8(rows, &ay.wi[wy], k, n, d, interp, simd);
+      else
+        vertical_float<T>(rows, &ay.wf[wy], k, n, d);
+    }
+  };
+  if (!simd) return band(0, dh);
   // Chunks of ~2^17 values: few enough chunks that the source rows two chunks share (and
   // so compute twice) cost little. The result does not depend on the split.
-  parallel_rows(
-      dh, n * k,
-      [&](Index y0, Index y1) {
-        // Horizontal results of the source rows this chunk needs, computed once each.
-        const Index r0 = std::clamp<Index>(ay.start[std::size_t(y0)], 0, sh - 1);
-        const Index r1 = std::clamp<Index>(ay.start[std::size_t(y1 - 1)] + k - 1, 0, sh - 1);
-        std::vector<W> buf(std::size_t((r1 - r0 + 1) * n));
-        for (Index r = r0; r <= r1; ++r)
-          horizontal_fast<T, W>(src.row(r), sw, ch, ax, dw, &buf[std::size_t((r - r0) * n)]);
-        const W* rows[8];
-        for (Index y = y0; y < y1; ++y) {
-          for (int t = 0; t < k; ++t) {
-            const Index r = std::clamp<Index>(ay.start[std::size_t(y)] + t, 0, sh - 1);
-            rows[t] = &buf[std::size_t((r - r0) * n)];
-          }
-          T* d = dst.row(y);
-          if constexpr (std::is_same_v<T, u8>) {
-            vertical_u8(rows, &ay.wi[std::size_t(y) * k], k, n, d, interp);
-          } else {
-            vertical_float<T>(rows, &ay.wf[std::size_t(y) * k], k, n, d);
-          }
-        }
-      },
-      Index(1) << 17);
+  parallel_rows(dh, n * k, band, Index(1) << 17);
+}
+
+template <class T>
+void resize_separable(ImageView<const T> src, ImageView<T> dst, Interpolation interp,
+                      bool simd = true) {
+  if constexpr (std::is_same_v<T, u8>) {
+    if (kernel_taps(interp == Interpolation::Area ? Interpolation::Linear : interp) == 2)
+      return resize_separable_as<u8, int16_t>(src, dst, interp, simd);
+    return resize_separable_as<u8, int>(src, dst, interp, simd);
+  } else {
+    resize_separable_as<T, float>(src, dst, interp, simd);
+  }
 }
 
 template <class T>
@@ -380,10 +509,8 @@ void resize_area_fractional(ImageView<const T> src, ImageView<T> dst) {
   });
 }
 
-}  // namespace
-
 template <class T>
-void resize(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
+void resize_as(ImageView<const T> src, ImageView<T> dst, Interpolation interp, bool simd) {
   detail::check_not_empty("resize", src);
   detail::check_channels("resize", src, 1, 4);
   check_arg(!dst.empty() && dst.channels() == src.channels(), "resize", "dst",
@@ -400,8 +527,25 @@ void resize(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
     if (int_x && int_y) return resize_area_blocks(src, dst, int(sw / dw), int(sh / dh));
     return resize_area_fractional(src, dst);
   }
-  resize_separable(src, dst, interp);
+  resize_separable(src, dst, interp, simd);
 }
+
+}  // namespace
+
+template <class T>
+void resize(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
+  resize_as<T>(src, dst, interp, true);
+}
+
+namespace detail {
+template <class T>
+void resize_reference(ImageView<const T> src, ImageView<T> dst, Interpolation interp) {
+  resize_as<T>(src, dst, interp, false);
+}
+template void resize_reference<u8>(ImageView<const u8>, ImageView<u8>, Interpolation);
+template void resize_reference<u16>(ImageView<const u16>, ImageView<u16>, Interpolation);
+template void resize_reference<f32>(ImageView<const f32>, ImageView<f32>, Interpolation);
+}  // namespace detail
 
 template <class T>
 Image<T> resize(ImageView<const T> src, Size2 size, Interpolation interp) {

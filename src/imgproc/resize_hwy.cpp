@@ -90,60 +90,151 @@ void Area2x2U8(const u8* a, const u8* b, u8* d, Index dw, int ch) {
   }
 }
 
-// Horizontal pass of one-channel u8 with K = 2 or 4 taps: out[d] = sum over t of
-// s[x0[d] + t] w_t[d]. One 32-bit gather at byte offset x0[d] brings all four source
-// bytes of an output at once; the caller keeps x0[d] + 4 <= row length, so the gather
-// stays inside the row.
-template <int K>
-void HorizontalU8C1(const u8* s, const int32_t* x0, const int32_t* const* w, Index d0, Index d1,
-                    int32_t* out) {
-  Index d = d0;
+// Horizontal pass of u8 with K = 2 or 4 taps and CH channels by gathers, over output
+// elements [j0, j1) of the row (element j = channel j % CH of output pixel j / CH):
+// out[j] = sum over t of s[off[j] + t CH] w_t[j]. 32-bit gathers at off[j] + 4 g
+// (g < G) bring the K source bytes of a lane; the caller keeps off[j] + 4 G <= the row's
+// length, so no gather leaves the row. kShift4: out16[j] = out >> 4 as int16 (the value
+// the 2-tap vertical pass uses), else out32[j] = out.
+template <int K, int CH>
+constexpr int kGathers = ((K - 1) * CH) / 4 + 1;
+
+template <int K, int CH, bool kShift4>
+void HorizontalU8(const u8* s, const int32_t* off, const int32_t* const* w, Index j0, Index j1,
+                  int32_t* out32, int16_t* out16) {
+  Index j = j0;
 #if HWY_TARGET != HWY_SCALAR
   const hn::ScalableTag<int32_t> di;
+  const hn::Rebind<int16_t, decltype(di)> d16;
   const Index lanes = Index(hn::Lanes(di));
   const auto mask = hn::Set(di, 0xFF);
   const auto* base = reinterpret_cast<const int32_t*>(s);
-  for (; d + lanes <= d1; d += lanes) {
-    const auto v = hn::GatherOffset(di, base, hn::LoadU(di, x0 + d));
-    auto sum = hn::Mul(hn::And(v, mask), hn::LoadU(di, w[0] + d));
-    sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<8>(v), mask), hn::LoadU(di, w[1] + d)));
-    if constexpr (K == 4) {
-      sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<16>(v), mask), hn::LoadU(di, w[2] + d)));
-      sum = hn::Add(sum, hn::Mul(hn::And(hn::ShiftRight<24>(v), mask), hn::LoadU(di, w[3] + d)));
-    }
-    hn::StoreU(sum, di, out + d);
+  constexpr int G = kGathers<K, CH>;
+  for (; j + lanes <= j1; j += lanes) {
+    const auto o = hn::LoadU(di, off + j);
+    hn::Vec<decltype(di)> g[G];
+    for (int q = 0; q < G; ++q) g[q] = hn::GatherOffset(di, base, hn::Add(o, hn::Set(di, 4 * q)));
+    auto tap = [&](int t) {
+      const int byte = t * CH;
+      auto v = g[byte / 4];
+      switch (byte % 4) {
+        case 1:
+          v = hn::ShiftRight<8>(v);
+          break;
+        case 2:
+          v = hn::ShiftRight<16>(v);
+          break;
+        case 3:
+          v = hn::ShiftRight<24>(v);
+          break;
+        default:
+          break;
+      }
+      return hn::Mul(hn::And(v, mask), hn::LoadU(di, w[t] + j));
+    };
+    auto sum = tap(0);
+    for (int t = 1; t < K; ++t) sum = hn::Add(sum, tap(t));
+    if constexpr (kShift4)
+      hn::StoreU(hn::DemoteTo(d16, hn::ShiftRight<4>(sum)), d16, out16 + j);
+    else
+      hn::StoreU(sum, di, out32 + j);
   }
 #endif
-  for (; d < d1; ++d) {
+  for (; j < j1; ++j) {
     int32_t sum = 0;
-    for (int t = 0; t < K; ++t) sum += int32_t(s[x0[d] + t]) * w[t][d];
-    out[d] = sum;
+    for (int t = 0; t < K; ++t) sum += int32_t(s[off[j] + t * CH]) * w[t][j];
+    if constexpr (kShift4)
+      out16[j] = int16_t(sum >> 4);
+    else
+      out32[j] = sum;
   }
 }
-void HorizontalU8C1Taps(const u8* s, const int32_t* x0, const int32_t* const* w, int taps, Index d0,
-                        Index d1, int32_t* out) {
-  if (taps == 2)
-    HorizontalU8C1<2>(s, x0, w, d0, d1, out);
-  else
-    HorizontalU8C1<4>(s, x0, w, d0, d1, out);
+
+// The plan's blocks (resize_kernels.hpp): one 16-byte load, two byte shuffles into u16
+// (byte, 0) lanes and two pairwise multiply-adds per block. 2 taps: 8 elements, the pairs
+// are each element's two taps; 4 taps: 4 elements, the first multiply-add gives taps 0 + 1
+// and the second taps 2 + 3 (integer sums: the order does not matter).
+template <int K, int CH>
+void HorizontalPlanned(const u8* s, const HorizontalPlan& p, int32_t* out32, int16_t* out16) {
+  constexpr bool k16 = K == 2;
+  Index j = p.lo;
+#if HWY_TARGET != HWY_SCALAR
+  constexpr Index L = 16 / K;
+  Index b = 0;
+  const hn::Full128<uint8_t> d8;
+  const hn::Full128<int16_t> d16;
+  const hn::Full128<int32_t> d32;
+  const hn::Full64<int16_t> d16h;
+  for (; b < p.blocks;) {
+    if (!p.ok[b]) {  // a run of blocks the shuffle cannot do: gathered
+      Index e = b;
+      while (e < p.blocks && !p.ok[e]) ++e;
+      HorizontalU8<K, CH, k16>(s, p.off, p.w, j, j + (e - b) * L, out32, out16);
+      j += (e - b) * L, b = e;
+      continue;
+    }
+    const auto v = hn::LoadU(d8, s + p.base[b]);
+    const auto a0 = hn::BitCast(d16, hn::TableLookupBytesOr0(v, hn::LoadU(d8, p.masks + 32 * b)));
+    const auto a1 =
+        hn::BitCast(d16, hn::TableLookupBytesOr0(v, hn::LoadU(d8, p.masks + 32 * b + 16)));
+    auto odd0 = hn::Zero(d32), odd1 = hn::Zero(d32);
+    auto r0 = hn::ReorderWidenMulAccumulate(d32, a0, hn::LoadU(d16, p.wpairs + 16 * b),
+                                            hn::Zero(d32), odd0);
+    auto r1 = hn::ReorderWidenMulAccumulate(d32, a1, hn::LoadU(d16, p.wpairs + 16 * b + 8),
+                                            hn::Zero(d32), odd1);
+    r0 = hn::RearrangeToOddPlusEven(r0, odd0);
+    r1 = hn::RearrangeToOddPlusEven(r1, odd1);
+    if constexpr (k16) {
+      hn::StoreU(hn::DemoteTo(d16h, hn::ShiftRight<4>(r0)), d16h, out16 + j);
+      hn::StoreU(hn::DemoteTo(d16h, hn::ShiftRight<4>(r1)), d16h, out16 + j + 4);
+    } else {
+      hn::StoreU(hn::Add(r0, r1), d32, out32 + j);
+    }
+    j += L, ++b;
+  }
+#endif
+  HorizontalU8<K, CH, k16>(s, p.off, p.w, j, p.hi, out32, out16);
 }
 
-// 2-tap vertical pass: d = clamp((((r0 >> 4) b0 >> 16) + ((r1 >> 4) b1 >> 16) + 2) >> 2).
-void Vertical2U8(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
+template <int K>
+void HorizontalU8K(const u8* s, const HorizontalPlan& p, int ch, int32_t* out32, int16_t* out16) {
+  switch (ch) {
+    case 1:
+      return HorizontalPlanned<K, 1>(s, p, out32, out16);
+    case 2:
+      return HorizontalPlanned<K, 2>(s, p, out32, out16);
+    case 3:
+      return HorizontalPlanned<K, 3>(s, p, out32, out16);
+    default:
+      return HorizontalPlanned<K, 4>(s, p, out32, out16);
+  }
+}
+void HorizontalU8Taps(const u8* s, const HorizontalPlan& p, int taps, int ch, int32_t* out32,
+                      int16_t* out16) {
+  if (taps == 2)
+    HorizontalU8K<2>(s, p, ch, out32, out16);
+  else
+    HorizontalU8K<4>(s, p, ch, out32, out16);
+}
+
+// 2-tap vertical pass from the horizontal sums >> 4 (int16):
+// d = clamp(((r0 b0 >> 16) + (r1 b1 >> 16) + 2) >> 2, 0, 255), the products' high halves.
+void Vertical2S16(const int16_t* r0, const int16_t* r1, int b0, int b1, Index n, u8* d) {
   Index x = 0;
 #if HWY_TARGET != HWY_SCALAR
-  const hn::ScalableTag<int32_t> di;
+  const hn::ScalableTag<int16_t> di;
   const hn::Rebind<uint8_t, decltype(di)> d8;
   const Index lanes = Index(hn::Lanes(di));
-  const auto vb0 = hn::Set(di, b0), vb1 = hn::Set(di, b1), two = hn::Set(di, 2);
+  const auto vb0 = hn::Set(di, int16_t(b0)), vb1 = hn::Set(di, int16_t(b1));
+  const auto two = hn::Set(di, int16_t(2));
   for (; x + lanes <= n; x += lanes) {
-    const auto a = hn::ShiftRight<16>(hn::Mul(hn::ShiftRight<4>(hn::LoadU(di, r0 + x)), vb0));
-    const auto b = hn::ShiftRight<16>(hn::Mul(hn::ShiftRight<4>(hn::LoadU(di, r1 + x)), vb1));
+    const auto a = hn::MulHigh(hn::LoadU(di, r0 + x), vb0);
+    const auto b = hn::MulHigh(hn::LoadU(di, r1 + x), vb1);
     hn::StoreU(hn::DemoteTo(d8, hn::ShiftRight<2>(hn::Add(hn::Add(a, b), two))), d8, d + x);
   }
 #endif
   for (; x < n; ++x) {
-    const int v = ((r0[x] >> 4) * b0 >> 16) + ((r1[x] >> 4) * b1 >> 16);
+    const int v = ((r0[x] * b0) >> 16) + ((r1[x] * b1) >> 16);
     d[x] = u8(std::clamp((v + 2) >> 2, 0, 255));
   }
 }
@@ -184,16 +275,16 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(Area2x2U8);
-HWY_EXPORT(Vertical2U8);
-HWY_EXPORT(HorizontalU8C1Taps);
-void horizontal_u8_c1_row(const u8* s, const int32_t* x0, const int32_t* const* w, int taps,
-                          Index d0, Index d1, int32_t* out) {
-  HWY_DYNAMIC_DISPATCH(HorizontalU8C1Taps)(s, x0, w, taps, d0, d1, out);
+HWY_EXPORT(HorizontalU8Taps);
+HWY_EXPORT(Vertical2S16);
+void horizontal_u8_row(const u8* s, const HorizontalPlan& plan, int taps, int ch, int32_t* out32,
+                       int16_t* out16) {
+  HWY_DYNAMIC_DISPATCH(HorizontalU8Taps)(s, plan, taps, ch, out32, out16);
+}
+void vertical2_s16_u8_row(const int16_t* r0, const int16_t* r1, int b0, int b1, Index n, u8* d) {
+  HWY_DYNAMIC_DISPATCH(Vertical2S16)(r0, r1, b0, b1, n, d);
 }
 HWY_EXPORT(Vertical4FloatU8);
-void vertical2_u8_row(const int* r0, const int* r1, int b0, int b1, Index n, u8* d) {
-  HWY_DYNAMIC_DISPATCH(Vertical2U8)(r0, r1, b0, b1, n, d);
-}
 void vertical4_float_u8_row(const int* const* rows, const float* f, Index n, u8* d) {
   HWY_DYNAMIC_DISPATCH(Vertical4FloatU8)(rows, f, n, d);
 }

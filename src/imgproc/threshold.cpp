@@ -244,21 +244,16 @@ void adaptive_threshold(ImageView<const u8> src, ImageView<u8> dst, double max_v
     convert<f32, u8>(g.cview(), mean.view());
   }
   const bool binary = mode == ThresholdMode::Binary;
-  const int delta = binary ? int(std::ceil(c)) : int(std::floor(c));
+  // src - mean lies in -255..255, so clamping c first changes no compare (and keeps the
+  // conversion to int defined for any finite c).
+  const double cc = std::clamp(c, -1000.0, 1000.0);
+  const int delta = binary ? int(std::ceil(cc)) : int(std::floor(cc));
   const u8 on = saturate<u8>(max_value);
-  // Table over src - mean + 255 in 0..510.
-  u8 tab[511];
-  for (int i = 0; i < 511; ++i) {
-    const bool above = i - 255 > -delta;
-    tab[i] = (binary ? above : !above) ? on : u8(0);
-  }
+  // dst = (src - mean > -delta) == binary ? on : 0, a row at a time (SIMD, point_hwy.cpp).
   parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const u8* s = src.row(y);
-      const u8* m = mean.row(y);
-      u8* d = dst.row(y);
-      for (Index x = 0; x < src.width(); ++x) d[x] = tab[int(s[x]) - int(m[x]) + 255];
-    }
+    for (Index y = y0; y < y1; ++y)
+      detail::adaptive_compare_u8_row(src.row(y), mean.row(y), dst.row(y), src.width(), delta,
+                                      binary, on);
   });
 }
 

@@ -11,6 +11,7 @@
 #include "sampler.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
+#include "warp_kernels.hpp"
 
 namespace vc::imgproc {
 namespace {
@@ -51,11 +52,10 @@ detail::SampleParams params(const WarpOptions& o) {
   return {o.interp, o.border, o.border_value};
 }
 
-}  // namespace
-
+// simd = false: the reference (positions by the scalar loop, every pixel by the sampler).
 template <class T>
-void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
-                 const WarpOptions& o) {
+void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                    const WarpOptions& o, bool simd) {
   check_warp("warp_affine", src, dst, o);
   check_arg(finite(m), "warp_affine", "m", "must be finite");
   double a[6] = {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2)};
@@ -84,11 +84,37 @@ void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
     bdelta[std::size_t(x)] = round_int(a[3] * double(x) * kAbScale);
   }
   const auto p = params(o);
+  // The SIMD row kernel (warp_hwy.cpp) for bilinear u8: its gathers take 32-bit offsets.
+  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
+  const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
+                    span < double(INT_MAX) && w <= INT_MAX / 2;
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
+    std::vector<u8> todo(fast ? std::size_t(w) : 0);
     for (Index y = y0; y < y1; ++y) {
       const int X0 = round_int((a[1] * double(y) + a[2]) * kAbScale) + round_delta;
       const int Y0 = round_int((a[4] * double(y) + a[5]) * kAbScale) + round_delta;
+      if constexpr (std::is_same_v<T, u8>) {
+        if (fast) {
+          T* d = dst.row(y);
+          const int ch = src.channels();
+          detail::warp_affine_linear_u8_row(
+              src.row(0), src.stride_bytes(), src.width(), src.height(), ch, X0, Y0, shift,
+              adelta.data(), bdelta.data(), w, d, xy.data(), alpha.data(), todo.data());
+          // The pixels near or beyond the edges, in runs, by the sampler.
+          for (Index x = 0; x < w;) {
+            if (!todo[std::size_t(x)]) {
+              ++x;
+              continue;
+            }
+            Index e = x;
+            while (e < w && todo[std::size_t(e)]) ++e;
+            detail::sample_row(src, d + x * ch, xy.data() + 2 * x, alpha.data() + x, e - x, p);
+            x = e;
+          }
+          continue;
+        }
+      }
       for (Index x = 0; x < w; ++x) {
         // Wrapping int addition as OpenCV's (only reached for positions ~2^21 px away).
         const int X = int(unsigned(X0) + unsigned(adelta[std::size_t(x)])) >> shift;
@@ -107,6 +133,22 @@ void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
     }
   });
 }
+
+}  // namespace
+
+template <class T>
+void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                 const WarpOptions& o) {
+  warp_affine_as<T>(src, dst, m, o, true);
+}
+
+namespace detail {
+template <class T>
+void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                           const WarpOptions& o) {
+  warp_affine_as<T>(src, dst, m, o, false);
+}
+}  // namespace detail
 
 template <class T>
 void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
@@ -186,7 +228,10 @@ Image<T> warp_perspective(ImageView<const T> src, const math::Mat3d& m, const Wa
   template Image<T> warp_affine<T>(ImageView<const T>, const math::Mat3d&, const WarpOptions&); \
   template void warp_perspective<T>(ImageView<const T>, ImageView<T>, const math::Mat3d&,       \
                                     const WarpOptions&);                                        \
-  template Image<T> warp_perspective<T>(ImageView<const T>, const math::Mat3d&, const WarpOptions&);
+  template Image<T> warp_perspective<T>(ImageView<const T>, const math::Mat3d&,                 \
+                                        const WarpOptions&);                                    \
+  template void detail::warp_affine_reference<T>(ImageView<const T>, ImageView<T>,              \
+                                                 const math::Mat3d&, const WarpOptions&);
 VC_INSTANTIATE_WARP(u8)
 VC_INSTANTIATE_WARP(u16)
 VC_INSTANTIATE_WARP(f32)

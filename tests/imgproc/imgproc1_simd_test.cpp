@@ -11,6 +11,7 @@
 #include "vc/imgproc/geometry.hpp"
 #include "vc/imgproc/histogram.hpp"
 #include "vc/imgproc/resize.hpp"
+#include "vc/imgproc/warp.hpp"
 
 using namespace vc;
 using namespace vc::imgproc;
@@ -196,4 +197,76 @@ TEST(ResizeSimd, OneChannelGathersAndVerticalPassesEqualOpenCvOnEveryTarget) {
             << to_string(interp) << " " << sz.width << "x" << sz.height;
       }
   });
+}
+
+TEST(ResizeSimd, SeparablePassesEqualReferenceForEveryChannelCount) {
+  // The u8 horizontal pass gathers (2 or 4 taps, 1–4 channels) inside the row with scalar
+  // ends; the 2-tap vertical pass runs on int16 sums in SIMD; cubic's vertical pass in
+  // float lanes. All held to detail::resize_reference (the passes as their definitions, one
+  // thread) bit for bit: up and down, odd sizes, strided sub-views, every target, 1 and 2
+  // threads; u16 and f32 (float passes) as well.
+  const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {150, 61}, {1, 3}};
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = random_image<u8>(205, 63, ch, unsigned(91 + ch));
+    auto img16 = random_image<u16>(205, 63, ch, unsigned(95 + ch));
+    const auto src = img.cview().sub({1, 1, 203, 61});
+    const auto src16 = img16.cview().sub({1, 1, 203, 61});
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto interp : {Interpolation::Linear, Interpolation::Cubic, Interpolation::Lanczos4,
+                            Interpolation::Area})
+          for (auto sz : sizes) {
+            Image<u8> a(sz.width, sz.height, ch), b(sz.width, sz.height, ch);
+            resize<u8>(src, a.view(), interp);
+            vc::imgproc::detail::resize_reference<u8>(src, b.view(), interp);
+            EXPECT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
+                << "u8 " << to_string(interp) << " ch " << ch << " " << sz.width << "x"
+                << sz.height;
+            Image<u16> a16(sz.width, sz.height, ch), b16(sz.width, sz.height, ch);
+            resize<u16>(src16, a16.view(), interp);
+            vc::imgproc::detail::resize_reference<u16>(src16, b16.view(), interp);
+            EXPECT_TRUE(same_pixels<u16>(a16.cview(), b16.cview()))
+                << "u16 " << to_string(interp) << " ch " << ch << " " << sz.width << "x"
+                << sz.height;
+          }
+      });
+    });
+  }
+}
+
+TEST(WarpSimd, BilinearU8EqualsReferenceOnEveryTarget) {
+  // The SIMD bilinear u8 affine row (positions, gathers, exact 1/32-pixel weights) against
+  // detail::warp_affine_reference (the position loop and the sampler's table weights), bit
+  // for bit: 1–4 channels, odd sizes, strided and bottom-up (negative stride) sub-views,
+  // rotations, an enlargement, a shrink and a shear reaching far outside, every border.
+  std::vector<math::Mat3d> maps = {rotation_matrix(40.0, 30.0, 17.0),
+                                   rotation_matrix(10.5, 60.25, -133.0)};
+  math::Mat3d zoom = math::Mat3d::identity(), shrink = math::Mat3d::identity();
+  zoom(0, 0) = 2.37, zoom(1, 1) = 1.61, zoom(0, 2) = -11.3, zoom(1, 2) = 4.9;
+  shrink(0, 0) = 0.43, shrink(1, 1) = 0.29, shrink(0, 1) = 0.8, shrink(1, 2) = 300;
+  maps.push_back(zoom);
+  maps.push_back(shrink);
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = random_image<u8>(83, 67, ch, unsigned(7 + ch));
+    const auto sub = img.cview().sub({2, 1, 77, 63});
+    const ImageView<const u8> views[] = {img.cview(), sub, sub.flipped_vertically()};
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto v : views)
+          for (const auto& m : maps)
+            for (auto border : {Border::Constant, Border::Replicate, Border::Reflect101,
+                                Border::Wrap, Border::Reflect}) {
+              WarpOptions o;
+              o.border = border;
+              o.border_value = {9, 99, 199, 250};
+              o.size = {91, 53};
+              Image<u8> a(91, 53, ch), b(91, 53, ch);
+              warp_affine<u8>(v, a.view(), m, o);
+              vc::imgproc::detail::warp_affine_reference<u8>(v, b.view(), m, o);
+              ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
+                  << "ch " << ch << " w " << v.width() << " border " << int(border);
+            }
+      });
+    });
+  }
 }

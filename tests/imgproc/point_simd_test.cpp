@@ -4,9 +4,12 @@
 // multiply-add against cv::Mat::convertTo where both define the same rounding.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "imgproc1_util.hpp"
+#include "vc/imgproc/box.hpp"
 #include "vc/imgproc/point_ops.hpp"
 #include "vc/imgproc/threshold.hpp"
 
@@ -174,4 +177,39 @@ TEST(PointSimd, InPlaceOnOneLongRow) {
   auto c = contrast<u8>(img.cview(), 1.5, -20);
   contrast<u8>(img.cview(), img.view(), 1.5, -20);
   EXPECT_TRUE(same_pixels<u8>(img.cview(), c.cview()));
+}
+
+// adaptive_threshold's mean method is box_filter (Replicate) then a SIMD compare: held to
+// the definition written out here on the box filter's direct reference, on odd widths and
+// strided sub-views, for c across the range (including beyond ±255, where the result is
+// constant, and huge values), on every target at 1 and 2 threads.
+TEST(PointSimd, AdaptiveMeanEqualsDefinitionOnEveryTarget) {
+  std::vector<Image<u8>> images;
+  for (Index w : {1, 7, 64, 131, 257}) images.push_back(random_image<u8>(w, 23, 1, unsigned(w)));
+  std::vector<ImageView<const u8>> views;
+  for (auto& img : images) {
+    views.push_back(img.cview());
+    if (img.width() > 2) views.push_back(img.cview().sub({1, 2, img.width() - 2, 19}));
+  }
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : views)
+        for (int block : {3, 11})
+          for (double c : {-300.0, -7.5, -1.0, 0.0, 2.0, 3.25, 254.0, 256.0, 1e30})
+            for (auto mode : {ThresholdMode::Binary, ThresholdMode::BinaryInverse}) {
+              Image<u8> mean(v.width(), v.height(), 1), want(v.width(), v.height(), 1);
+              box_filter_reference<u8, u8>(v, mean.view(), block, block, true, Border::Replicate);
+              const bool binary = mode == ThresholdMode::Binary;
+              for (Index y = 0; y < v.height(); ++y)
+                for (Index x = 0; x < v.width(); ++x) {
+                  // src > mean - c, with OpenCV's integer rounding of c for each mode.
+                  const double t = double(mean.at(x, y)) - (binary ? std::ceil(c) : std::floor(c));
+                  want.at(x, y) = (double(v.at(x, y)) > t) == binary ? 200 : 0;
+                }
+              const auto got = adaptive_threshold(v, 200, AdaptiveMethod::Mean, mode, block, c);
+              ASSERT_TRUE(same_pixels<u8>(got.cview(), want.cview()))
+                  << v.width() << " block " << block << " c " << c << " " << to_string(mode);
+            }
+    });
+  });
 }

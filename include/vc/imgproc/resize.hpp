@@ -21,4 +21,13 @@ void resize(ImageView<const T> src, ImageView<T> dst, Interpolation interp = Int
 template <class T>
 Image<T> resize(ImageView<const T> src, Size2 size, Interpolation interp = Interpolation::Linear);
 
+namespace detail {
+// The scalar reference of resize: the same arithmetic with the separable passes written as
+// their definitions (no SIMD, no unrolling) on the calling thread; the fast paths are
+// tested against it bit for bit.
+template <class T>
+void resize_reference(ImageView<const T> src, ImageView<T> dst,
+                      Interpolation interp = Interpolation::Linear);
+}  // namespace detail
+
 }  // namespace vc::imgproc

@@ -46,4 +46,12 @@ template <class T>
 Image<T> warp_perspective(ImageView<const T> src, const math::Mat3d& m,
                           const WarpOptions& options = {});
 
+namespace detail {
+// The scalar reference of warp_affine: positions by the plain loop and every pixel through
+// the generic sampler; the SIMD bilinear u8 path is tested against it bit for bit.
+template <class T>
+void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                           const WarpOptions& options = {});
+}  // namespace detail
+
 }  // namespace vc::imgproc
