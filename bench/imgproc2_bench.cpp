@@ -1,7 +1,9 @@
 // viscomp vs OpenCV 4 for the filters, gradients, edges and template matching of imgproc2:
 // each operation on the same grey u8 picture, 1920×1080 and 4096×4096, at 1 and 2 threads
 // (vc::set_threads / cv::setNumThreads), median of several runs, both times and ours/peer.
-// A program, not a test. Run alone on a quiet machine:  imgproc2_bench [--quick] [--runs N]
+// RGB rows (bilateral, matchTemplate) run the 3-channel paths on the same picture in colour.
+// A program, not a test. Run alone on a quiet machine:
+//   imgproc2_bench [--quick] [--runs N] [--only SUBSTRING] [--size 1080|4096] [--threads 1|2]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/canny.hpp"
 #include "vc/imgproc/filter.hpp"
@@ -64,11 +67,21 @@ struct Row {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  int base_runs = 9;
+  int base_runs = 9, only_size = 0, only_threads = 0;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf(
+          "imgproc2_bench [--quick] [--runs N] [--only SUBSTRING] [--size 1080|4096] "
+          "[--threads 1|2]\n");
+      return 0;
+    }
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       base_runs = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc) only_size = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) only_threads = std::atoi(argv[++i]);
   }
   if (quick) base_runs = 3;
   std::printf("%-26s %-10s %3s %10s %10s %7s\n", "operation", "size", "thr", "ours_ms", "opencv_ms",
@@ -77,7 +90,25 @@ int main(int argc, char** argv) {
       quick ? std::vector<std::pair<Index, Index>>{{1920, 1080}}
             : std::vector<std::pair<Index, Index>>{{1920, 1080}, {4096, 4096}};
   for (auto [w, h] : sizes) {
+    if (only_size != 0 && only_size != int(h)) continue;
     Image<u8> src = picture(w, h);
+    // The colour picture: the grey one in three differently shifted channels.
+    Image<u8> rgb(w, h, 3);
+    for (Index y = 0; y < h; ++y)
+      for (Index x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) rgb.at(x, y, c) = src.at((x + 7 * c) % w, y);
+    cv::Mat mrgb(int(h), int(w), CV_8UC3, rgb.data(), size_t(rgb.stride_bytes()));
+    Image<u8> tpl3(24, 24, 3);
+    for (Index y = 0; y < 24; ++y)
+      for (Index x = 0; x < 24; ++x)
+        for (int c = 0; c < 3; ++c) tpl3.at(x, y, c) = rgb.at(x + w / 3, y + h / 3, c);
+    cv::Mat ctpl3(24, 24, CV_8UC3, tpl3.data(), size_t(tpl3.stride_bytes()));
+    Image<f32> srcf(w, h, 1), tplf(24, 24, 1);
+    convert<u8, f32>(src.view(), srcf.view(), 1.f / 255);
+    for (Index y = 0; y < 24; ++y)
+      for (Index x = 0; x < 24; ++x) tplf.at(x, y) = srcf.at(x + w / 3, y + h / 3);
+    cv::Mat msrcf(int(h), int(w), CV_32FC1, srcf.data(), size_t(srcf.stride_bytes()));
+    cv::Mat ctplf(24, 24, CV_32FC1, tplf.data(), size_t(tplf.stride_bytes()));
     cv::Mat m(int(h), int(w), CV_8UC1, src.data(), size_t(src.stride_bytes()));
     Image<u8> dst8(w, h, 1);
     Image<s16> dst16(w, h, 1);
@@ -133,11 +164,25 @@ int main(int argc, char** argv) {
         {"matchTemplate 24 sqdiff",
          [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::SqDiff); },
          [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_SQDIFF); }, slow},
+        {"bilateralFilter RGB 9,75",
+         [&] { (void)bilateral_filter(rgb.view(), 9, 75, 75); },
+         [&] { cv::bilateralFilter(mrgb, cdst, 9, 75, 75); }, slow},
+        {"matchTemplate RGB ccoeff_n",
+         [&] { (void)match_template<u8>(rgb.view(), tpl3.view(), MatchMethod::CCoeffNormed); },
+         [&] { cv::matchTemplate(mrgb, ctpl3, cdst, cv::TM_CCOEFF_NORMED); }, slow},
+        {"matchTemplate RGB sqdiff",
+         [&] { (void)match_template<u8>(rgb.view(), tpl3.view(), MatchMethod::SqDiff); },
+         [&] { cv::matchTemplate(mrgb, ctpl3, cdst, cv::TM_SQDIFF); }, slow},
+        {"matchTemplate f32 ccoeff_n",
+         [&] { (void)match_template<f32>(srcf.view(), tplf.view(), MatchMethod::CCoeffNormed); },
+         [&] { cv::matchTemplate(msrcf, ctplf, cdst, cv::TM_CCOEFF_NORMED); }, slow},
     };
     for (int t : {1, 2}) {
+      if (only_threads != 0 && only_threads != t) continue;
       vc::set_threads(t);
       cv::setNumThreads(t);
       for (const Row& r : rows) {
+        if (!only.empty() && r.name.find(only) == std::string::npos) continue;
         const double a = median_ms(r.ours, r.runs), b = median_ms(r.peer, r.runs);
         std::printf("%-26s %4ldx%-5ld %3d %10.3f %10.3f %7.2f\n", r.name.c_str(), long(w), long(h),
                     t, a, b, a / b);

@@ -91,38 +91,53 @@ Image<u8> bilateral_filter_reference(ImageView<const u8> src, int diameter, doub
   return dst;
 }
 
-// Grey with a non-Constant border: a bordered copy of the image (so every tap is one offset)
-// and the SIMD row kernel; otherwise the reference (Constant drops the outside taps).
+// A non-Constant border: bordered planes of the image (so every tap is one offset, the same
+// in every plane) and the SIMD row kernels; Constant (which drops the outside taps) runs the
+// reference.
 Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_colour,
                            double sigma_space, Border border) {
   const BilateralPlan pl = plan_bilateral(src, diameter, sigma_colour, sigma_space);
-  if (src.channels() != 1 || border == Border::Constant || src.empty())
+  if (border == Border::Constant || src.empty())
     return bilateral_filter_reference(src, diameter, sigma_colour, sigma_space, border);
   const Index w = src.width(), h = src.height(), r = pl.radius;
-  Image<u8> padded(w + 2 * r, h + 2 * r, 1);
-  parallel_rows(h + 2 * r, w + 2 * r, [&](Index y0, Index y1) {
+  const int ch = src.channels();
+  std::vector<Image<u8>> planes;
+  for (int c = 0; c < ch; ++c) planes.emplace_back(w + 2 * r, h + 2 * r, 1);
+  parallel_rows(h + 2 * r, (w + 2 * r) * ch, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const u8* s = src.row(border_index(y - r, h, border));
-      u8* d = padded.row(y);
-      for (Index x = 0; x < r; ++x) {
-        d[x] = s[border_index(x - r, w, border)];
-        d[r + w + x] = s[border_index(w + x, w, border)];
+      for (int c = 0; c < ch; ++c) {
+        u8* d = planes[std::size_t(c)].row(y);
+        for (Index x = 0; x < r; ++x) {
+          d[x] = s[border_index(x - r, w, border) * ch + c];
+          d[r + w + x] = s[border_index(w + x, w, border) * ch + c];
+        }
+        if (ch == 1)
+          std::copy(s, s + w, d + r);
+        else
+          for (Index x = 0; x < w; ++x) d[r + x] = s[x * ch + c];
       }
-      std::copy(s, s + w, d + r);
     }
   });
-  const Index stride = padded.view().stride_bytes();  // u8: bytes are elements
+  const Index stride = planes[0].view().stride_bytes();  // u8: bytes are elements
   std::vector<Index> offsets;
   std::vector<float> space_w;
   for (const auto& t : pl.taps) {
     offsets.push_back(t.dy * stride + t.dx);
     space_w.push_back(t.w);
   }
-  Image<u8> dst(w, h, 1);
-  parallel_rows(h, w * Index(pl.taps.size()), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y)
-      detail::bilateral_row_grey_simd(padded.row(y + r) + r, dst.row(y), w, offsets.data(),
-                                      space_w.data(), int(offsets.size()), pl.colour_w.data());
+  Image<u8> dst(w, h, ch);
+  parallel_rows(h, w * ch * Index(pl.taps.size()), [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const u8* centre[3];
+      for (int c = 0; c < ch; ++c) centre[c] = planes[std::size_t(c)].row(y + r) + r;
+      if (ch == 1)
+        detail::bilateral_row_grey_simd(centre[0], dst.row(y), w, offsets.data(), space_w.data(),
+                                        int(offsets.size()), pl.colour_w.data());
+      else
+        detail::bilateral_row_rgb_simd(centre, dst.row(y), w, offsets.data(), space_w.data(),
+                                       int(offsets.size()), pl.colour_w.data());
+    }
   });
   return dst;
 }

@@ -1,5 +1,6 @@
-// SIMD bilateral filter row (grey, see bilateral_kernels.hpp): a vector of pixels at a time,
-// the taps in the reference's order; the colour weight is gathered from the 256-entry table.
+// SIMD bilateral filter rows (grey and RGB, see bilateral_kernels.hpp): a vector of pixels at
+// a time, the taps in the reference's order; the colour weight is gathered from the table
+// (256 entries for grey, 768 for the L1 distance over three channels).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "bilateral_hwy.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -48,12 +49,68 @@ void BilateralRowGrey(const u8* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index
   }
 }
 
+// Planar sources make each tap three plain loads (no deinterleave per tap); the output is
+// interleaved once per vector. The operations per channel are the reference's, in its order.
+void BilateralRowRgb(const u8* const* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index n,
+                     const Index* HWY_RESTRICT offsets, const float* HWY_RESTRICT space_w,
+                     int ntaps, const float* HWY_RESTRICT colour_w) {
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<std::int32_t, decltype(df)> di;
+  const hn::Rebind<std::uint8_t, decltype(df)> d8;
+  const Index L = Index(hn::Lanes(df));
+  const u8* HWY_RESTRICT c0 = centre[0];
+  const u8* HWY_RESTRICT c1 = centre[1];
+  const u8* HWY_RESTRICT c2 = centre[2];
+  Index x = 0;
+  for (; x + L <= n; x += L) {
+    const auto p0 = hn::PromoteTo(di, hn::LoadU(d8, c0 + x));
+    const auto p1 = hn::PromoteTo(di, hn::LoadU(d8, c1 + x));
+    const auto p2 = hn::PromoteTo(di, hn::LoadU(d8, c2 + x));
+    auto s0 = hn::Zero(df), s1 = hn::Zero(df), s2 = hn::Zero(df), wsum = hn::Zero(df);
+    for (int k = 0; k < ntaps; ++k) {
+      const Index o = x + offsets[k];
+      const auto q0 = hn::PromoteTo(di, hn::LoadU(d8, c0 + o));
+      const auto q1 = hn::PromoteTo(di, hn::LoadU(d8, c1 + o));
+      const auto q2 = hn::PromoteTo(di, hn::LoadU(d8, c2 + o));
+      const auto delta = hn::Add(hn::Add(hn::Abs(hn::Sub(q0, p0)), hn::Abs(hn::Sub(q1, p1))),
+                                 hn::Abs(hn::Sub(q2, p2)));
+      const auto w = hn::Mul(hn::Set(df, space_w[k]), hn::GatherIndex(df, colour_w, delta));
+      s0 = hn::Add(s0, hn::Mul(hn::ConvertTo(df, q0), w));
+      s1 = hn::Add(s1, hn::Mul(hn::ConvertTo(df, q1), w));
+      s2 = hn::Add(s2, hn::Mul(hn::ConvertTo(df, q2), w));
+      wsum = hn::Add(wsum, w);
+    }
+    // Weighted means of values in [0, 255]: no clamping needed before rounding.
+    hn::StoreInterleaved3(hn::DemoteTo(d8, hn::NearestInt(hn::Div(s0, wsum))),
+                          hn::DemoteTo(d8, hn::NearestInt(hn::Div(s1, wsum))),
+                          hn::DemoteTo(d8, hn::NearestInt(hn::Div(s2, wsum))), d8, out + 3 * x);
+  }
+  for (; x < n; ++x) {
+    const int p[3] = {c0[x], c1[x], c2[x]};
+    float sum[3] = {0, 0, 0}, wsum = 0;
+    for (int k = 0; k < ntaps; ++k) {
+      const Index o = x + offsets[k];
+      const int q[3] = {c0[o], c1[o], c2[o]};
+      const int delta = std::abs(q[0] - p[0]) + std::abs(q[1] - p[1]) + std::abs(q[2] - p[2]);
+      const float w = space_w[k] * colour_w[delta];
+      for (int c = 0; c < 3; ++c) sum[c] += float(q[c]) * w;
+      wsum += w;
+    }
+    for (int c = 0; c < 3; ++c) out[3 * x + c] = saturate<u8>(sum[c] / wsum);
+  }
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(BilateralRowGrey);
+HWY_EXPORT(BilateralRowRgb);
+void bilateral_row_rgb_simd(const u8* const* centre, u8* out, Index n, const Index* offsets,
+                            const float* space_w, int ntaps, const float* colour_w) {
+  HWY_DYNAMIC_DISPATCH(BilateralRowRgb)(centre, out, n, offsets, space_w, ntaps, colour_w);
+}
 void bilateral_row_grey_simd(const u8* centre, u8* out, Index n, const Index* offsets,
                              const float* space_w, int ntaps, const float* colour_w) {
   HWY_DYNAMIC_DISPATCH(BilateralRowGrey)(centre, out, n, offsets, space_w, ntaps, colour_w);

@@ -35,22 +35,25 @@ TEST(Bilateral, FlatImageUnchangedAndBadArguments) {
   EXPECT_THROW(bilateral_filter(two.view(), 5, 10, 10), vc::Error);
 }
 
-// The SIMD grey path against the per-pixel reference: byte-equal (same tables, same order of
-// the float sums, no fused multiply-add) on a sub-view of odd width, every non-Constant border
-// (Constant and 3 channels run the reference itself), several diameters, at 1 and 2 threads.
+// The SIMD paths (grey and RGB) against the per-pixel reference: byte-equal (same tables, same
+// order of the float sums, no fused multiply-add) on a sub-view of odd width, every
+// non-Constant border (Constant runs the reference itself), several diameters, at 1 and 2
+// threads.
 TEST(Bilateral, SimdEqualsReference) {
-  Image<u8> big = vc::test::random_image<u8>(91, 45, 1, 61);
-  ImageView<const u8> src = big.view().sub({2, 3, 83, 40});
-  for (Border b : {Border::Replicate, Border::Reflect, Border::Reflect101, Border::Wrap})
-    for (auto [d, sc, ss] : {std::tuple{9, 75.0, 75.0}, {5, 10.0, 2.0}, {0, 30.0, 4.0}}) {
-      Image<u8> ref = bilateral_filter_reference(src, d, sc, ss, b);
-      for (int t : {1, 2}) {
-        set_threads(t);
-        Image<u8> fast = bilateral_filter(src, d, sc, ss, b);
-        EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
-            << to_string(b) << " d" << d << " t" << t;
+  for (int ch : {1, 3}) {
+    Image<u8> big = vc::test::random_image<u8>(91, 45, ch, 61);
+    ImageView<const u8> src = big.view().sub({2, 3, 83, 40});
+    for (Border b : {Border::Replicate, Border::Reflect, Border::Reflect101, Border::Wrap})
+      for (auto [d, sc, ss] : {std::tuple{9, 75.0, 75.0}, {5, 10.0, 2.0}, {0, 30.0, 4.0}}) {
+        Image<u8> ref = bilateral_filter_reference(src, d, sc, ss, b);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          Image<u8> fast = bilateral_filter(src, d, sc, ss, b);
+          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+              << to_string(b) << " d" << d << " t" << t << " ch" << ch;
+        }
       }
-    }
+  }
   set_threads(0);
 }
 
