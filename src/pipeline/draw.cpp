@@ -35,6 +35,7 @@ DrawScratch& draw_scratch() {
 RasterTargets make_targets(Framebuffer& fb) {
   RasterTargets t;
   t.width = fb.width();
+  t.height = fb.height();
   t.colour_count = fb.colour_count();
   for (int i = 0; i < fb.colour_count(); ++i) {
     t.format[i] = fb.colour_format(i);

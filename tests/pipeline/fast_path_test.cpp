@@ -3,13 +3,16 @@
 // triangles of every size (1 pixel to beyond the screen, so both the int32 and the int64 edge
 // paths run), crossing tile edges, in perspective, with every colour path (replace, the
 // SrcAlpha blend, other blends, colour masks, a float attachment), depth functions, stencil,
-// overdraw counting, a texture (derivatives of helper lanes) and a discarding program.
+// overdraw counting, a texture (derivatives of helper lanes) and a discarding program. The
+// fast paths run on every Highway target this machine has (the 8×8 block kernels of
+// rasterise_block_hwy.cpp are SIMD), the reference once.
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
+#include "../support/hwy_targets.hpp"
 #include "programs.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/pipeline/triangle_setup.hpp"
@@ -146,8 +149,9 @@ std::vector<Case> cases() {
   c.push_back({"replace, no depth", base});
   DrawState d = base;
   d.depth_test = true;
-  for (CompareFunc f : {CompareFunc::Less, CompareFunc::LessEqual, CompareFunc::Greater,
-                        CompareFunc::NotEqual, CompareFunc::Always}) {
+  for (CompareFunc f :
+       {CompareFunc::Less, CompareFunc::LessEqual, CompareFunc::Greater, CompareFunc::NotEqual,
+        CompareFunc::Always, CompareFunc::Never, CompareFunc::Equal, CompareFunc::GreaterEqual}) {
     d.depth_func = f;
     c.push_back({"depth", d});
   }
@@ -191,11 +195,13 @@ TEST(FastPath, SameBytesAsReference) {
     SCOPED_TRACE(k.name);
     const Bytes ref =
         render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
-    const Bytes fast1 =
-        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 1);
+    vc::test::for_each_simd_target([&] {
+      const Bytes fast1 =
+          render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 1);
+      EXPECT_TRUE(ref == fast1);
+    });
     const Bytes fast2 =
         render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 2);
-    EXPECT_TRUE(ref == fast1);
     EXPECT_TRUE(ref == fast2);
     ++seed;
   }
@@ -205,9 +211,11 @@ TEST(FastPath, DiscardingProgramSameBytesAsReference) {
   for (const Case& k : cases()) {
     SCOPED_TRACE(k.name);
     const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
-    const Bytes fast =
-        render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
-    EXPECT_TRUE(ref == fast);
+    vc::test::for_each_simd_target([&] {
+      const Bytes fast =
+          render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
+      EXPECT_TRUE(ref == fast);
+    });
   }
 }
 

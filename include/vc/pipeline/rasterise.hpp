@@ -18,6 +18,7 @@
 #include <cstring>
 
 #include "vc/pipeline/detail/frame.hpp"
+#include "vc/pipeline/detail/rasterise_block.hpp"
 #include "vc/pipeline/fragment_ops.hpp"
 #include "vc/pipeline/framebuffer.hpp"
 #include "vc/pipeline/line_raster.hpp"
@@ -28,6 +29,7 @@ namespace vc::pipeline::detail {
 
 struct RasterTargets {
   Index width = 0;
+  Index height = 0;
   int colour_count = 0;
   ColourFormat format[kMaxColourAttachments] = {};
   u8* c8[kMaxColourAttachments] = {};
@@ -356,27 +358,35 @@ class TileRasteriser {
     return true;
   }
 
-  void shade_fast(const V* quad, int lane, int x, int y, float z, float iw, bool front) const {
+  // The fragment shader of lane `lane` of a quad and the late depth and stencil tests; true
+  // (with the colour) when the fragment survives.
+  bool run_fragment(const V* quad, int lane, int x, int y, float z, float iw, bool front,
+                    math::Vec4& colour) const {
     FragmentContext<V> ctx;
     ctx.quad = quad;
     ctx.lane = lane;
     ctx.frag_coord = {float(x) + 0.5f, float(y) + 0.5f, z, iw};
     ctx.front_facing = front;
     ctx.frag_depth = z;
-    math::Vec4 colour{0.f, 0.f, 0.f, 1.f};
+    colour = {0.f, 0.f, 0.f, 1.f};
     const bool keep = j_.program.fragment(quad[lane], ctx, j_.uniforms, colour);
     if constexpr (P::may_discard) {
-      if (!keep) return;
+      if (!keep) return false;
     } else {
       (void)keep;
     }
-    const Index pix = Index(y) * t_.width + x;
     if constexpr (!kEarlyZ) {
       float zf = z;
       if constexpr (P::writes_depth) zf = std::clamp(ctx.frag_depth, j_.z_lo, j_.z_hi);
-      if (!depth_stencil(pix, zf)) return;
+      if (!depth_stencil(Index(y) * t_.width + x, zf)) return false;
     }
-    write_colour_fast(pix, colour);
+    return true;
+  }
+
+  void shade_fast(const V* quad, int lane, int x, int y, float z, float iw, bool front) const {
+    math::Vec4 colour;
+    if (run_fragment(quad, lane, x, y, z, iw, front, colour))
+      write_colour_fast(Index(y) * t_.width + x, colour);
   }
 
   // Edge values in 32 bits. The loops evaluate E_i only at pixel centres within one pixel of
@@ -399,54 +409,167 @@ class TileRasteriser {
   }
 
   template <class I>
+  struct QuadSteps {
+    I step_x[3], step_y[3], bias[3];
+    explicit QuadSteps(const TriangleSetup& t) {
+      for (int i = 0; i < 3; ++i) {
+        step_x[i] = I(t.a[i] * kSubPixel);
+        step_y[i] = I(t.b[i] * kSubPixel);
+        bias[i] = I(t.bias[i]);
+      }
+    }
+  };
+
+  // The 8×8 block test: whether the block [bx, bx1] × [by, by1] is outside one edge (empty) or
+  // inside all three (full), from the corners nearest to and farthest from each edge.
+  static void block_test(const TriangleSetup& t, int bx, int by, int bx1, int by1, bool& empty,
+                         bool& full) {
+    empty = false;
+    full = true;
+    for (int i = 0; i < 3 && !empty; ++i) {
+      const std::int64_t hx = (t.a[i] >= 0 ? bx1 : bx) * kSubPixel + kSubPixel / 2;
+      const std::int64_t hy = (t.b[i] >= 0 ? by1 : by) * kSubPixel + kSubPixel / 2;
+      const std::int64_t lx = (t.a[i] >= 0 ? bx : bx1) * kSubPixel + kSubPixel / 2;
+      const std::int64_t ly = (t.b[i] >= 0 ? by : by1) * kSubPixel + kSubPixel / 2;
+      if (t.a[i] * hx + t.b[i] * hy + t.c[i] - t.bias[i] < 0) empty = true;
+      if (t.a[i] * lx + t.b[i] * ly + t.c[i] - t.bias[i] < 0) full = false;
+    }
+  }
+
+  // One 2×2 quad at (qx, qy): its coverage within r, then shading.
+  template <class I>
+  void quad_at(const TriangleSetup& t, const float* vv, const PixelRect& r, int qx, int qy,
+               bool full, const QuadSteps<I>& q) const {
+    I e[3][4];
+    const std::int64_t X = qx * kSubPixel + kSubPixel / 2, Y = qy * kSubPixel + kSubPixel / 2;
+    for (int i = 0; i < 3; ++i) {
+      const I e0 = I(t.a[i] * X + t.b[i] * Y + t.c[i]);
+      e[i][0] = e0;
+      e[i][1] = e0 + q.step_x[i];
+      e[i][2] = e0 + q.step_y[i];
+      e[i][3] = e0 + q.step_x[i] + q.step_y[i];
+    }
+    unsigned mask = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int x = qx + (k & 1), y = qy + (k >> 1);
+      const bool in_rect = x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1;
+      const bool in_tri =
+          full || ((e[0][k] - q.bias[0]) | (e[1][k] - q.bias[1]) | (e[2][k] - q.bias[2])) >= 0;
+      mask |= unsigned(in_rect && in_tri) << k;
+    }
+    if (mask) quad_fast<I>(t, vv, qx, qy, e, mask);
+  }
+
+  template <class I>
   void triangle_blocks(const TriangleSetup& t, const PixelRect& r, const float* vv) const {
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
-    I step_x[3], step_y[3], bias[3];
-    for (int i = 0; i < 3; ++i) {
-      step_x[i] = I(t.a[i] * kSubPixel);
-      step_y[i] = I(t.b[i] * kSubPixel);
-      bias[i] = I(t.bias[i]);
-    }
+    const QuadSteps<I> q(t);
     // A box within one block (most triangles of a dense mesh) skips the block test: it could
     // only reject a block the quads' own edge tests find empty anyway, or mark it full.
-    const bool one_block = r.x1 - qx0 < 8 && r.y1 - qy0 < 8;
-    for (int by = qy0; by <= r.y1; by += 8)
-      for (int bx = qx0; bx <= r.x1; bx += 8) {
-        const int bx1 = std::min(bx + 7, r.x1), by1 = std::min(by + 7, r.y1);
-        bool full = !one_block;
-        bool empty = false;
-        for (int i = 0; i < 3 && !empty && !one_block; ++i) {
-          const std::int64_t hx = (t.a[i] >= 0 ? bx1 : bx) * kSubPixel + kSubPixel / 2;
-          const std::int64_t hy = (t.b[i] >= 0 ? by1 : by) * kSubPixel + kSubPixel / 2;
-          const std::int64_t lx = (t.a[i] >= 0 ? bx : bx1) * kSubPixel + kSubPixel / 2;
-          const std::int64_t ly = (t.b[i] >= 0 ? by : by1) * kSubPixel + kSubPixel / 2;
-          if (t.a[i] * hx + t.b[i] * hy + t.c[i] - t.bias[i] < 0) empty = true;
-          if (t.a[i] * lx + t.b[i] * ly + t.c[i] - t.bias[i] < 0) full = false;
-        }
+    if (r.x1 - qx0 < 8 && r.y1 - qy0 < 8) {
+      for (int qy = qy0; qy <= r.y1; qy += 2)
+        for (int qx = qx0; qx <= r.x1; qx += 2) quad_at<I>(t, vv, r, qx, qy, false, q);
+      return;
+    }
+    // Larger triangles go in blocks aligned to 8 pixels, which lie inside the tile (64 is a
+    // multiple of 8); a block inside the framebuffer is rasterised in SIMD, one that crosses
+    // its right or top edge (whose rows would run into other tiles' pixels) in quads.
+    const bool simd = !t_.overdraw;
+    for (int by = r.y0 & ~7; by <= r.y1; by += 8)
+      for (int bx = r.x0 & ~7; bx <= r.x1; bx += 8) {
+        const PixelRect live{std::max(bx, r.x0), std::max(by, r.y0), std::min(bx + 7, r.x1),
+                             std::min(by + 7, r.y1)};
+        bool empty, full;
+        block_test(t, live.x0, live.y0, live.x1, live.y1, empty, full);
         if (empty) continue;
-        for (int qy = by; qy <= by1; qy += 2)
-          for (int qx = bx; qx <= bx1; qx += 2) {
-            I e[3][4];
-            const std::int64_t X = qx * kSubPixel + kSubPixel / 2,
-                               Y = qy * kSubPixel + kSubPixel / 2;
-            for (int i = 0; i < 3; ++i) {
-              const I e0 = I(t.a[i] * X + t.b[i] * Y + t.c[i]);
-              e[i][0] = e0;
-              e[i][1] = e0 + step_x[i];
-              e[i][2] = e0 + step_y[i];
-              e[i][3] = e0 + step_x[i] + step_y[i];
-            }
-            unsigned mask = 0;
-            for (int k = 0; k < 4; ++k) {
-              const int x = qx + (k & 1), y = qy + (k >> 1);
-              const bool in_rect = x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1;
-              const bool in_tri =
-                  full || ((e[0][k] - bias[0]) | (e[1][k] - bias[1]) | (e[2][k] - bias[2])) >= 0;
-              mask |= unsigned(in_rect && in_tri) << k;
-            }
-            if (mask) quad_fast<I>(t, vv, qx, qy, e, mask);
-          }
+        if (simd && bx + 7 < t_.width && by + 7 < t_.height) {
+          simd_block(t, vv, bx, by, live);
+          continue;
+        }
+        for (int qy = live.y0 & ~1; qy <= live.y1; qy += 2)
+          for (int qx = live.x0 & ~1; qx <= live.x1; qx += 2)
+            quad_at<I>(t, vv, live, qx, qy, full, q);
       }
+  }
+
+  // One 8×8 block at (bx, by) through the SIMD kernels of rasterise_block.hpp; `live` is the
+  // part of the block inside the triangle's box and the tile.
+  void simd_block(const TriangleSetup& t, const float* vv, int bx, int by,
+                  const PixelRect& live) const {
+    BlockEdges be;
+    const std::int64_t X = bx * kSubPixel + kSubPixel / 2, Y = by * kSubPixel + kSubPixel / 2;
+    for (int i = 0; i < 3; ++i) {
+      be.e[i] = double(t.a[i] * X + t.b[i] * Y + t.c[i]);
+      be.step_x[i] = double(t.a[i] * kSubPixel);
+      be.step_y[i] = double(t.b[i] * kSubPixel);
+      be.bias[i] = double(t.bias[i]);
+      be.iw[i] = t.iw[i];
+    }
+    be.x_lo = live.x0 - bx;
+    be.x_hi = live.x1 - bx;
+    be.y_lo = live.y0 - by;
+    be.y_hi = live.y1 - by;
+    be.inv_area = t.inv_area;
+    be.z0 = t.z0;
+    be.dz1 = t.dz1;
+    be.dz2 = t.dz2;
+    be.z_lo = j_.z_lo;
+    be.z_hi = j_.z_hi;
+    const Index origin = Index(by) * t_.width + bx;
+    BlockDepthTest dt;
+    if constexpr (kEarlyZ) {
+      if (!j_.stencil_on && (DF != CompareFunc::Always || j_.depth_write)) {
+        dt.depth = t_.depth + origin;
+        dt.stride = t_.width;
+        dt.func = DF;
+        dt.write = j_.depth_write;
+      }
+    }
+    BlockFragments f;
+    rasterise_block(be, dt, f);
+    std::uint64_t mask = f.mask;
+    if constexpr (kEarlyZ) {
+      if (j_.stencil_on)
+        for (int k = 0; k < 64; ++k)
+          if ((mask >> k & 1u) && !depth_stencil(origin + (k >> 3) * t_.width + (k & 7), f.z[k]))
+            mask &= ~(std::uint64_t(1) << k);
+    }
+    if (!mask) return;
+    const bool batch_colour = j_.colour_path != ColourPath::Generic;
+    alignas(64) float colours[64 * 4];
+    std::uint64_t written = 0;
+    for (int qy = 0; qy < 4; ++qy)
+      for (int qx = 0; qx < 4; ++qx) {
+        const int base = qy * 16 + qx * 2;
+        const int lane_of[4] = {base, base + 1, base + 8, base + 9};
+        const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
+        if (!qm) continue;
+        V quad[4];
+        if constexpr (N > 0) {
+          float out[4][N];
+          for (int k = 0; k < 4; ++k) {
+            const float p1 = f.p1[lane_of[k]], p2 = f.p2[lane_of[k]];
+            for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
+          }
+          std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
+        }
+        for (int k = 0; k < 4; ++k) {
+          if (!(qm & (1u << k))) continue;
+          const int lane = lane_of[k];
+          const int x = bx + (lane & 7), y = by + (lane >> 3);
+          math::Vec4 colour;
+          if (!run_fragment(quad, k, x, y, f.z[lane], f.iw[lane], t.front, colour)) continue;
+          if (batch_colour) {
+            std::memcpy(colours + 4 * lane, &colour, sizeof(float) * 4);
+            written |= std::uint64_t(1) << lane;
+          } else {
+            write_colour(origin + (lane >> 3) * t_.width + (lane & 7), colour);
+          }
+        }
+      }
+    if (written)
+      write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
+                        j_.colour_path == ColourPath::Rgba8SrcAlpha);
   }
 
   template <class I>

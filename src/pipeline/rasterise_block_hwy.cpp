@@ -1,0 +1,226 @@
+// SIMD kernels of the block rasteriser (see vc/pipeline/detail/rasterise_block.hpp), compiled
+// for every Highway target and chosen at run time. Each pixel gets exactly the floats of the
+// scalar loops in rasterise.hpp: no fused multiply-adds (MulAdd would round once where the
+// scalar code rounds twice), the same association, std::clamp and the comparison operators'
+// NaN behaviour spelled out with IfThenElse.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "rasterise_block_hwy.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <cstring>
+
+#include "vc/pipeline/detail/rasterise_block.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace vc::pipeline::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// compare<F>(incoming, stored) of fragment_ops.hpp, lane-wise. != is true when either side is
+// NaN, as in C++ (Ne would be the ordered comparison).
+template <CompareFunc F, class D, class V>
+HWY_INLINE hn::Mask<D> depth_passes(D d, V z, V stored) {
+  if constexpr (F == CompareFunc::Never)
+    return hn::FirstN(d, 0);
+  else if constexpr (F == CompareFunc::Less)
+    return hn::Lt(z, stored);
+  else if constexpr (F == CompareFunc::Equal)
+    return hn::Eq(z, stored);
+  else if constexpr (F == CompareFunc::LessEqual)
+    return hn::Le(z, stored);
+  else if constexpr (F == CompareFunc::Greater)
+    return hn::Gt(z, stored);
+  else if constexpr (F == CompareFunc::NotEqual)
+    return hn::Not(hn::Eq(z, stored));
+  else if constexpr (F == CompareFunc::GreaterEqual)
+    return hn::Ge(z, stored);
+  else
+    return hn::FirstN(d, hn::Lanes(d));
+}
+
+template <CompareFunc F>
+void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
+  const hn::CappedTag<double, kBlockSize> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const int n = int(hn::Lanes(dd));
+  const unsigned lanes_bits = (1u << n) - 1u;
+  const auto inv_area = hn::Set(df, b.inv_area);
+  const auto z0 = hn::Set(df, b.z0), dz1 = hn::Set(df, b.dz1), dz2 = hn::Set(df, b.dz2);
+  const auto z_lo = hn::Set(df, b.z_lo), z_hi = hn::Set(df, b.z_hi);
+  const auto iw0 = hn::Set(df, b.iw[0]), iw1 = hn::Set(df, b.iw[1]), iw2 = hn::Set(df, b.iw[2]);
+  const auto sx0 = hn::Set(dd, b.step_x[0]), sx1 = hn::Set(dd, b.step_x[1]),
+             sx2 = hn::Set(dd, b.step_x[2]);
+  const auto b0 = hn::Set(dd, b.bias[0]), b1 = hn::Set(dd, b.bias[1]), b2 = hn::Set(dd, b.bias[2]);
+  // The drawable columns as a bit row.
+  const unsigned cols = ((2u << b.x_hi) - 1u) & ~((1u << b.x_lo) - 1u);
+  std::uint64_t mask = 0;
+  for (int y = 0; y < kBlockSize; ++y) {
+    const double r0 = b.e[0] + double(y) * b.step_y[0];
+    const double r1 = b.e[1] + double(y) * b.step_y[1];
+    const double r2 = b.e[2] + double(y) * b.step_y[2];
+    const unsigned row_live = (y >= b.y_lo && y <= b.y_hi) ? cols : 0u;
+    for (int x0 = 0; x0 < kBlockSize; x0 += n) {
+      const auto xs = hn::Iota(dd, double(x0));
+      const auto e0 = hn::Add(hn::Set(dd, r0), hn::Mul(xs, sx0));
+      const auto e1 = hn::Add(hn::Set(dd, r1), hn::Mul(xs, sx1));
+      const auto e2 = hn::Add(hn::Set(dd, r2), hn::Mul(xs, sx2));
+      const auto inside = hn::And(hn::Ge(e0, b0), hn::And(hn::Ge(e1, b1), hn::Ge(e2, b2)));
+      std::uint8_t inside_bits = 0;
+      hn::StoreMaskBits(dd, inside, &inside_bits);
+      unsigned bits = inside_bits & (row_live >> x0) & lanes_bits;
+
+      const auto l0 = hn::Mul(hn::DemoteTo(df, e0), inv_area);
+      const auto l1 = hn::Mul(hn::DemoteTo(df, e1), inv_area);
+      const auto l2 = hn::Mul(hn::DemoteTo(df, e2), inv_area);
+      const auto zr = hn::Add(hn::Add(z0, hn::Mul(l1, dz1)), hn::Mul(l2, dz2));
+      // std::clamp(zr, z_lo, z_hi): zr < lo ? lo : (hi < zr ? hi : zr).
+      const auto z =
+          hn::IfThenElse(hn::Lt(zr, z_lo), z_lo, hn::IfThenElse(hn::Lt(z_hi, zr), z_hi, zr));
+      const auto q0 = hn::Mul(l0, iw0), q1 = hn::Mul(l1, iw1), q2 = hn::Mul(l2, iw2);
+      const auto s = hn::Add(hn::Add(q0, q1), q2);
+      const int k = y * kBlockSize + x0;
+      hn::StoreU(z, df, out.z + k);
+      hn::StoreU(s, df, out.iw + k);
+      hn::StoreU(hn::Div(q1, s), df, out.p1 + k);
+      hn::StoreU(hn::Div(q2, s), df, out.p2 + k);
+
+      if (dt.depth && bits) {
+        float* d = dt.depth + y * dt.stride + x0;
+        const auto stored = hn::LoadU(df, d);
+        std::uint8_t pass_bits = 0;
+        hn::StoreMaskBits(df, depth_passes<F>(df, z, stored), &pass_bits);
+        bits &= pass_bits;
+        if (dt.write && bits) {
+          const std::uint8_t write_bits = std::uint8_t(bits);
+          hn::StoreU(hn::IfThenElse(hn::LoadMaskBits(df, &write_bits), z, stored), df, d);
+        }
+      }
+      mask |= std::uint64_t(bits) << k;
+    }
+  }
+  out.mask = mask;
+}
+
+void RasteriseBlock(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
+  switch (dt.depth ? dt.func : CompareFunc::Always) {
+    case CompareFunc::Never:
+      return block<CompareFunc::Never>(b, dt, out);
+    case CompareFunc::Less:
+      return block<CompareFunc::Less>(b, dt, out);
+    case CompareFunc::Equal:
+      return block<CompareFunc::Equal>(b, dt, out);
+    case CompareFunc::LessEqual:
+      return block<CompareFunc::LessEqual>(b, dt, out);
+    case CompareFunc::Greater:
+      return block<CompareFunc::Greater>(b, dt, out);
+    case CompareFunc::NotEqual:
+      return block<CompareFunc::NotEqual>(b, dt, out);
+    case CompareFunc::GreaterEqual:
+      return block<CompareFunc::GreaterEqual>(b, dt, out);
+    case CompareFunc::Always:
+      break;
+  }
+  block<CompareFunc::Always>(b, dt, out);  // with `depth` set: writes z, tests nothing
+}
+
+// unorm8 of each float lane as rasterise.hpp's unorm8_branchless: c > 0 ? c : 0 (NaN -> 0),
+// then x < 1 ? x : 1, then truncation of x · 255 + 0.5.
+template <class D, class V>
+HWY_INLINE auto unorm8(D d, V c) {
+  const hn::Rebind<std::int32_t, D> di;
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.f);
+  const auto x = hn::IfThenElse(hn::Gt(c, zero), c, zero);
+  const auto y = hn::IfThenElse(hn::Lt(x, one), x, one);
+  return hn::ConvertTo(di, hn::Add(hn::Mul(y, hn::Set(d, 255.f)), hn::Set(d, 0.5f)));
+}
+
+// One pixel at a time, as rasterise.hpp's write_colour_fast.
+inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8* dst,
+                                     Index row_bytes, bool blend_src_alpha) {
+  const auto unorm = [](float c) {
+    const float x = c > 0.f ? c : 0.f;
+    const float y = x < 1.f ? x : 1.f;
+    return u8(int(y * 255.f + 0.5f));
+  };
+  for (int k = 0; k < 64; ++k) {
+    if (!(mask >> k & 1u)) continue;
+    u8* d = dst + (k / kBlockSize) * row_bytes + (k % kBlockSize) * 4;
+    const float* c = colour + 4 * k;
+    float o[4] = {c[0], c[1], c[2], c[3]};
+    if (blend_src_alpha) {
+      float src[4];
+      for (int i = 0; i < 4; ++i) {
+        const float m = c[i] < 0.f ? 0.f : c[i];
+        src[i] = 1.f < m ? 1.f : m;
+      }
+      const float fs = src[3], fd = 1.f - src[3];
+      for (int i = 0; i < 4; ++i) o[i] = src[i] * fs + float(d[i]) / 255.f * fd;
+    }
+    for (int i = 0; i < 4; ++i) d[i] = unorm(o[i]);
+  }
+}
+
+void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
+                     bool blend_src_alpha) {
+#if HWY_TARGET == HWY_SCALAR
+  // One lane is less than a pixel: the scalar loop.
+  write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
+#else
+  // Whole pixels per vector: four float lanes each, at most one row of the block.
+  const hn::CappedTag<float, 4 * kBlockSize> df;
+  const hn::Rebind<std::uint8_t, decltype(df)> du8;
+  const hn::Rebind<std::int32_t, decltype(df)> di;
+  const int n = int(hn::Lanes(df));
+  const int px = n / 4;  // pixels per vector: every target but HWY_SCALAR has 4 float lanes
+  const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
+  const auto inv255 = hn::Set(df, 255.f);
+  for (int y = 0; y < kBlockSize; ++y) {
+    const unsigned row = unsigned(mask >> (y * kBlockSize)) & 0xffu;
+    if (!row) continue;
+    u8* d = dst + y * row_bytes;
+    for (int x = 0; x < kBlockSize; x += px) {
+      const unsigned bits = (row >> x) & ((1u << px) - 1u);
+      if (!bits) continue;
+      auto c = hn::LoadU(df, colour + (y * kBlockSize + x) * 4);
+      if (blend_src_alpha) {
+        // math::clamp(c, 0, 1) = min(max(c, 0), 1) with max(p, q) = p < q ? q : p and
+        // min(p, q) = q < p ? q : p; then src · a + dst · (1 - a), dst = stored / 255.
+        const auto m = hn::IfThenElse(hn::Lt(c, zero), zero, c);
+        const auto src = hn::IfThenElse(hn::Lt(one, m), one, m);
+        const auto fs = hn::Broadcast<3>(src);
+        const auto fd = hn::Sub(one, fs);
+        const auto stored =
+            hn::Div(hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(du8, d + x * 4))), inv255);
+        c = hn::Add(hn::Mul(src, fs), hn::Mul(stored, fd));
+      }
+      const auto bytes = hn::DemoteTo(du8, unorm8(df, c));
+      if (bits == (1u << px) - 1u) {
+        hn::StoreU(bytes, du8, d + x * 4);
+      } else {
+        alignas(64) std::uint8_t tmp[4 * kBlockSize];
+        hn::Store(bytes, du8, tmp);
+        for (int k = 0; k < px; ++k)
+          if (bits & (1u << k)) std::memcpy(d + (x + k) * 4, tmp + k * 4, 4);
+      }
+    }
+  }
+#endif
+}
+
+}  // namespace vc::pipeline::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace vc::pipeline::detail {
+HWY_EXPORT(RasteriseBlock);
+HWY_EXPORT(WriteBlockRgba8);
+
+void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, BlockFragments& out) {
+  HWY_DYNAMIC_DISPATCH(RasteriseBlock)(edges, depth, out);
+}
+void write_block_rgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
+                       bool blend_src_alpha) {
+  HWY_DYNAMIC_DISPATCH(WriteBlockRgba8)(colour, mask, dst, row_bytes, blend_src_alpha);
+}
+}  // namespace vc::pipeline::detail
+#endif
