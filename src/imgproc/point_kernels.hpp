@@ -27,7 +27,7 @@ void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 max_value, int 
 void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 max_value, int mode);
 
 // The compare of adaptive_threshold against its local mean m: above = s - m > -delta;
-// d = above ? on : 0 (binary) or above ? 0 : on (inverse). Any int delta.
+// d = above ? on : 0 (binary) or above ? 0 : on (inverse). Any int delta. d may be m.
 void adaptive_compare_u8_row(const u8* s, const u8* m, u8* d, Index n, int delta, bool binary,
                              u8 on);
 inline u8 adaptive_compare_u8_value(u8 s, u8 m, int delta, bool binary, u8 on) {

@@ -233,15 +233,17 @@ void adaptive_threshold(ImageView<const u8> src, ImageView<u8> dst, double max_v
   check_arg(mode == ThresholdMode::Binary || mode == ThresholdMode::BinaryInverse, op, "mode",
             "must be binary or inverse");
   // The local mean, rounded to u8, with replicated borders (as cv::adaptiveThreshold).
-  Image<u8> mean(src.width(), src.height(), 1);
+  // The mean is written into dst and compared there in place (each element reads its own
+  // position only): no image-sized allocation, whose page faults cost as much as the compare.
+  const ImageView<u8> mean = dst;
   if (method == AdaptiveMethod::Mean)
-    box_filter<u8, u8>(src, mean.view(), block, block, true, Border::Replicate);
+    box_filter<u8, u8>(src, mean, block, block, true, Border::Replicate);
   else {
     // OpenCV blurs a float copy and rounds the result to u8 (not its fixed-point u8 path).
     Image<f32> f = convert_to<f32, u8>(src);
     Image<f32> g(src.width(), src.height(), 1);
     gaussian_blur<f32>(f.cview(), g.view(), GaussianParams{0, block, 0, 0, Border::Replicate});
-    convert<f32, u8>(g.cview(), mean.view());
+    convert<f32, u8>(g.cview(), mean);
   }
   const bool binary = mode == ThresholdMode::Binary;
   // src - mean lies in -255..255, so clamping c first changes no compare (and keeps the

@@ -88,9 +88,11 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
   const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
   const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
                     span < double(INT_MAX) && w <= INT_MAX / 2;
+  u8 border[4];
+  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
-    std::vector<u8> todo(fast ? std::size_t(w) : 0);
+    std::vector<Index> runs(fast ? std::size_t(w + 2) : 0);
     for (Index y = y0; y < y1; ++y) {
       const int X0 = round_int((a[1] * double(y) + a[2]) * kAbScale) + round_delta;
       const int Y0 = round_int((a[4] * double(y) + a[5]) * kAbScale) + round_delta;
@@ -98,19 +100,14 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
         if (fast) {
           T* d = dst.row(y);
           const int ch = src.channels();
-          detail::warp_affine_linear_u8_row(
+          const Index nruns = detail::warp_affine_linear_u8_row(
               src.row(0), src.stride_bytes(), src.width(), src.height(), ch, X0, Y0, shift,
-              adelta.data(), bdelta.data(), w, d, xy.data(), alpha.data(), todo.data());
-          // The pixels near or beyond the edges, in runs, by the sampler.
-          for (Index x = 0; x < w;) {
-            if (!todo[std::size_t(x)]) {
-              ++x;
-              continue;
-            }
-            Index e = x;
-            while (e < w && todo[std::size_t(e)]) ++e;
+              adelta.data(), bdelta.data(), w, o.border == Border::Constant ? border : nullptr, d,
+              xy.data(), alpha.data(), runs.data());
+          // The pixels near the edges, by the sampler.
+          for (Index r = 0; r < nruns; ++r) {
+            const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
             detail::sample_row(src, d + x * ch, xy.data() + 2 * x, alpha.data() + x, e - x, p);
-            x = e;
           }
           continue;
         }

@@ -19,11 +19,19 @@ inline int clamp_s16(int v) {
   return std::clamp(v, -32768, 32767);
 }
 
+// Records [x0, x1) as left to the sampler, merged with the previous run when adjacent.
+inline void add_run(Index* runs, Index& nruns, Index x0, Index x1) {
+  if (nruns > 0 && runs[2 * nruns - 1] == x0)
+    runs[2 * nruns - 1] = x1;
+  else
+    runs[2 * nruns] = x0, runs[2 * nruns + 1] = x1, ++nruns;
+}
+
 template <int CH>
-void WarpLinearRow(const u8* src, Index stride, Index w, Index h, int X0, int Y0, int shift,
-                   const int* adelta, const int* bdelta, Index n, u8* dst, int* xy, int* alpha,
-                   u8* todo) {
-  Index x = 0;
+Index WarpLinearRow(const u8* src, Index stride, Index w, Index h, int X0, int Y0, int shift,
+                    const int* adelta, const int* bdelta, Index n, const u8* border, u8* dst,
+                    int* xy, int* alpha, Index* runs) {
+  Index x = 0, nruns = 0;
 #if HWY_TARGET != HWY_SCALAR
   const hn::ScalableTag<int32_t> di;
   const hn::Rebind<uint8_t, decltype(di)> d8;
@@ -41,19 +49,31 @@ void WarpLinearRow(const u8* src, Index stride, Index w, Index h, int X0, int Y0
   for (; x + lanes <= n; x += lanes) {
     const auto X = hn::ShiftRightSame(hn::Add(vx0, hn::LoadU(di, adelta + x)), shift);
     const auto Y = hn::ShiftRightSame(hn::Add(vy0, hn::LoadU(di, bdelta + x)), shift);
-    const auto sx = hn::ShiftRight<5>(X), sy = hn::ShiftRight<5>(Y);
+    // The sampler sees the positions clamped to int16: so do the tests and the gathers.
+    const auto sx = hn::Min(hn::Max(hn::ShiftRight<5>(X), lo16), hi16);
+    const auto sy = hn::Min(hn::Max(hn::ShiftRight<5>(Y), lo16), hi16);
     const auto fx = hn::And(X, m31), fy = hn::And(Y, m31);
     const auto a = hn::Add(hn::ShiftLeft<5>(fy), fx);
-    hn::StoreInterleaved2(hn::Min(hn::Max(sx, lo16), hi16), hn::Min(hn::Max(sy, lo16), hi16), di,
-                          xy + 2 * x);
+    hn::StoreInterleaved2(sx, sy, di, xy + 2 * x);
     hn::StoreU(a, di, alpha + x);
     const auto out = hn::Or(hn::Or(hn::Lt(sx, zero), hn::Lt(sy, zero)),
                             hn::Or(hn::Gt(sx, xmax), hn::Gt(sy, ymax)));
     if (!hn::AllFalse(di, out)) {
-      std::memset(todo + x, 1, std::size_t(lanes));
+      // Constant border: a vector whose every 2 × 2 neighbourhood misses the image is the
+      // border value (the sampler's first test); anything else goes to the sampler.
+      if (border) {
+        const auto gone =
+            hn::Or(hn::Or(hn::Gt(sx, hn::Set(di, int32_t(w - 1))), hn::Lt(sx, hn::Set(di, -1))),
+                   hn::Or(hn::Gt(sy, hn::Set(di, int32_t(h - 1))), hn::Lt(sy, hn::Set(di, -1))));
+        if (hn::AllTrue(di, gone)) {
+          u8* d = dst + CH * x;
+          for (Index i = 0; i < lanes; ++i) std::memcpy(d + CH * i, border, CH);
+          continue;
+        }
+      }
+      add_run(runs, nruns, x, x + lanes);
       continue;
     }
-    std::memset(todo + x, 0, std::size_t(lanes));
     const auto off0 = hn::Add(hn::Mul(sy, vstride), hn::Mul(sx, hn::Set(di, CH)));
     const auto off1 = hn::Add(off0, vstride);
     const auto wx0 = hn::Sub(v32, fx), wy0 = hn::Sub(v32, fy);
@@ -99,35 +119,36 @@ void WarpLinearRow(const u8* src, Index stride, Index w, Index h, int X0, int Y0
     }
   }
 #else
-  (void)src, (void)stride, (void)w, (void)h, (void)dst;
+  (void)src, (void)stride, (void)w, (void)h, (void)dst, (void)border;
 #endif
   // The tail: positions only; the caller samples these pixels.
+  if (x < n) add_run(runs, nruns, x, n);
   for (; x < n; ++x) {
     const int X = int(unsigned(X0) + unsigned(adelta[x])) >> shift;
     const int Y = int(unsigned(Y0) + unsigned(bdelta[x])) >> shift;
     xy[2 * x] = clamp_s16(X >> 5);
     xy[2 * x + 1] = clamp_s16(Y >> 5);
     alpha[x] = (Y & 31) * 32 + (X & 31);
-    todo[x] = 1;
   }
+  return nruns;
 }
 
-void WarpAffineLinearU8(const u8* src, Index stride, Index w, Index h, int ch, int X0, int Y0,
-                        int shift, const int* adelta, const int* bdelta, Index n, u8* dst, int* xy,
-                        int* alpha, u8* todo) {
+Index WarpAffineLinearU8(const u8* src, Index stride, Index w, Index h, int ch, int X0, int Y0,
+                         int shift, const int* adelta, const int* bdelta, Index n, const u8* border,
+                         u8* dst, int* xy, int* alpha, Index* runs) {
   switch (ch) {
     case 1:
-      return WarpLinearRow<1>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, dst, xy, alpha,
-                              todo);
+      return WarpLinearRow<1>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
+                              alpha, runs);
     case 2:
-      return WarpLinearRow<2>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, dst, xy, alpha,
-                              todo);
+      return WarpLinearRow<2>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
+                              alpha, runs);
     case 3:
-      return WarpLinearRow<3>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, dst, xy, alpha,
-                              todo);
+      return WarpLinearRow<3>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
+                              alpha, runs);
     default:
-      return WarpLinearRow<4>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, dst, xy, alpha,
-                              todo);
+      return WarpLinearRow<4>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
+                              alpha, runs);
   }
 }
 
@@ -137,11 +158,11 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(WarpAffineLinearU8);
-void warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
-                               int Y0, int shift, const int* adelta, const int* bdelta, Index n,
-                               u8* dst, int* xy, int* alpha, u8* todo) {
-  HWY_DYNAMIC_DISPATCH(WarpAffineLinearU8)
-  (src, stride, w, h, ch, X0, Y0, shift, adelta, bdelta, n, dst, xy, alpha, todo);
+Index warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
+                                int Y0, int shift, const int* adelta, const int* bdelta, Index n,
+                                const u8* border, u8* dst, int* xy, int* alpha, Index* runs) {
+  return HWY_DYNAMIC_DISPATCH(WarpAffineLinearU8)(src, stride, w, h, ch, X0, Y0, shift, adelta,
+                                                  bdelta, n, border, dst, xy, alpha, runs);
 }
 }  // namespace vc::imgproc::detail
 #endif

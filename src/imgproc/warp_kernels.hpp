@@ -15,11 +15,13 @@ namespace vc::imgproc::detail {
 // writes dst, the sampler's exact integer result: with fx = X & 31, fy = Y & 31,
 //   top = p00 (32 - fx) + p01 fx, bottom = p10 (32 - fx) + p11 fx,
 //   d = (top (32 - fy) + bottom fy + 512) >> 10
-// (the 15-bit weights w_ij (32 - f)·f·32 are exact and sum to 2^15) and todo[x] = 0; the
-// other pixels get todo[x] = 1 for the caller's sampler. src points at row 0; |stride| and
-// h·|stride| below 2^31.
-void warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
-                               int Y0, int shift, const int* adelta, const int* bdelta, Index n,
-                               u8* dst, int* xy, int* alpha, u8* todo);
+// (the 15-bit weights w_ij (32 - f)·f·32 are exact and sum to 2^15). With border (the
+// Constant border's ch bytes, else nullptr) a vector of pixels whose neighbourhoods all miss
+// the image is that value. The other pixels are left to the caller's sampler: returned as
+// the number of runs, runs[2 r] .. runs[2 r + 1] (at most n / 2 + 1 runs). src points at row
+// 0; |stride| and h·|stride| below 2^31.
+Index warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
+                                int Y0, int shift, const int* adelta, const int* bdelta, Index n,
+                                const u8* border, u8* dst, int* xy, int* alpha, Index* runs);
 
 }  // namespace vc::imgproc::detail
