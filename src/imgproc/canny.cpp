@@ -24,6 +24,22 @@ namespace {
 constexpr u8 kWeak = 0, kNone = 1, kEdge = 2;
 using Mag = std::int64_t;
 
+// Hysteresis: marks every weak pixel 8-connected to a seed (an edge pixel) as an edge. map has
+// a one-pixel frame of kNone, mw elements a row. The grown set does not depend on the seeds'
+// order. seeds is used as the work stack.
+void grow_edges(std::vector<u8>& map, Index mw, std::vector<Index> seeds) {
+  const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
+  while (!seeds.empty()) {
+    const Index i = seeds.back();
+    seeds.pop_back();
+    for (Index d : nb)
+      if (map[std::size_t(i + d)] == kWeak) {
+        map[std::size_t(i + d)] = kEdge;
+        seeds.push_back(i + d);
+      }
+  }
+}
+
 struct Thresholds {
   int low, high;
 };
@@ -108,19 +124,10 @@ Image<u8> canny_from_derivatives_reference(ImageView<const s16> dx, ImageView<co
     }
   });
   // Hysteresis: grow edges from every strong pixel into 8-connected weak ones.
-  std::vector<Index> stack;
+  std::vector<Index> strong;
   for (Index i = 0; i < Index(map.size()); ++i)
-    if (map[std::size_t(i)] == kEdge) stack.push_back(i);
-  const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
-  while (!stack.empty()) {
-    const Index i = stack.back();
-    stack.pop_back();
-    for (Index d : nb)
-      if (map[std::size_t(i + d)] == kWeak) {
-        map[std::size_t(i + d)] = kEdge;
-        stack.push_back(i + d);
-      }
-  }
+    if (map[std::size_t(i)] == kEdge) strong.push_back(i);
+  grow_edges(map, mw, std::move(strong));
   Image<u8> edges(w, h, 1);
   for (Index y = 0; y < h; ++y)
     for (Index x = 0; x < w; ++x)
@@ -221,18 +228,9 @@ Image<u8> canny_grey_banded(Index w, Index h, const MakeRows& make_rows, Thresho
   });
   std::sort(seeds.begin(), seeds.end(),
             [](const auto& p, const auto& q) { return p.first < q.first; });
-  std::vector<Index> stack;
-  for (auto& [y0, s] : seeds) stack.insert(stack.end(), s.begin(), s.end());
-  const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
-  while (!stack.empty()) {
-    const Index i = stack.back();
-    stack.pop_back();
-    for (Index d : nb)
-      if (map[std::size_t(i + d)] == kWeak) {
-        map[std::size_t(i + d)] = kEdge;
-        stack.push_back(i + d);
-      }
-  }
+  std::vector<Index> strong;
+  for (auto& [y0, s] : seeds) strong.insert(strong.end(), s.begin(), s.end());
+  grow_edges(map, mw, std::move(strong));
   Image<u8> edges(w, h, 1);
   parallel_rows(h, w, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {

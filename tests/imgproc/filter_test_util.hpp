@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the filter/edge/matching tests (imgproc2): seeded random images, views as
-// cv::Mat headers (no copy) and element-wise comparison.
+// cv::Mat headers (no copy, cv_mat_util.hpp) and element-wise comparison.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "cv_mat_util.hpp"
 #include "vc/core/image.hpp"
 
 namespace vc::test {
@@ -41,33 +42,6 @@ inline Image<u8> test_scene(Index w, Index h, unsigned seed = 1) {
       img.at(x, y) = u8(std::clamp(std::lround(v), 0L, 255L));
     }
   return img;
-}
-
-template <PixelType T>
-constexpr int cv_depth() {
-  if constexpr (std::is_same_v<T, u8>)
-    return CV_8U;
-  else if constexpr (std::is_same_v<T, u16>)
-    return CV_16U;
-  else if constexpr (std::is_same_v<T, s16>)
-    return CV_16S;
-  else
-    return CV_32F;
-}
-
-template <PixelType T>
-cv::Mat as_mat(ImageView<T> v) {
-  using U = std::remove_const_t<T>;
-  return cv::Mat(int(v.height()), int(v.width()), CV_MAKETYPE(cv_depth<U>(), v.channels()),
-                 const_cast<U*>(v.data()), size_t(v.stride_bytes()));
-}
-template <PixelType T>
-cv::Mat as_mat(Image<T>& img) {
-  return as_mat(img.view());
-}
-template <PixelType T>
-cv::Mat as_mat(const Image<T>& img) {
-  return as_mat(img.view());
 }
 
 struct Diff {
