@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "checks.hpp"
+#include "clahe_kernels.hpp"
 #include "vc/core/border.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
@@ -15,8 +17,17 @@ namespace {
 
 constexpr int kBins = 256;
 
+// saturate<u8>(v) for the blend's v in [0, 255] without a libm call (std::nearbyint is one
+// on baseline x86-64): adding and subtracting 1.5·2^23 rounds to an integer, ties to even,
+// in the default rounding mode, exactly as nearbyint does.
+inline u8 round_u8(float v) {
+  v = std::min(std::max(v, 0.f), 255.f);
+  return u8((v + 0x1.8p23f) - 0x1.8p23f);
+}
+
 // One channel: src and dst are single-channel views (channel c of the image).
-void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const ClaheOptions& o) {
+void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const ClaheOptions& o,
+                   bool simd) {
   const Index w = src.width(), h = src.height();
   const int tx = o.tiles_x, ty = o.tiles_y;
   // When either side is not a multiple of its tile count, cv::CLAHE pads (reflect-101)
@@ -85,6 +96,38 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
     x1s[std::size_t(x)] = std::max(t1, 0);
     x2s[std::size_t(x)] = std::min(t1 + 1, tx - 1);
   }
+  if (simd && ch == 1) {
+    // The SIMD blend (clahe_hwy.cpp) takes both columns' values from one table entry: the
+    // tables as pairs (left, right) per pair index p = t1 + 1 in 0..tx.
+    std::vector<uint32_t> pairs(std::size_t(ty) * (tx + 1) * kBins);
+    for (int r = 0; r < ty; ++r)
+      for (int q = 0; q <= tx; ++q) {
+        const u8* left =
+            luts.data() + (std::size_t(r) * tx + std::size_t(std::max(q - 1, 0))) * kBins;
+        const u8* right =
+            luts.data() + (std::size_t(r) * tx + std::size_t(std::min(q, tx - 1))) * kBins;
+        uint32_t* out = pairs.data() + (std::size_t(r) * (tx + 1) + std::size_t(q)) * kBins;
+        for (int v = 0; v < kBins; ++v) out[v] = uint32_t(left[v]) | uint32_t(right[v]) << 16;
+      }
+    std::vector<int32_t> pidx(static_cast<std::size_t>(w));
+    for (Index x = 0; x < w; ++x) {
+      const int t1 = int(std::floor(float(x) * inv_tw - 0.5f));
+      pidx[std::size_t(x)] = (t1 + 1) * kBins;
+    }
+    parallel_rows(h, w, [&](Index y0, Index y1) {
+      for (Index y = y0; y < y1; ++y) {
+        const float tyf = float(y) * inv_th - 0.5f;
+        int r1 = int(std::floor(tyf));
+        const float ya = tyf - float(r1);
+        const int r2 = std::min(r1 + 1, ty - 1);
+        r1 = std::max(r1, 0);
+        detail::clahe_blend_u8_row(src.row(y), pairs.data() + std::size_t(r1) * (tx + 1) * kBins,
+                                   pairs.data() + std::size_t(r2) * (tx + 1) * kBins, pidx.data(),
+                                   xas.data(), ya, w, dst.row(y));
+      }
+    });
+    return;
+  }
   parallel_rows(h, w, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const float tyf = float(y) * inv_th - 0.5f;
@@ -103,15 +146,13 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
         const float xa = xas[std::size_t(x)], xa1 = 1.0f - xa;
         const float res = (float(l1[i1]) * xa1 + float(l1[i2]) * xa) * ya1 +
                           (float(l2[i1]) * xa1 + float(l2[i2]) * xa) * ya;
-        d[x * ch + c] = saturate<u8>(res);
+        d[x * ch + c] = round_u8(res);
       }
     }
   });
 }
 
-}  // namespace
-
-void clahe(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o) {
+void clahe_as(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o, bool simd) {
   detail::check_not_empty("clahe", src);
   detail::check_channels("clahe", src, 1, 4);
   check_same_shape("clahe", src, dst);
@@ -122,7 +163,17 @@ void clahe(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o) {
   check_arg(o.tiles_x <= src.width() && o.tiles_y <= src.height(), "clahe", "tiles",
             "must not exceed the image size");
   check_arg(src.data() != dst.data(), "clahe", "dst", "must not be the source (not in place)");
-  for (int c = 0; c < src.channels(); ++c) clahe_channel(src, c, dst, o);
+  for (int c = 0; c < src.channels(); ++c) clahe_channel(src, c, dst, o, simd);
+}
+
+}  // namespace
+
+void clahe(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o) {
+  clahe_as(src, dst, o, true);
+}
+
+void detail::clahe_reference(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& o) {
+  clahe_as(src, dst, o, false);
 }
 
 Image<u8> clahe(ImageView<const u8> src, const ClaheOptions& o) {

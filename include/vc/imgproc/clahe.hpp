@@ -23,4 +23,10 @@ struct ClaheOptions {
 void clahe(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& options = {});
 Image<u8> clahe(ImageView<const u8> src, const ClaheOptions& options = {});
 
+namespace detail {
+// The scalar reference of clahe (the blend one pixel at a time); the SIMD blend of
+// one-channel images is tested against it bit for bit.
+void clahe_reference(ImageView<const u8> src, ImageView<u8> dst, const ClaheOptions& options = {});
+}  // namespace detail
+
 }  // namespace vc::imgproc
