@@ -120,18 +120,23 @@ void RgbToHsvU8(const u8* s, u8* d, Index w) {
   }
 }
 
-// cbrt(t) for t in [0.008856, 2]: exp(log(t) / 3) to about 1e-15, then one Newton step
-// y -= (y^3 - t) / (3 y^2), which brings it to within an ulp or so of the true root.
+// cbrt(t) for t in [0.008856, 2]: a float estimate exp(log(t) / 3) (about 1e-7 relative,
+// in float lanes: far cheaper than double exp and log), then one Halley step in double,
+// y ← y (y^3 + 2t) / (2y^3 + t), which cubes the error: to within an ulp or so of the
+// root, with one division. (The exhaustive test of all 2^24 colours holds the u8 results to
+// the reference's, which uses std::cbrt.)
 template <class D, class V>
 HWY_INLINE V Cbrt(D d, V t) {
-  auto y = hn::Exp(d, hn::Mul(hn::Log(d, t), hn::Set(d, 1.0 / 3)));
-  const auto y2 = hn::Mul(y, y);
-  return hn::Sub(y, hn::Div(hn::Sub(hn::Mul(y2, y), t), hn::Mul(hn::Set(d, 3.0), y2)));
+  const hn::Rebind<float, D> df;
+  const auto tf = hn::DemoteTo(df, t);
+  const auto y = hn::PromoteTo(d, hn::Exp(df, hn::Mul(hn::Log(df, tf), hn::Set(df, 1.0f / 3))));
+  const auto y3 = hn::Mul(hn::Mul(y, y), y);
+  return hn::Div(hn::Mul(y, hn::Add(y3, hn::Add(t, t))), hn::Add(hn::Add(y3, y3), t));
 }
 
 // colour.cpp's linear_rgb_to_lab_d in double lanes, the same operations in the same order
 // (no fused multiply-add), except that cbrt is Cbrt above. u8 in, u8 out through blocks of
-// 64 pixels: the table look-ups and the final rounding are scalar, the maths SIMD.
+// 64 pixels: the table look-ups and the byte interleave are scalar, the maths and rounding SIMD.
 void RgbToLabU8(const u8* s, u8* d, Index w, int sc, const LabConstants& k) {
   const hn::ScalableTag<double> dd;
   const Index n = Index(hn::Lanes(dd));
@@ -165,17 +170,21 @@ void RgbToLabU8(const u8* s, u8* d, Index w, int sc, const LabConstants& k) {
       const auto l = hn::IfThenElse(hn::Gt(y, eps),
                                     hn::Sub(hn::Mul(hn::Set(dd, 116.0), fy), hn::Set(dd, 16.0)),
                                     hn::Mul(hn::Set(dd, 903.3), y));
-      hn::Store(hn::Div(hn::Mul(l, hn::Set(dd, 255.0)), hn::Set(dd, 100.0)), dd, vl + i);
-      hn::Store(hn::Add(hn::Mul(hn::Set(dd, 500.0), hn::Sub(fx, fy)), hn::Set(dd, 128.0)), dd,
-                va + i);
-      hn::Store(hn::Add(hn::Mul(hn::Set(dd, 200.0), hn::Sub(fy, fz)), hn::Set(dd, 128.0)), dd,
-                vb + i);
+      // saturate<u8> of a finite value in lanes: clamped, rounded to nearest even.
+      auto to_u8 = [&](auto v) {
+        return hn::Round(hn::Min(hn::Max(v, hn::Zero(dd)), hn::Set(dd, 255.0)));
+      };
+      hn::Store(to_u8(hn::Div(hn::Mul(l, hn::Set(dd, 255.0)), hn::Set(dd, 100.0))), dd, vl + i);
+      hn::Store(to_u8(hn::Add(hn::Mul(hn::Set(dd, 500.0), hn::Sub(fx, fy)), hn::Set(dd, 128.0))),
+                dd, va + i);
+      hn::Store(to_u8(hn::Add(hn::Mul(hn::Set(dd, 200.0), hn::Sub(fy, fz)), hn::Set(dd, 128.0))),
+                dd, vb + i);
     }
     u8* q = d + x0 * 3;
     for (Index i = 0; i < m; ++i) {
-      q[3 * i] = saturate<u8>(vl[i]);
-      q[3 * i + 1] = saturate<u8>(va[i]);
-      q[3 * i + 2] = saturate<u8>(vb[i]);
+      q[3 * i] = u8(vl[i]);  // whole numbers in 0..255 already
+      q[3 * i + 1] = u8(va[i]);
+      q[3 * i + 2] = u8(vb[i]);
     }
   }
 }
