@@ -136,75 +136,103 @@ double score(const ScoreParams& p, double num, const double* wsum, const double*
   return num;
 }
 
-// u8, one channel, direct: everything per band of output rows, nothing image-sized but the
-// output. The band builds the 16-bit pixel pairs of its rows, slides column sums of I and I²
-// down the band and window sums along each row (exact integers, equal to the integral-image
-// differences), and turns each row of Σ T·I into scores at once.
-void match_u8_grey_direct(ImageView<const u8> image, const std::vector<u8>& t, Index tw, Index th,
-                          const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
+// u8, direct, any channel count: everything per band of output rows, nothing image-sized but
+// the output. For each channel in turn the band builds the 16-bit pixel pairs of its rows and
+// adds each row of Σ T·I (exact int32) into a band accumulator in double, in channel order as
+// the general path. Then it slides per-channel column sums of I and I² down the band and
+// window sums along each row (exact integers, equal to the integral-image differences) and
+// turns each accumulator row into scores.
+void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8>>& tplanes,
+                     Index tw, Index th, const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
   const Index w = image.width(), ow = out.width(), oh = out.height(), np = (tw + 1) / 2;
-  std::vector<std::int32_t> tpairs(static_cast<std::size_t>(np * th));
-  for (Index j = 0; j < th; ++j)
-    for (Index q = 0; q < np; ++q) {
-      const std::uint32_t lo = t[std::size_t(j * tw + 2 * q)];
-      const std::uint32_t hi = 2 * q + 1 < tw ? t[std::size_t(j * tw + 2 * q + 1)] : 0;
-      tpairs[std::size_t(j * np + q)] = std::int32_t(lo | (hi << 16));
-    }
+  const int ch = image.channels();
+  std::vector<std::vector<std::int32_t>> tpairs(static_cast<std::size_t>(ch));
+  for (int c = 0; c < ch; ++c) {
+    const std::vector<u8>& t = tplanes[std::size_t(c)];
+    tpairs[std::size_t(c)].resize(static_cast<std::size_t>(np * th));
+    for (Index j = 0; j < th; ++j)
+      for (Index q = 0; q < np; ++q) {
+        const std::uint32_t lo = t[std::size_t(j * tw + 2 * q)];
+        const std::uint32_t hi = 2 * q + 1 < tw ? t[std::size_t(j * tw + 2 * q + 1)] : 0;
+        tpairs[std::size_t(c)][std::size_t(j * np + q)] = std::int32_t(lo | (hi << 16));
+      }
+  }
   const Index grain = std::max<Index>(16, th);
   parallel_for(0, oh, grain, [&](Index y0, Index y1) {
     const Index rows_in = y1 - y0 + th - 1;
     std::vector<std::int16_t> pairs(static_cast<std::size_t>(2 * w * rows_in));
-    for (Index r = 0; r < rows_in; ++r) {
-      const u8* src = image.row(y0 + r);
-      std::int16_t* q = pairs.data() + 2 * w * r;
-      for (Index x = 0; x < w; ++x) {
-        q[2 * x] = src[x];
-        q[2 * x + 1] = x + 1 < w ? src[x + 1] : 0;
-      }
-    }
-    std::vector<std::int64_t> col1(static_cast<std::size_t>(w), 0), col2(col1);
-    for (Index j = 0; j < th; ++j) {
-      const u8* src = image.row(y0 + j);
-      for (Index x = 0; x < w; ++x)
-        col1[std::size_t(x)] += src[x], col2[std::size_t(x)] += src[x] * src[x];
-    }
+    std::vector<double> acc(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
     std::vector<std::int32_t> cc(static_cast<std::size_t>(ow));
     std::vector<const std::int16_t*> rows(static_cast<std::size_t>(th));
+    for (int c = 0; c < ch; ++c) {
+      for (Index r = 0; r < rows_in; ++r) {
+        const u8* src = image.row(y0 + r);
+        std::int16_t* q = pairs.data() + 2 * w * r;
+        for (Index x = 0; x < w; ++x) {
+          q[2 * x] = src[x * ch + c];
+          q[2 * x + 1] = x + 1 < w ? src[(x + 1) * ch + c] : 0;
+        }
+      }
+      for (Index y = y0; y < y1; ++y) {
+        for (Index j = 0; j < th; ++j) rows[std::size_t(j)] = pairs.data() + 2 * w * (y - y0 + j);
+        detail::ccorr_pairs_simd(rows.data(), tpairs[std::size_t(c)].data(), np, th, ow, cc.data());
+        double* a = acc.data() + (y - y0) * ow;
+        for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
+      }
+    }
+    if (raw_ccorr) {
+      for (Index y = y0; y < y1; ++y) {
+        const double* a = acc.data() + (y - y0) * ow;
+        float* o = out.row(y);
+        for (Index x = 0; x < ow; ++x) o[x] = float(a[x]);
+      }
+      return;
+    }
+    // Column sums, element x·ch + c as in the image row.
+    const Index n = w * ch;
+    std::vector<std::int64_t> col1(static_cast<std::size_t>(n), 0), col2(col1);
+    for (Index j = 0; j < th; ++j) {
+      const u8* src = image.row(y0 + j);
+      for (Index i = 0; i < n; ++i)
+        col1[std::size_t(i)] += src[i], col2[std::size_t(i)] += src[i] * src[i];
+    }
     for (Index y = y0; y < y1; ++y) {
       if (y > y0) {  // slide the column sums down one row
         const u8* old = image.row(y - 1);
         const u8* add = image.row(y + th - 1);
-        for (Index x = 0; x < w; ++x) {
-          col1[std::size_t(x)] += add[x] - old[x];
-          col2[std::size_t(x)] += add[x] * add[x] - old[x] * old[x];
+        for (Index i = 0; i < n; ++i) {
+          col1[std::size_t(i)] += add[i] - old[i];
+          col2[std::size_t(i)] += add[i] * add[i] - old[i] * old[i];
         }
       }
-      for (Index j = 0; j < th; ++j) rows[std::size_t(j)] = pairs.data() + 2 * w * (y - y0 + j);
-      detail::ccorr_pairs_simd(rows.data(), tpairs.data(), np, th, ow, cc.data());
+      const double* a = acc.data() + (y - y0) * ow;
       float* o = out.row(y);
-      if (raw_ccorr) {
-        for (Index x = 0; x < ow; ++x) o[x] = float(double(cc[std::size_t(x)]));
-        continue;
-      }
-      std::int64_t s1 = 0, s2 = 0;
-      for (Index i = 0; i < tw; ++i) s1 += col1[std::size_t(i)], s2 += col2[std::size_t(i)];
+      std::int64_t s1[4] = {}, s2[4] = {};
+      for (Index i = 0; i < tw; ++i)
+        for (int c = 0; c < ch; ++c)
+          s1[c] += col1[std::size_t(i * ch + c)], s2[c] += col2[std::size_t(i * ch + c)];
       for (Index x = 0; x < ow; ++x) {
-        if (x > 0) {
-          s1 += col1[std::size_t(x + tw - 1)] - col1[std::size_t(x - 1)];
-          s2 += col2[std::size_t(x + tw - 1)] - col2[std::size_t(x - 1)];
+        double ws[4], wq[4];
+        for (int c = 0; c < ch; ++c) {
+          if (x > 0) {
+            const std::size_t in = std::size_t((x + tw - 1) * ch + c),
+                              out_i = std::size_t((x - 1) * ch + c);
+            s1[c] += col1[in] - col1[out_i];
+            s2[c] += col2[in] - col2[out_i];
+          }
+          ws[c] = double(s1[c]);
+          wq[c] = double(s2[c]);
         }
-        const double ws = double(s1), wq = double(s2);
-        o[x] = float(score(p, double(cc[std::size_t(x)]), &ws, &wq));
+        o[x] = float(score(p, a[x], ws, wq));
       }
     }
   });
 }
 
-}  // namespace
-
+// planes: always the general path (whole planes, an image-sized accumulator, integral tables).
 template <PixelType T>
-Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
-                          MatchPath path) {
+Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
+                               MatchPath path, bool planes) {
   const char* op = "match_template";
   static_assert(std::is_same_v<T, u8> || std::is_same_v<T, f32>, "u8 or f32 images");
   check_arg(!image.empty(), op, "image", "must not be empty");
@@ -255,8 +283,8 @@ Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, Ma
     return out;
   }
   if constexpr (std::is_same_v<T, u8>) {
-    if (ch == 1 && !use_fft && !sad) {
-      match_u8_grey_direct(image, tplanes[0], tw, th, sp, m == MatchMethod::CCorr, out);
+    if (!use_fft && !sad && !planes) {
+      match_u8_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
       return out;
     }
   }
@@ -289,6 +317,20 @@ Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, Ma
       }
   });
   return out;
+}
+
+}  // namespace
+
+template <PixelType T>
+Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
+                          MatchPath path) {
+  return match_template_impl(image, templ, m, path, false);
+}
+
+template <PixelType T>
+Image<f32> match_template_reference(ImageView<const T> image, ImageView<const T> templ,
+                                    MatchMethod m, MatchPath path) {
+  return match_template_impl(image, templ, m, path, true);
 }
 
 MinMaxLoc min_max_loc(ImageView<const f32> s) {
@@ -349,5 +391,9 @@ template Image<f32> match_template<u8>(ImageView<const u8>, ImageView<const u8>,
                                        MatchPath);
 template Image<f32> match_template<f32>(ImageView<const f32>, ImageView<const f32>, MatchMethod,
                                         MatchPath);
+template Image<f32> match_template_reference<u8>(ImageView<const u8>, ImageView<const u8>,
+                                                 MatchMethod, MatchPath);
+template Image<f32> match_template_reference<f32>(ImageView<const f32>, ImageView<const f32>,
+                                                  MatchMethod, MatchPath);
 
 }  // namespace vc::imgproc

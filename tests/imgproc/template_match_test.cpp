@@ -141,6 +141,31 @@ TEST(MatchTemplate, U8GreyBandsAndThreads) {
   expect_matches_opencv(img, tpl, MatchPath::Direct);
 }
 
+// The banded u8 direct path (any channel count) against the general path (planes, image-sized
+// accumulator, integral tables): the same exact integers in the same order, so the same scores
+// bit for bit; 1-4 channels, odd widths, a sub-view with an inner stride, 1 and 2 threads.
+TEST(MatchTemplate, U8BandedEqualsReference) {
+  for (int ch : {1, 2, 3, 4}) {
+    Image<u8> big = random_image<u8>(53, 97, ch, 40u + unsigned(ch));
+    ImageView<const u8> img = big.view().sub({3, 2, 47, 90});
+    Image<u8> tpl(9, 7, ch);
+    for (Index y = 0; y < 7; ++y)
+      for (Index i = 0; i < 9 * ch; ++i) tpl.row(y)[i] = img.row(y + 20)[5 * ch + i];
+    for (MatchMethod m :
+         {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
+          MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+      const Image<f32> ref = match_template_reference<u8>(img, tpl.view(), m, MatchPath::Direct);
+      for (int t : {1, 2}) {
+        set_threads(t);
+        const Image<f32> fast = match_template<u8>(img, tpl.view(), m, MatchPath::Direct);
+        EXPECT_TRUE(vc::test::same_pixels<f32>(ref.view(), fast.view()))
+            << "ch " << ch << " method " << int(m) << " t " << t;
+      }
+    }
+  }
+  set_threads(0);
+}
+
 TEST(MatchTemplate, SadDefinition) {
   Image<u8> img = random_image<u8>(30, 20, 1, 26);
   Image<u8> tpl = cut(img, 3, 4, 5, 6);

@@ -37,6 +37,14 @@ template <PixelType T>
 Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, MatchMethod method,
                           MatchPath path = MatchPath::Auto);
 
+// The general path that match_template's fast paths are tested against: each channel as a
+// whole plane, Σ T·I into an image-sized accumulator (double), window sums from integral
+// images. match_template runs u8 direct matching (not SAD) per band of output rows instead,
+// with exact integer sums, and gives the same scores bit for bit.
+template <PixelType T>
+Image<f32> match_template_reference(ImageView<const T> image, ImageView<const T> templ,
+                                    MatchMethod method, MatchPath path = MatchPath::Auto);
+
 // True when smaller scores are better (SqDiff, SqDiffNormed, Sad).
 constexpr bool lower_is_better(MatchMethod m) {
   return m == MatchMethod::SqDiff || m == MatchMethod::SqDiffNormed || m == MatchMethod::Sad;
