@@ -9,12 +9,20 @@ namespace vc::pipeline {
 using math::Vec2;
 using math::Vec4;
 
+namespace {
+// i mod n in [0, n): a mask when n is a power of two (two's complement makes that right for
+// negative i too), else the remainder made non-negative.
+int repeat_index(int i, int n) {
+  if ((n & (n - 1)) == 0) return i & (n - 1);
+  const int r = i % n;
+  return r < 0 ? r + n : r;
+}
+}  // namespace
+
 int wrap_index(int i, int n, Wrap mode) {
   switch (mode) {
-    case Wrap::Repeat: {
-      const int r = i % n;
-      return r < 0 ? r + n : r;
-    }
+    case Wrap::Repeat:
+      return repeat_index(i, n);
     case Wrap::ClampToEdge:
       return std::clamp(i, 0, n - 1);
     case Wrap::ClampToBorder:
@@ -60,9 +68,14 @@ Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filt
   const float u = st.x * float(t.width(level)), v = st.y * float(t.height(level));
   if (f == Filter::Nearest) return texel(t, s, level, floor_to_int(u), floor_to_int(v));
   const float uu = u - 0.5f, vv = v - 0.5f;
-  const int i0 = floor_to_int(uu), j0 = floor_to_int(vv);
+  int i0 = floor_to_int(uu), j0 = floor_to_int(vv);
   const float a = uu - std::floor(uu), b = vv - std::floor(vv);
   const Index w = t.width(level), h = t.height(level);
+  // Under Repeat the footprint's first texel is wrapped first: the second is then i0 + 1 (the
+  // same texel wrap_index gives i0 + 1) unless i0 is the last, so a repeating texture's
+  // footprints are almost all read directly below.
+  if (s.wrap_s == Wrap::Repeat) i0 = repeat_index(i0, int(w));
+  if (s.wrap_t == Wrap::Repeat) j0 = repeat_index(j0, int(h));
   Vec4 t00, t10, t01, t11;
   if (i0 >= 0 && j0 >= 0 && i0 + 1 < w && j0 + 1 < h) {
     // The footprint is inside the level, where every wrap mode maps i to i: read directly.

@@ -53,22 +53,14 @@ void rasterise_with(const RasterJob<P>& job) {
 template <class P>
 void rasterise_frame(const RasterJob<P>& job, CompareFunc df) {
   switch (df) {
-    case CompareFunc::Never:
-      return rasterise_with<P, CompareFunc::Never>(job);
-    case CompareFunc::Less:
-      return rasterise_with<P, CompareFunc::Less>(job);
-    case CompareFunc::Equal:
-      return rasterise_with<P, CompareFunc::Equal>(job);
-    case CompareFunc::LessEqual:
-      return rasterise_with<P, CompareFunc::LessEqual>(job);
-    case CompareFunc::Greater:
-      return rasterise_with<P, CompareFunc::Greater>(job);
-    case CompareFunc::NotEqual:
-      return rasterise_with<P, CompareFunc::NotEqual>(job);
-    case CompareFunc::GreaterEqual:
-      return rasterise_with<P, CompareFunc::GreaterEqual>(job);
     case CompareFunc::Always:
       return rasterise_with<P, CompareFunc::Always>(job);
+    case CompareFunc::Less:
+      return rasterise_with<P, CompareFunc::Less>(job);
+    case CompareFunc::LessEqual:
+      return rasterise_with<P, CompareFunc::LessEqual>(job);
+    default:  // the rarer functions share one rasteriser (see rasterise.hpp)
+      return rasterise_with<P, kDepthFuncFromState>(job);
   }
 }
 

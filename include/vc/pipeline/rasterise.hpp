@@ -11,7 +11,10 @@
 // the fragment shader (early-z); the result is the same as testing after it.
 //
 // The template arguments fix what would otherwise be per-pixel branches: the program, the
-// depth function and whether blending is on.
+// depth function and whether blending is on. Only the common depth functions get their own
+// copy of the rasteriser (Always — also: no depth test —, Less and LessEqual); the others
+// share one that reads the function from the state per fragment (kDepthFuncFromState), which
+// halves the code each program instantiates.
 
 #include <algorithm>
 #include <array>
@@ -67,6 +70,9 @@ inline const std::array<float, 256> kUnorm8ToFloat = [] {
   for (int i = 0; i < 256; ++i) t[std::size_t(i)] = float(i) / 255.f;
   return t;
 }();
+
+// The depth-function template argument of the shared rasteriser (see above): not a GL value.
+inline constexpr CompareFunc kDepthFuncFromState = static_cast<CompareFunc>(-1);
 
 template <class P>
 struct RasterJob {
@@ -130,6 +136,14 @@ class TileRasteriser {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
   }
 
+  // The depth test's comparison of an incoming z with the stored value.
+  bool depth_compare(float z, float stored) const {
+    if constexpr (DF == kDepthFuncFromState)
+      return compare(j_.state.depth_func, z, stored);
+    else
+      return compare<DF>(z, stored);
+  }
+
   // Stencil and depth tests with their updates; true when the fragment survives.
   bool depth_stencil(Index pix, float z) const {
     const StencilState& st = j_.state.stencil;
@@ -141,7 +155,7 @@ class TileRasteriser {
       }
     }
     if constexpr (DF != CompareFunc::Always) {
-      if (!compare<DF>(z, t_.depth[pix])) {
+      if (!depth_compare(z, t_.depth[pix])) {
         if (j_.stencil_on) t_.stencil[pix] = stencil_update(st, st.depth_fail, t_.stencil[pix]);
         return false;
       }
@@ -352,7 +366,7 @@ class TileRasteriser {
   // depth_stencil without a stencil buffer in use.
   bool depth_only(Index pix, float z) const {
     if constexpr (DF != CompareFunc::Always) {
-      if (!compare<DF>(z, t_.depth[pix])) return false;
+      if (!depth_compare(z, t_.depth[pix])) return false;
     }
     if (j_.depth_write) t_.depth[pix] = z;
     return true;
@@ -521,7 +535,7 @@ class TileRasteriser {
       if (!j_.stencil_on && (DF != CompareFunc::Always || j_.depth_write)) {
         dt.depth = t_.depth + origin;
         dt.stride = t_.width;
-        dt.func = DF;
+        dt.func = DF == kDepthFuncFromState ? j_.state.depth_func : DF;
         dt.write = j_.depth_write;
       }
     }
