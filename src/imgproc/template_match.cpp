@@ -229,6 +229,83 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
   });
 }
 
+// f32, direct, any channel count: per band of output rows, as match_u8_direct. Σ T·I comes
+// from the same row kernel as the general path (so the same floats); the window sums of I and
+// I² are slid in double down the band and along each row instead of read from integral
+// tables, so they can differ from the general path's by double rounding (about 1e-12 of the
+// sums), far below the f32 rounding of the score.
+void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<f32>>& tplanes,
+                      Index tw, Index th, const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
+  const Index w = image.width(), ow = out.width(), oh = out.height();
+  const int ch = image.channels();
+  const Index grain = std::max<Index>(16, th);
+  parallel_for(0, oh, grain, [&](Index y0, Index y1) {
+    const Index rows_in = y1 - y0 + th - 1;
+    std::vector<f32> band(ch == 1 ? 0 : static_cast<std::size_t>(w * rows_in));
+    std::vector<double> acc(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
+    std::vector<f32> cc(static_cast<std::size_t>(ow));
+    std::vector<const f32*> rows(static_cast<std::size_t>(th));
+    for (int c = 0; c < ch; ++c) {
+      if (ch > 1)
+        for (Index r = 0; r < rows_in; ++r) {
+          const f32* src = image.row(y0 + r);
+          f32* q = band.data() + w * r;
+          for (Index x = 0; x < w; ++x) q[x] = src[x * ch + c];
+        }
+      for (Index y = y0; y < y1; ++y) {
+        for (Index j = 0; j < th; ++j)
+          rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
+        detail::ccorr_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
+        double* a = acc.data() + (y - y0) * ow;
+        for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
+      }
+    }
+    if (raw_ccorr) {
+      for (Index y = y0; y < y1; ++y) {
+        const double* a = acc.data() + (y - y0) * ow;
+        float* o = out.row(y);
+        for (Index x = 0; x < ow; ++x) o[x] = float(a[x]);
+      }
+      return;
+    }
+    const Index n = w * ch;
+    std::vector<double> col1(static_cast<std::size_t>(n), 0), col2(col1);
+    for (Index j = 0; j < th; ++j) {
+      const f32* src = image.row(y0 + j);
+      for (Index i = 0; i < n; ++i) {
+        const double v = src[i];
+        col1[std::size_t(i)] += v, col2[std::size_t(i)] += v * v;
+      }
+    }
+    for (Index y = y0; y < y1; ++y) {
+      if (y > y0) {  // slide the column sums down one row
+        const f32* old = image.row(y - 1);
+        const f32* add = image.row(y + th - 1);
+        for (Index i = 0; i < n; ++i) {
+          const double va = add[i], vo = old[i];
+          col1[std::size_t(i)] += va - vo;
+          col2[std::size_t(i)] += va * va - vo * vo;
+        }
+      }
+      const double* a = acc.data() + (y - y0) * ow;
+      float* o = out.row(y);
+      double s1[4] = {}, s2[4] = {};
+      for (Index i = 0; i < tw; ++i)
+        for (int c = 0; c < ch; ++c)
+          s1[c] += col1[std::size_t(i * ch + c)], s2[c] += col2[std::size_t(i * ch + c)];
+      for (Index x = 0; x < ow; ++x) {
+        for (int c = 0; c < ch && x > 0; ++c) {
+          const std::size_t in = std::size_t((x + tw - 1) * ch + c),
+                            out_i = std::size_t((x - 1) * ch + c);
+          s1[c] += col1[in] - col1[out_i];
+          s2[c] += col2[in] - col2[out_i];
+        }
+        o[x] = float(score(p, a[x], s1, s2));
+      }
+    }
+  });
+}
+
 // planes: always the general path (whole planes, an image-sized accumulator, integral tables).
 template <PixelType T>
 Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
@@ -285,6 +362,11 @@ Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> temp
   if constexpr (std::is_same_v<T, u8>) {
     if (!use_fft && !sad && !planes) {
       match_u8_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
+      return out;
+    }
+  } else {
+    if (!use_fft && !sad && !planes) {
+      match_f32_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
       return out;
     }
   }

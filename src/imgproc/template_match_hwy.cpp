@@ -47,29 +47,45 @@ void RowsU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
   }
 }
 
+// Four vectors of positions at once: each accumulator is one chain of dependent adds, so four
+// chains keep the adder busy (two left it waiting on its latency); per position the sum is
+// still taken in the reference's j-then-i order.
 template <bool kSad>
 void RowsF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n,
              f32* HWY_RESTRICT out) {
   const hn::ScalableTag<float> df;
   const Index L = Index(hn::Lanes(df));
+  const auto tap = [](auto a, auto v, auto w) {
+    if constexpr (kSad)
+      return hn::Add(a, hn::Abs(hn::Sub(v, w)));
+    else
+      return hn::Add(a, hn::Mul(w, v));
+  };
   Index x = 0;
-  for (; x + 2 * L <= n; x += 2 * L) {
-    auto a0 = hn::Zero(df), a1 = hn::Zero(df);
-    for (Index j = 0; j < th; ++j)
+  for (; x + 4 * L <= n; x += 4 * L) {
+    auto a0 = hn::Zero(df), a1 = hn::Zero(df), a2 = hn::Zero(df), a3 = hn::Zero(df);
+    for (Index j = 0; j < th; ++j) {
+      const f32* HWY_RESTRICT r = rows[j] + x;
+      const f32* HWY_RESTRICT tj = t + j * tw;
       for (Index i = 0; i < tw; ++i) {
-        const auto w = hn::Set(df, t[j * tw + i]);
-        const f32* r = rows[j] + i + x;
-        const auto v0 = hn::LoadU(df, r), v1 = hn::LoadU(df, r + L);
-        if constexpr (kSad) {
-          a0 = hn::Add(a0, hn::Abs(hn::Sub(v0, w)));
-          a1 = hn::Add(a1, hn::Abs(hn::Sub(v1, w)));
-        } else {
-          a0 = hn::Add(a0, hn::Mul(w, v0));
-          a1 = hn::Add(a1, hn::Mul(w, v1));
-        }
+        const auto w = hn::Set(df, tj[i]);
+        a0 = tap(a0, hn::LoadU(df, r + i), w);
+        a1 = tap(a1, hn::LoadU(df, r + i + L), w);
+        a2 = tap(a2, hn::LoadU(df, r + i + 2 * L), w);
+        a3 = tap(a3, hn::LoadU(df, r + i + 3 * L), w);
       }
+    }
     hn::StoreU(a0, df, out + x);
     hn::StoreU(a1, df, out + x + L);
+    hn::StoreU(a2, df, out + x + 2 * L);
+    hn::StoreU(a3, df, out + x + 3 * L);
+  }
+  for (; x + L <= n; x += L) {
+    auto a0 = hn::Zero(df);
+    for (Index j = 0; j < th; ++j)
+      for (Index i = 0; i < tw; ++i)
+        a0 = tap(a0, hn::LoadU(df, rows[j] + x + i), hn::Set(df, t[j * tw + i]));
+    hn::StoreU(a0, df, out + x);
   }
   if (x < n) {
     const f32* tail[4096];

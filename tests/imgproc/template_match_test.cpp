@@ -166,6 +166,71 @@ TEST(MatchTemplate, U8BandedEqualsReference) {
   set_threads(0);
 }
 
+// The banded f32 direct path against the general path: Σ T·I is the same floats (same row
+// kernel); the window sums of I and I² are slid in double rather than differenced from
+// integral tables, which differ by double rounding (~1e-12 of the sums). So the scores agree
+// to within a few f32 ulps: 1e-6 of the largest |score| (plain) or 1e-6 absolute (normed,
+// scores in [-1, 1]), 100 times tighter than the OpenCV tolerance. 1-3 channels, odd widths,
+// a sub-view, 1 and 2 threads (bands are fixed: equal bytes at both).
+TEST(MatchTemplate, F32BandedMatchesReference) {
+  for (int ch : {1, 2, 3}) {
+    // Widths 45, 95, 145: every vector loop of the row kernel (4, 1 vectors, scalar tail).
+    const Index sw = 45 + 50 * (ch - 1);
+    Image<f32> big = random_image<f32>(sw + 6, 83, ch, 50u + unsigned(ch), 0.0, 1.0);
+    ImageView<const f32> img = big.view().sub({2, 3, sw, 77});
+    Image<f32> tpl(8, 9, ch);
+    for (Index y = 0; y < 9; ++y)
+      for (Index i = 0; i < 8 * ch; ++i) tpl.row(y)[i] = img.row(y + 30)[11 * ch + i];
+    for (MatchMethod m :
+         {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
+          MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+      const Image<f32> ref = match_template_reference<f32>(img, tpl.view(), m, MatchPath::Direct);
+      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+                          m == MatchMethod::CCoeffNormed;
+      double maxabs = 0;
+      for (Index y = 0; y < ref.height(); ++y)
+        for (Index x = 0; x < ref.width(); ++x)
+          maxabs = std::max(maxabs, std::abs(double(ref.at(x, y))));
+      const double tol = normed ? 1e-6 : 1e-6 * maxabs;
+      set_threads(1);
+      const Image<f32> one = match_template<f32>(img, tpl.view(), m, MatchPath::Direct);
+      set_threads(2);
+      const Image<f32> two = match_template<f32>(img, tpl.view(), m, MatchPath::Direct);
+      EXPECT_TRUE(vc::test::same_pixels<f32>(one.view(), two.view())) << int(m);
+      double worst = 0;
+      for (Index y = 0; y < ref.height(); ++y)
+        for (Index x = 0; x < ref.width(); ++x)
+          worst = std::max(worst, std::abs(double(one.at(x, y)) - double(ref.at(x, y))));
+      EXPECT_LE(worst, tol) << "ch " << ch << " method " << int(m);
+    }
+  }
+  set_threads(0);
+}
+
+// The f32 row kernels (four, one vector of positions, scalar tail) sum in the reference's
+// order, a float at a time: out = out + t·I (or |I - t|) over j then i, no fused multiply-add.
+// So CCorr and SAD on f32 equal that sum written out here, bit for bit, at widths reaching
+// every loop of the kernel.
+TEST(MatchTemplate, F32RowKernelsEqualOrderedSum) {
+  for (Index w : {20, 61, 150}) {
+    Image<f32> img = random_image<f32>(w, 19, 1, 60u + unsigned(w), 0.0, 1.0);
+    Image<f32> tpl = cut(img, 3, 5, 7, 6);
+    for (MatchMethod m : {MatchMethod::CCorr, MatchMethod::Sad}) {
+      const Image<f32> s = match_template<f32>(img.view(), tpl.view(), m, MatchPath::Direct);
+      for (Index y = 0; y < s.height(); ++y)
+        for (Index x = 0; x < s.width(); ++x) {
+          float sum = 0;
+          for (Index j = 0; j < 6; ++j)
+            for (Index i = 0; i < 7; ++i) {
+              const float a = img.at(x + i, y + j), t = tpl.at(i, j);
+              sum = sum + (m == MatchMethod::Sad ? std::abs(a - t) : t * a);
+            }
+          ASSERT_EQ(s.at(x, y), sum) << w << " " << x << " " << y << " " << int(m);
+        }
+    }
+  }
+}
+
 TEST(MatchTemplate, SadDefinition) {
   Image<u8> img = random_image<u8>(30, 20, 1, 26);
   Image<u8> tpl = cut(img, 3, 4, 5, 6);

@@ -39,8 +39,9 @@ Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, Ma
 
 // The general path that match_template's fast paths are tested against: each channel as a
 // whole plane, Σ T·I into an image-sized accumulator (double), window sums from integral
-// images. match_template runs u8 direct matching (not SAD) per band of output rows instead,
-// with exact integer sums, and gives the same scores bit for bit.
+// images. match_template runs direct matching (not SAD) per band of output rows instead: for
+// u8 with exact integer sums, the same scores bit for bit; for f32 with the window sums slid
+// in double (within double rounding of the integral differences).
 template <PixelType T>
 Image<f32> match_template_reference(ImageView<const T> image, ImageView<const T> templ,
                                     MatchMethod method, MatchPath path = MatchPath::Auto);
