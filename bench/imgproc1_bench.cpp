@@ -119,11 +119,14 @@ int main(int argc, char** argv) {
          [&] { cv::threshold(s, d, 128, 255, cv::THRESH_BINARY); }, px_bytes},
         {"histogram 256 bins", [&] { (void)histogram<u8>(src.cview(), 256); },
          [&] {
-           const int chs[] = {0};
+           // Ours counts every channel: so does the peer, one calcHist per channel.
            const int bins[] = {256};
            const float r[] = {0, 256};
            const float* rs[] = {r};
-           cv::calcHist(&s, 1, chs, cv::Mat(), cvout, 1, bins, rs);
+           for (int c = 0; c < sz.ch; ++c) {
+             const int chs[] = {c};
+             cv::calcHist(&s, 1, chs, cv::Mat(), cvout, 1, bins, rs);
+           }
          }},
         {"flip horizontal", [&] { flip<u8>(src.cview(), dst.view(), FlipMode::Horizontal); },
          [&] { cv::flip(s, d, 1); }, px_bytes},

@@ -14,13 +14,7 @@
 #include "vc/imgproc/resize.hpp"
 #include "vc/imgproc/warp.hpp"
 
-using namespace vc;
-using namespace vc::imgproc;
-using vc::test1::as_mat;
-using vc::test1::for_each_target;
-using vc::test1::for_each_thread_count;
-using vc::test1::random_image;
-using vc::test1::same_pixels;
+using namespace vc::test1::simd_names;
 
 namespace {
 const Index kWidths[] = {1, 2, 15, 33, 64, 130, 257};
@@ -207,28 +201,27 @@ TEST(ResizeSimd, SeparablePassesEqualReferenceForEveryChannelCount) {
   // thread) bit for bit: up and down, odd sizes, strided sub-views, every target, 1 and 2
   // threads; u16 and f32 (float passes) as well.
   const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {150, 61}, {1, 3}};
+  auto check = [&](auto src, Interpolation interp, Size2 sz) {
+    using T = std::remove_const_t<typename decltype(src)::value_type>;
+    Image<T> a(sz.width, sz.height, src.channels()), b(sz.width, sz.height, src.channels());
+    resize<T>(src, a.view(), interp);
+    vc::imgproc::detail::resize_reference<T>(src, b.view(), interp);
+    EXPECT_TRUE(same_pixels<T>(a.cview(), b.cview()))
+        << sizeof(T) << "-byte " << to_string(interp) << " ch " << src.channels() << " " << sz.width
+        << "x" << sz.height;
+  };
   for (int ch = 1; ch <= 4; ++ch) {
     auto img = random_image<u8>(205, 63, ch, unsigned(91 + ch));
     auto img16 = random_image<u16>(205, 63, ch, unsigned(95 + ch));
-    const auto src = img.cview().sub({1, 1, 203, 61});
-    const auto src16 = img16.cview().sub({1, 1, 203, 61});
+    auto img32 = random_image<f32>(205, 63, ch, unsigned(99 + ch));
     for_each_target([&] {
       for_each_thread_count([&] {
         for (auto interp : {Interpolation::Linear, Interpolation::Cubic, Interpolation::Lanczos4,
                             Interpolation::Area})
           for (auto sz : sizes) {
-            Image<u8> a(sz.width, sz.height, ch), b(sz.width, sz.height, ch);
-            resize<u8>(src, a.view(), interp);
-            vc::imgproc::detail::resize_reference<u8>(src, b.view(), interp);
-            EXPECT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
-                << "u8 " << to_string(interp) << " ch " << ch << " " << sz.width << "x"
-                << sz.height;
-            Image<u16> a16(sz.width, sz.height, ch), b16(sz.width, sz.height, ch);
-            resize<u16>(src16, a16.view(), interp);
-            vc::imgproc::detail::resize_reference<u16>(src16, b16.view(), interp);
-            EXPECT_TRUE(same_pixels<u16>(a16.cview(), b16.cview()))
-                << "u16 " << to_string(interp) << " ch " << ch << " " << sz.width << "x"
-                << sz.height;
+            check(img.cview().sub({1, 1, 203, 61}), interp, sz);
+            check(img16.cview().sub({1, 1, 203, 61}), interp, sz);
+            check(img32.cview().sub({1, 1, 203, 61}), interp, sz);
           }
       });
     });

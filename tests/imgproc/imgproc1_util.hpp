@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "cv_mat_util.hpp"
 #include "vc/core/image.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/interpolation.hpp"
@@ -76,28 +77,10 @@ inline int cv_interp(imgproc::Interpolation i) {
   return cv::INTER_LINEAR;
 }
 
-template <class T>
-constexpr int cv_depth() {
-  if constexpr (std::is_same_v<T, u8>)
-    return CV_8U;
-  else if constexpr (std::is_same_v<T, u16>)
-    return CV_16U;
-  else if constexpr (std::is_same_v<T, s16>)
-    return CV_16S;
-  else
-    return CV_32F;
-}
+// Zero-copy cv::Mat views (cv_mat_util.hpp, shared with the filter tests).
+using vc::test::as_mat;
+using vc::test::cv_depth;
 
-template <class T>
-cv::Mat as_mat(ImageView<T> v) {
-  using E = std::remove_const_t<T>;
-  return cv::Mat(int(v.height()), int(v.width()), CV_MAKETYPE(cv_depth<E>(), v.channels()),
-                 const_cast<E*>(v.data()), std::size_t(v.stride_bytes()));
-}
-template <class T>
-cv::Mat as_mat(const Image<T>& img) {
-  return as_mat(img.view());
-}
 template <class T>
 Image<T> from_mat(const cv::Mat& m) {
   Image<T> out(m.cols, m.rows, m.channels());
@@ -161,3 +144,15 @@ inline Diff diff(const cv::Mat& a, const cv::Mat& b) {
 }
 
 }  // namespace vc::test1
+
+// The names the imgproc1 SIMD tests use unqualified, in one place: a test file says
+// `using namespace vc::test1::simd_names;` (using-directives carry over).
+namespace vc::test1::simd_names {
+using namespace vc;
+using namespace vc::imgproc;
+using vc::test1::as_mat;
+using vc::test1::for_each_target;
+using vc::test1::for_each_thread_count;
+using vc::test1::random_image;
+using vc::test1::same_pixels;
+}  // namespace vc::test1::simd_names

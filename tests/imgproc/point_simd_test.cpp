@@ -13,13 +13,7 @@
 #include "vc/imgproc/point_ops.hpp"
 #include "vc/imgproc/threshold.hpp"
 
-using namespace vc;
-using namespace vc::imgproc;
-using vc::test1::as_mat;
-using vc::test1::for_each_target;
-using vc::test1::for_each_thread_count;
-using vc::test1::random_image;
-using vc::test1::same_pixels;
+using namespace vc::test1::simd_names;
 
 namespace {
 
