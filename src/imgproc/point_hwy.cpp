@@ -42,10 +42,14 @@ void ScaleAddU8(const u8* s, u8* d, Index n, float gain, float bias) {
   const auto vb = hn::Set(df, bias);
   const auto lo = hn::Zero(df);
   const auto hi = hn::Set(df, 255.f);
+  // When every gain·v + bias (v in 0..255) is within ±2^30, NearestInt is exact without the
+  // clamp and DemoteTo's saturation is the clamp (the bounds are integers, so clamping before
+  // or after rounding agrees): two instructions fewer per vector.
+  const bool small = std::fabs(gain) * 255.f + std::fabs(bias) < 1073741824.f;
   auto one = [&](Index i) {
     auto v = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(du8, s + i)));
     v = hn::Add(hn::Mul(v, vg), vb);  // unfused, as the scalar formula
-    v = hn::Min(hn::Max(v, lo), hi);
+    if (!small) v = hn::Min(hn::Max(v, lo), hi);
     hn::StoreU(hn::DemoteTo(du8, hn::NearestInt(v)), du8, d + i);
   };
   Index i = 0;

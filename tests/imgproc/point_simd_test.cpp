@@ -74,10 +74,11 @@ TEST(PointSimd, ContrastAndBrightnessEqualReferenceOnEveryTarget) {
   const auto u8s = inputs<u8>(30);
   // Gains and biases exact in float, ones that are not (0.1, 1/3: the float formula is then
   // checked against the exact table and the table used where they differ), ties (0.5),
-  // negative gains, a huge gain (1e31: beyond the float path) and zero.
-  const std::pair<double, double> params[] = {{1.5, -20}, {0.5, 0},     {0.1, 0},  {1.0 / 3, 0.5},
-                                              {2, -10},   {1.7, 12},    {0, 77.5}, {1e31, 0},
-                                              {1, -37.5}, {0.999, 0.25}};
+  // negative gains, a huge gain (1e31: beyond the float path), a large one (1e9: the float
+  // path with its clamp) and zero.
+  const std::pair<double, double> params[] = {{1.5, -20}, {0.5, 0},      {0.1, 0},   {1.0 / 3, 0.5},
+                                              {2, -10},   {1.7, 12},     {0, 77.5},  {1e31, 0},
+                                              {1, -37.5}, {0.999, 0.25}, {1e9, -3e9}};
   for_each_target([&] {
     for_each_thread_count([&] {
       for (auto v : u8s.views)
