@@ -52,6 +52,21 @@ BilateralPlan plan_bilateral(ImageView<const u8> src, int diameter, double sigma
   return pl;
 }
 
+// The disc in row-major order is point-symmetric: tap n−1−k is −tap k (checked, not assumed).
+bool symmetric_taps(const BilateralPlan& pl) {
+  const std::size_t n = pl.taps.size();
+  for (std::size_t k = 0; k < n; ++k)
+    if (pl.taps[k].dx != -pl.taps[n - 1 - k].dx || pl.taps[k].dy != -pl.taps[n - 1 - k].dy ||
+        pl.taps[k].w != pl.taps[n - 1 - k].w)
+      return false;
+  return n % 2 == 1;
+}
+
+// Block width of the grey pair-weight kernel, and the most weight floats a band may keep
+// (16 MB; larger radii use the per-tap row kernel).
+constexpr Index kBlockWidth = 256;
+constexpr Index kMaxBlockWork = Index(1) << 22;
+
 }  // namespace
 
 Image<u8> bilateral_filter_reference(ImageView<const u8> src, int diameter, double sigma_colour,
@@ -101,21 +116,23 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
     return bilateral_filter_reference(src, diameter, sigma_colour, sigma_space, border);
   const Index w = src.width(), h = src.height(), r = pl.radius;
   const int ch = src.channels();
+  // r rows and 2r columns of border (the grey block kernel's weights reach 2r sideways).
+  const Index bx = 2 * r;
   std::vector<Image<u8>> planes;
-  for (int c = 0; c < ch; ++c) planes.emplace_back(w + 2 * r, h + 2 * r, 1);
-  parallel_rows(h + 2 * r, (w + 2 * r) * ch, [&](Index y0, Index y1) {
+  for (int c = 0; c < ch; ++c) planes.emplace_back(w + 2 * bx, h + 2 * r, 1);
+  parallel_rows(h + 2 * r, (w + 2 * bx) * ch, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const u8* s = src.row(border_index(y - r, h, border));
       for (int c = 0; c < ch; ++c) {
         u8* d = planes[std::size_t(c)].row(y);
-        for (Index x = 0; x < r; ++x) {
-          d[x] = s[border_index(x - r, w, border) * ch + c];
-          d[r + w + x] = s[border_index(w + x, w, border) * ch + c];
+        for (Index x = 0; x < bx; ++x) {
+          d[x] = s[border_index(x - bx, w, border) * ch + c];
+          d[bx + w + x] = s[border_index(w + x, w, border) * ch + c];
         }
         if (ch == 1)
-          std::copy(s, s + w, d + r);
+          std::copy(s, s + w, d + bx);
         else
-          for (Index x = 0; x < w; ++x) d[r + x] = s[x * ch + c];
+          for (Index x = 0; x < w; ++x) d[bx + x] = s[x * ch + c];
       }
     }
   });
@@ -127,10 +144,33 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
     space_w.push_back(t.w);
   }
   Image<u8> dst(w, h, ch);
+  const int ntaps = int(pl.taps.size());
+  if (ch == 1 && symmetric_taps(pl) && ntaps <= detail::kBilateralBlockMaxTaps &&
+      detail::bilateral_block_work_floats(kBlockWidth, pl.radius, ntaps) <= kMaxBlockWork) {
+    // Grey: blocks of kBlockWidth columns (the weight rows stay in cache) per band of rows.
+    std::vector<Index> dx, dy;
+    for (const auto& t : pl.taps) dx.push_back(t.dx), dy.push_back(t.dy);
+    // At most 8 bands (each output is computed the same in any band, so the split does not
+    // change a byte); each band allocates its weight rows once.
+    const Index band = std::max<Index>(64, (h + 7) / 8);
+    parallel_for(0, (h + band - 1) / band, 1, [&](Index b0, Index b1) {
+      std::vector<float> work(std::size_t(
+          detail::bilateral_block_work_floats(std::min(kBlockWidth, w), pl.radius, ntaps)));
+      for (Index b = b0; b < b1; ++b) {
+        const Index y0 = b * band, y1 = std::min(h, y0 + band);
+        for (Index x0 = 0; x0 < w; x0 += kBlockWidth)
+          detail::bilateral_block_grey_simd(
+              planes[0].row(y0 + r) + bx + x0, stride, dst.row(y0) + x0, dst.view().stride_bytes(),
+              std::min(kBlockWidth, w - x0), y1 - y0, pl.radius, dx.data(), dy.data(),
+              space_w.data(), ntaps, pl.colour_w.data(), work.data());
+      }
+    });
+    return dst;
+  }
   parallel_rows(h, w * ch * Index(pl.taps.size()), [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
       const u8* centre[3];
-      for (int c = 0; c < ch; ++c) centre[c] = planes[std::size_t(c)].row(y + r) + r;
+      for (int c = 0; c < ch; ++c) centre[c] = planes[std::size_t(c)].row(y + r) + bx;
       if (ch == 1)
         detail::bilateral_row_grey_simd(centre[0], dst.row(y), w, offsets.data(), space_w.data(),
                                         int(offsets.size()), pl.colour_w.data());

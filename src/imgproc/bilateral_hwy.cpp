@@ -49,6 +49,77 @@ void BilateralRowGrey(const u8* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index
   }
 }
 
+void BilateralBlockGrey(const u8* HWY_RESTRICT centre, Index stride, u8* HWY_RESTRICT out,
+                        Index out_stride, Index n, Index rows, int radius,
+                        const Index* HWY_RESTRICT tdx, const Index* HWY_RESTRICT tdy,
+                        const float* HWY_RESTRICT space_w, int ntaps,
+                        const float* HWY_RESTRICT colour_w, float* HWY_RESTRICT work) {
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<std::int32_t, decltype(df)> di;
+  const hn::Rebind<std::uint8_t, decltype(df)> d8;
+  const Index L = Index(hn::Lanes(df));
+  const int mid = ntaps / 2, nf = ntaps - mid - 1;
+  const Index r = radius, ext = n + 2 * r, ring = r + 1;
+  // Forward tap kf of row y, pixel x in [-r, n + r), lives at weights(y, kf)[x + r].
+  const auto weights = [&](Index y, int kf) {
+    return work + ((((y % ring) + ring) % ring) * nf + kf) * ext;
+  };
+  float* HWY_RESTRICT centre_row = work + ring * nf * ext;  // n floats of the centre's weight
+  const float centre_w = space_w[mid] * colour_w[0];
+  for (Index x = 0; x < n; ++x) centre_row[x] = centre_w;
+  const float* wrow[kBilateralBlockMaxTaps];
+  Index voff[kBilateralBlockMaxTaps];
+  for (Index y = -r; y < rows; ++y) {
+    const u8* HWY_RESTRICT row = centre + y * stride;
+    for (int kf = 0; kf < nf; ++kf) {
+      const int k = mid + 1 + kf;
+      const Index off = tdy[k] * stride + tdx[k];
+      const float sw = space_w[k];
+      float* HWY_RESTRICT wk = weights(y, kf);
+      const u8* HWY_RESTRICT p0 = row - r;
+      Index i = 0;
+      for (; i + L <= ext; i += L) {
+        const auto p = hn::PromoteTo(di, hn::LoadU(d8, p0 + i));
+        const auto q = hn::PromoteTo(di, hn::LoadU(d8, p0 + i + off));
+        const auto cw = hn::GatherIndex(df, colour_w, hn::Abs(hn::Sub(q, p)));
+        hn::StoreU(hn::Mul(hn::Set(df, sw), cw), df, wk + i);
+      }
+      for (; i < ext; ++i) wk[i] = sw * colour_w[std::abs(int(p0[i + off]) - int(p0[i]))];
+    }
+    if (y < 0) continue;
+    // Where each tap's weight and value start for pixel 0 of this row (the centre's weight
+    // from a row of constants), so the pixel loop does no ring arithmetic.
+    for (int k = 0; k < ntaps; ++k) {
+      voff[k] = tdy[k] * stride + tdx[k];
+      wrow[k] = k < mid    ? weights(y + tdy[k], mid - 1 - k) + tdx[k] + r
+                : k == mid ? centre_row
+                           : weights(y, k - mid - 1) + r;
+    }
+    u8* HWY_RESTRICT o = out + y * out_stride;
+    Index x = 0;
+    for (; x + L <= n; x += L) {
+      auto sum = hn::Zero(df), wsum = hn::Zero(df);
+      for (int k = 0; k < ntaps; ++k) {
+        const auto q = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(d8, row + x + voff[k])));
+        const auto w = hn::LoadU(df, wrow[k] + x);
+        sum = hn::Add(sum, hn::Mul(q, w));
+        wsum = hn::Add(wsum, w);
+      }
+      // A weighted mean of values in [0, 255]: no clamping needed before rounding.
+      hn::StoreU(hn::DemoteTo(d8, hn::NearestInt(hn::Div(sum, wsum))), d8, o + x);
+    }
+    for (; x < n; ++x) {
+      float sum = 0, wsum = 0;
+      for (int k = 0; k < ntaps; ++k) {
+        const float w = wrow[k][x];
+        sum += float(row[x + voff[k]]) * w;
+        wsum += w;
+      }
+      o[x] = saturate<u8>(sum / wsum);
+    }
+  }
+}
+
 // Planar sources make each tap three plain loads (no deinterleave per tap); the output is
 // interleaved once per vector. The operations per channel are the reference's, in its order.
 void BilateralRowRgb(const u8* const* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index n,
@@ -107,6 +178,17 @@ HWY_AFTER_NAMESPACE();
 namespace vc::imgproc::detail {
 HWY_EXPORT(BilateralRowGrey);
 HWY_EXPORT(BilateralRowRgb);
+HWY_EXPORT(BilateralBlockGrey);
+Index bilateral_block_work_floats(Index n, int radius, int ntaps) {
+  return (radius + 1) * (ntaps / 2) * (n + 2 * radius) + n;
+}
+void bilateral_block_grey_simd(const u8* centre, Index stride, u8* out, Index out_stride, Index n,
+                               Index rows, int radius, const Index* dx, const Index* dy,
+                               const float* space_w, int ntaps, const float* colour_w,
+                               float* work) {
+  HWY_DYNAMIC_DISPATCH(BilateralBlockGrey)
+  (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
+}
 void bilateral_row_rgb_simd(const u8* const* centre, u8* out, Index n, const Index* offsets,
                             const float* space_w, int ntaps, const float* colour_w) {
   HWY_DYNAMIC_DISPATCH(BilateralRowRgb)(centre, out, n, offsets, space_w, ntaps, colour_w);
