@@ -145,9 +145,9 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
   }
   Image<u8> dst(w, h, ch);
   const int ntaps = int(pl.taps.size());
-  if (ch == 1 && symmetric_taps(pl) && ntaps <= detail::kBilateralBlockMaxTaps &&
+  if (symmetric_taps(pl) && ntaps <= detail::kBilateralBlockMaxTaps &&
       detail::bilateral_block_work_floats(kBlockWidth, pl.radius, ntaps) <= kMaxBlockWork) {
-    // Grey: blocks of kBlockWidth columns (the weight rows stay in cache) per band of rows.
+    // Blocks of kBlockWidth columns (the weight rows stay in cache) per band of rows.
     std::vector<Index> dx, dy;
     for (const auto& t : pl.taps) dx.push_back(t.dx), dy.push_back(t.dy);
     // At most 8 bands (each output is computed the same in any band, so the split does not
@@ -158,11 +158,14 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
           detail::bilateral_block_work_floats(std::min(kBlockWidth, w), pl.radius, ntaps)));
       for (Index b = b0; b < b1; ++b) {
         const Index y0 = b * band, y1 = std::min(h, y0 + band);
-        for (Index x0 = 0; x0 < w; x0 += kBlockWidth)
-          detail::bilateral_block_grey_simd(
-              planes[0].row(y0 + r) + bx + x0, stride, dst.row(y0) + x0, dst.view().stride_bytes(),
-              std::min(kBlockWidth, w - x0), y1 - y0, pl.radius, dx.data(), dy.data(),
-              space_w.data(), ntaps, pl.colour_w.data(), work.data());
+        for (Index x0 = 0; x0 < w; x0 += kBlockWidth) {
+          const u8* centre[3];
+          for (int c = 0; c < ch; ++c) centre[c] = planes[std::size_t(c)].row(y0 + r) + bx + x0;
+          detail::bilateral_block_simd(centre, ch, stride, dst.row(y0) + x0 * ch,
+                                       dst.view().stride_bytes(), std::min(kBlockWidth, w - x0),
+                                       y1 - y0, pl.radius, dx.data(), dy.data(), space_w.data(),
+                                       ntaps, pl.colour_w.data(), work.data());
+        }
       }
     });
     return dst;

@@ -49,14 +49,18 @@ void BilateralRowGrey(const u8* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index
   }
 }
 
-void BilateralBlockGrey(const u8* HWY_RESTRICT centre, Index stride, u8* HWY_RESTRICT out,
-                        Index out_stride, Index n, Index rows, int radius,
-                        const Index* HWY_RESTRICT tdx, const Index* HWY_RESTRICT tdy,
-                        const float* HWY_RESTRICT space_w, int ntaps,
-                        const float* HWY_RESTRICT colour_w, float* HWY_RESTRICT work) {
+// C = 1 or 3 bordered planes (the same layout); out interleaved.
+template <int C>
+void BilateralBlock(const u8* const* HWY_RESTRICT centre, Index stride, u8* HWY_RESTRICT out,
+                    Index out_stride, Index n, Index rows, int radius,
+                    const Index* HWY_RESTRICT tdx, const Index* HWY_RESTRICT tdy,
+                    const float* HWY_RESTRICT space_w, int ntaps,
+                    const float* HWY_RESTRICT colour_w, float* HWY_RESTRICT work) {
   const hn::ScalableTag<float> df;
   const hn::Rebind<std::int32_t, decltype(df)> di;
   const hn::Rebind<std::uint8_t, decltype(df)> d8;
+  using VF = hn::Vec<decltype(df)>;
+  using VI = hn::Vec<decltype(di)>;
   const Index L = Index(hn::Lanes(df));
   const int mid = ntaps / 2, nf = ntaps - mid - 1;
   const Index r = radius, ext = n + 2 * r, ring = r + 1;
@@ -70,21 +74,32 @@ void BilateralBlockGrey(const u8* HWY_RESTRICT centre, Index stride, u8* HWY_RES
   const float* wrow[kBilateralBlockMaxTaps];
   Index voff[kBilateralBlockMaxTaps];
   for (Index y = -r; y < rows; ++y) {
-    const u8* HWY_RESTRICT row = centre + y * stride;
+    const u8* row[C];
+    for (int c = 0; c < C; ++c) row[c] = centre[c] + y * stride;
     for (int kf = 0; kf < nf; ++kf) {
       const int k = mid + 1 + kf;
       const Index off = tdy[k] * stride + tdx[k];
       const float sw = space_w[k];
       float* HWY_RESTRICT wk = weights(y, kf);
-      const u8* HWY_RESTRICT p0 = row - r;
       Index i = 0;
       for (; i + L <= ext; i += L) {
-        const auto p = hn::PromoteTo(di, hn::LoadU(d8, p0 + i));
-        const auto q = hn::PromoteTo(di, hn::LoadU(d8, p0 + i + off));
-        const auto cw = hn::GatherIndex(df, colour_w, hn::Abs(hn::Sub(q, p)));
-        hn::StoreU(hn::Mul(hn::Set(df, sw), cw), df, wk + i);
+        VI delta = hn::Zero(di);
+        for (int c = 0; c < C; ++c) {
+          const u8* p0 = row[c] - r + i;
+          const auto p = hn::PromoteTo(di, hn::LoadU(d8, p0));
+          const auto q = hn::PromoteTo(di, hn::LoadU(d8, p0 + off));
+          delta = hn::Add(delta, hn::Abs(hn::Sub(q, p)));
+        }
+        hn::StoreU(hn::Mul(hn::Set(df, sw), hn::GatherIndex(df, colour_w, delta)), df, wk + i);
       }
-      for (; i < ext; ++i) wk[i] = sw * colour_w[std::abs(int(p0[i + off]) - int(p0[i]))];
+      for (; i < ext; ++i) {
+        int delta = 0;
+        for (int c = 0; c < C; ++c) {
+          const u8* p0 = row[c] - r + i;
+          delta += std::abs(int(p0[off]) - int(p0[0]));
+        }
+        wk[i] = sw * colour_w[delta];
+      }
     }
     if (y < 0) continue;
     // Where each tap's weight and value start for pixel 0 of this row (the centre's weight
@@ -98,26 +113,48 @@ void BilateralBlockGrey(const u8* HWY_RESTRICT centre, Index stride, u8* HWY_RES
     u8* HWY_RESTRICT o = out + y * out_stride;
     Index x = 0;
     for (; x + L <= n; x += L) {
-      auto sum = hn::Zero(df), wsum = hn::Zero(df);
+      VF sum[C], wsum = hn::Zero(df);
+      for (int c = 0; c < C; ++c) sum[c] = hn::Zero(df);
       for (int k = 0; k < ntaps; ++k) {
-        const auto q = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(d8, row + x + voff[k])));
         const auto w = hn::LoadU(df, wrow[k] + x);
-        sum = hn::Add(sum, hn::Mul(q, w));
+        for (int c = 0; c < C; ++c) {
+          const auto q = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(d8, row[c] + x + voff[k])));
+          sum[c] = hn::Add(sum[c], hn::Mul(q, w));
+        }
         wsum = hn::Add(wsum, w);
       }
-      // A weighted mean of values in [0, 255]: no clamping needed before rounding.
-      hn::StoreU(hn::DemoteTo(d8, hn::NearestInt(hn::Div(sum, wsum))), d8, o + x);
+      // Weighted means of values in [0, 255]: no clamping needed before rounding.
+      const auto mean = [&](int c) {
+        return hn::DemoteTo(d8, hn::NearestInt(hn::Div(sum[c], wsum)));
+      };
+      if constexpr (C == 1)
+        hn::StoreU(mean(0), d8, o + x);
+      else
+        hn::StoreInterleaved3(mean(0), mean(1), mean(2), d8, o + 3 * x);
     }
     for (; x < n; ++x) {
-      float sum = 0, wsum = 0;
+      float sum[C] = {}, wsum = 0;
       for (int k = 0; k < ntaps; ++k) {
         const float w = wrow[k][x];
-        sum += float(row[x + voff[k]]) * w;
+        for (int c = 0; c < C; ++c) sum[c] += float(row[c][x + voff[k]]) * w;
         wsum += w;
       }
-      o[x] = saturate<u8>(sum / wsum);
+      for (int c = 0; c < C; ++c) o[C * x + c] = saturate<u8>(sum[c] / wsum);
     }
   }
+}
+
+void BilateralBlockGrey(const u8* const* centre, Index stride, u8* out, Index out_stride, Index n,
+                        Index rows, int radius, const Index* dx, const Index* dy,
+                        const float* space_w, int ntaps, const float* colour_w, float* work) {
+  BilateralBlock<1>(centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps,
+                    colour_w, work);
+}
+void BilateralBlockRgb(const u8* const* centre, Index stride, u8* out, Index out_stride, Index n,
+                       Index rows, int radius, const Index* dx, const Index* dy,
+                       const float* space_w, int ntaps, const float* colour_w, float* work) {
+  BilateralBlock<3>(centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps,
+                    colour_w, work);
 }
 
 // Planar sources make each tap three plain loads (no deinterleave per tap); the output is
@@ -179,23 +216,28 @@ namespace vc::imgproc::detail {
 HWY_EXPORT(BilateralRowGrey);
 HWY_EXPORT(BilateralRowRgb);
 HWY_EXPORT(BilateralBlockGrey);
-Index bilateral_block_work_floats(Index n, int radius, int ntaps) {
-  return (radius + 1) * (ntaps / 2) * (n + 2 * radius) + n;
-}
-void bilateral_block_grey_simd(const u8* centre, Index stride, u8* out, Index out_stride, Index n,
-                               Index rows, int radius, const Index* dx, const Index* dy,
-                               const float* space_w, int ntaps, const float* colour_w,
-                               float* work) {
-  HWY_DYNAMIC_DISPATCH(BilateralBlockGrey)
-  (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
+HWY_EXPORT(BilateralBlockRgb);
+void bilateral_row_grey_simd(const u8* centre, u8* out, Index n, const Index* offsets,
+                             const float* space_w, int ntaps, const float* colour_w) {
+  HWY_DYNAMIC_DISPATCH(BilateralRowGrey)(centre, out, n, offsets, space_w, ntaps, colour_w);
 }
 void bilateral_row_rgb_simd(const u8* const* centre, u8* out, Index n, const Index* offsets,
                             const float* space_w, int ntaps, const float* colour_w) {
   HWY_DYNAMIC_DISPATCH(BilateralRowRgb)(centre, out, n, offsets, space_w, ntaps, colour_w);
 }
-void bilateral_row_grey_simd(const u8* centre, u8* out, Index n, const Index* offsets,
-                             const float* space_w, int ntaps, const float* colour_w) {
-  HWY_DYNAMIC_DISPATCH(BilateralRowGrey)(centre, out, n, offsets, space_w, ntaps, colour_w);
+Index bilateral_block_work_floats(Index n, int radius, int ntaps) {
+  return (radius + 1) * (ntaps / 2) * (n + 2 * radius) + n;
+}
+void bilateral_block_simd(const u8* const* centre, int channels, Index stride, u8* out,
+                          Index out_stride, Index n, Index rows, int radius, const Index* dx,
+                          const Index* dy, const float* space_w, int ntaps, const float* colour_w,
+                          float* work) {
+  if (channels == 1)
+    HWY_DYNAMIC_DISPATCH(BilateralBlockGrey)
+    (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
+  else
+    HWY_DYNAMIC_DISPATCH(BilateralBlockRgb)
+    (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
 }
 }  // namespace vc::imgproc::detail
 #endif

@@ -57,27 +57,30 @@ TEST(Bilateral, SimdEqualsReference) {
   set_threads(0);
 }
 
-// The grey path computes each pair's weight once, in blocks of 256 columns and bands of 64+
+// The fast paths compute each pair's weight once, in blocks of 256 columns and bands of 64+
 // rows (the weight rows of the pixels above kept per block): on a picture wider than a block
-// and taller than a band, at odd sizes in a sub-view, it still equals the reference byte for
-// byte, at 1 and 2 threads; and a radius whose disc has more than 1024 taps takes the
-// per-tap row kernel, also equal.
-TEST(Bilateral, GreyBlocksEqualReference) {
-  Image<u8> big = vc::test::random_image<u8>(309, 161, 1, 62);
-  ImageView<const u8> src = big.view().sub({5, 4, 301, 151});
-  for (auto [d, sc, ss] : {std::tuple{9, 75.0, 75.0}, {7, 20.0, 3.0}}) {
-    Image<u8> ref = bilateral_filter_reference(src, d, sc, ss, Border::Reflect101);
-    for (int t : {1, 2}) {
-      set_threads(t);
-      Image<u8> fast = bilateral_filter(src, d, sc, ss, Border::Reflect101);
-      EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view())) << "d" << d << " t" << t;
+// and taller than a band, at odd sizes in a sub-view, grey and RGB, they still equal the
+// reference byte for byte, at 1 and 2 threads; and a radius whose disc has more than 1024 taps
+// takes the per-tap row kernels, also equal.
+TEST(Bilateral, BlocksEqualReference) {
+  for (int ch : {1, 3}) {
+    Image<u8> big = vc::test::random_image<u8>(309, 161, ch, 62);
+    ImageView<const u8> src = big.view().sub({5, 4, 301, 151});
+    for (auto [d, sc, ss] : {std::tuple{9, 75.0, 75.0}, {7, 20.0, 3.0}}) {
+      Image<u8> ref = bilateral_filter_reference(src, d, sc, ss, Border::Reflect101);
+      for (int t : {1, 2}) {
+        set_threads(t);
+        Image<u8> fast = bilateral_filter(src, d, sc, ss, Border::Reflect101);
+        EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+            << "d" << d << " t" << t << " ch" << ch;
+      }
     }
+    set_threads(0);
+    ImageView<const u8> small = big.view().sub({0, 0, 61, 47});
+    Image<u8> ref = bilateral_filter_reference(small, 41, 30, 10, Border::Reflect);  // > 1024 taps
+    Image<u8> fast = bilateral_filter(small, 41, 30, 10, Border::Reflect);
+    EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view())) << ch;
   }
-  set_threads(0);
-  ImageView<const u8> small = big.view().sub({0, 0, 61, 47});
-  Image<u8> ref = bilateral_filter_reference(small, 41, 30, 10, Border::Reflect);  // > 1024 taps
-  Image<u8> fast = bilateral_filter(small, 41, 30, 10, Border::Reflect);
-  EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()));
 }
 
 }  // namespace
