@@ -64,6 +64,20 @@ Vec4 texel(const Texture2D& t, const Sampler& s, int level, int i, int j) {
   return t.fetch(level, x, y);
 }
 
+// The bilinear filter below for an RGBA8 footprint read straight from its two rows: the same
+// float operations per channel as fetch() (c · (1/255)) and the Vec4 expression, written as a
+// loop over the four channels that the compiler turns into one vector operation each.
+Vec4 bilinear_rgba8(const u8* row0, const u8* row1, float a, float b) {
+  constexpr float k = 1.f / 255.f;
+  float r[4];
+  for (int c = 0; c < 4; ++c) {
+    const float t00 = float(row0[c]) * k, t10 = float(row0[4 + c]) * k;
+    const float t01 = float(row1[c]) * k, t11 = float(row1[4 + c]) * k;
+    r[c] = (t00 * (1.f - a) + t10 * a) * (1.f - b) + (t01 * (1.f - a) + t11 * a) * b;
+  }
+  return {r[0], r[1], r[2], r[3]};
+}
+
 Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filter f) {
   const float u = st.x * float(t.width(level)), v = st.y * float(t.height(level));
   if (f == Filter::Nearest) return texel(t, s, level, floor_to_int(u), floor_to_int(v));
@@ -79,6 +93,10 @@ Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filt
   Vec4 t00, t10, t01, t11;
   if (i0 >= 0 && j0 >= 0 && i0 + 1 < w && j0 + 1 < h) {
     // The footprint is inside the level, where every wrap mode maps i to i: read directly.
+    if (t.format() == TextureFormat::RGBA8) {
+      const u8* row0 = t.texels8(level) + (Index(j0) * w + i0) * 4;
+      return bilinear_rgba8(row0, row0 + w * 4, a, b);
+    }
     t00 = t.fetch(level, i0, j0);
     t10 = t.fetch(level, i0 + 1, j0);
     t01 = t.fetch(level, i0, j0 + 1);

@@ -53,6 +53,8 @@ class Texture2D {
   Index width(int level = 0) const { return levels_[std::size_t(level)].width; }
   Index height(int level = 0) const { return levels_[std::size_t(level)].height; }
   bool empty() const { return levels_.empty(); }
+  // The texels of a level of an unorm8 format, rows of width(level) texels, tightly packed.
+  const u8* texels8(int level) const { return levels_[std::size_t(level)].bytes.data(); }
 
   // Texel (x, y) of a level, 0 <= x < width(level), 0 <= y < height(level) (not checked:
   // the sampler wraps first).
