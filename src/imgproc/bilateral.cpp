@@ -174,12 +174,8 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
     for (Index y = y0; y < y1; ++y) {
       const u8* centre[3];
       for (int c = 0; c < ch; ++c) centre[c] = planes[std::size_t(c)].row(y + r) + bx;
-      if (ch == 1)
-        detail::bilateral_row_grey_simd(centre[0], dst.row(y), w, offsets.data(), space_w.data(),
-                                        int(offsets.size()), pl.colour_w.data());
-      else
-        detail::bilateral_row_rgb_simd(centre, dst.row(y), w, offsets.data(), space_w.data(),
-                                       int(offsets.size()), pl.colour_w.data());
+      detail::bilateral_row_simd(centre, ch, dst.row(y), w, offsets.data(), space_w.data(),
+                                 int(offsets.size()), pl.colour_w.data());
     }
   });
   return dst;

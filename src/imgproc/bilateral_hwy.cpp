@@ -1,6 +1,7 @@
-// SIMD bilateral filter rows (grey and RGB, see bilateral_kernels.hpp): a vector of pixels at
-// a time, the taps in the reference's order; the colour weight is gathered from the table
-// (256 entries for grey, 768 for the L1 distance over three channels).
+// SIMD bilateral filter (grey and RGB, see bilateral_kernels.hpp): a vector of pixels at a
+// time, the taps in the reference's order; the colour weight is gathered from the table (256
+// entries for grey, 768 for the L1 distance over three channels), once per pixel pair in the
+// block kernel, once per tap and pixel in the row kernel.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "bilateral_hwy.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -14,40 +15,6 @@
 HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-void BilateralRowGrey(const u8* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index n,
-                      const Index* HWY_RESTRICT offsets, const float* HWY_RESTRICT space_w,
-                      int ntaps, const float* HWY_RESTRICT colour_w) {
-  const hn::ScalableTag<float> df;
-  const hn::Rebind<std::int32_t, decltype(df)> di;
-  const hn::Rebind<std::uint8_t, decltype(df)> d8;
-  const Index L = Index(hn::Lanes(df));
-  Index x = 0;
-  for (; x + L <= n; x += L) {
-    const auto p = hn::PromoteTo(di, hn::LoadU(d8, centre + x));
-    auto sum = hn::Zero(df), wsum = hn::Zero(df);
-    for (int k = 0; k < ntaps; ++k) {
-      const auto q = hn::PromoteTo(di, hn::LoadU(d8, centre + x + offsets[k]));
-      const auto cw = hn::GatherIndex(df, colour_w, hn::Abs(hn::Sub(q, p)));
-      const auto w = hn::Mul(hn::Set(df, space_w[k]), cw);
-      sum = hn::Add(sum, hn::Mul(hn::ConvertTo(df, q), w));
-      wsum = hn::Add(wsum, w);
-    }
-    // sum / wsum is a weighted mean of values in [0, 255]: no clamping needed before rounding.
-    hn::StoreU(hn::DemoteTo(d8, hn::NearestInt(hn::Div(sum, wsum))), d8, out + x);
-  }
-  for (; x < n; ++x) {
-    const int p = centre[x];
-    float sum = 0, wsum = 0;
-    for (int k = 0; k < ntaps; ++k) {
-      const int q = centre[x + offsets[k]];
-      const float w = space_w[k] * colour_w[std::abs(q - p)];
-      sum += float(q) * w;
-      wsum += w;
-    }
-    out[x] = saturate<u8>(sum / wsum);
-  }
-}
 
 // C = 1 or 3 bordered planes (the same layout); out interleaved.
 template <int C>
@@ -157,55 +124,68 @@ void BilateralBlockRgb(const u8* const* centre, Index stride, u8* out, Index out
                     colour_w, work);
 }
 
-// Planar sources make each tap three plain loads (no deinterleave per tap); the output is
-// interleaved once per vector. The operations per channel are the reference's, in its order.
-void BilateralRowRgb(const u8* const* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index n,
-                     const Index* HWY_RESTRICT offsets, const float* HWY_RESTRICT space_w,
-                     int ntaps, const float* HWY_RESTRICT colour_w) {
+// The per-tap row kernel (radii too large for the block kernel's weight rows): C = 1 or 3
+// planes, each tap's colour weight gathered for every pixel. Planar sources make each tap C
+// plain loads (no deinterleave per tap); the output is interleaved once per vector. The
+// operations are the reference's, in its order.
+template <int C>
+void BilateralRow(const u8* const* HWY_RESTRICT centre, u8* HWY_RESTRICT out, Index n,
+                  const Index* HWY_RESTRICT offsets, const float* HWY_RESTRICT space_w, int ntaps,
+                  const float* HWY_RESTRICT colour_w) {
   const hn::ScalableTag<float> df;
   const hn::Rebind<std::int32_t, decltype(df)> di;
   const hn::Rebind<std::uint8_t, decltype(df)> d8;
+  using VF = hn::Vec<decltype(df)>;
+  using VI = hn::Vec<decltype(di)>;
   const Index L = Index(hn::Lanes(df));
-  const u8* HWY_RESTRICT c0 = centre[0];
-  const u8* HWY_RESTRICT c1 = centre[1];
-  const u8* HWY_RESTRICT c2 = centre[2];
   Index x = 0;
   for (; x + L <= n; x += L) {
-    const auto p0 = hn::PromoteTo(di, hn::LoadU(d8, c0 + x));
-    const auto p1 = hn::PromoteTo(di, hn::LoadU(d8, c1 + x));
-    const auto p2 = hn::PromoteTo(di, hn::LoadU(d8, c2 + x));
-    auto s0 = hn::Zero(df), s1 = hn::Zero(df), s2 = hn::Zero(df), wsum = hn::Zero(df);
+    VI p[C];
+    VF sum[C], wsum = hn::Zero(df);
+    for (int c = 0; c < C; ++c) {
+      p[c] = hn::PromoteTo(di, hn::LoadU(d8, centre[c] + x));
+      sum[c] = hn::Zero(df);
+    }
     for (int k = 0; k < ntaps; ++k) {
-      const Index o = x + offsets[k];
-      const auto q0 = hn::PromoteTo(di, hn::LoadU(d8, c0 + o));
-      const auto q1 = hn::PromoteTo(di, hn::LoadU(d8, c1 + o));
-      const auto q2 = hn::PromoteTo(di, hn::LoadU(d8, c2 + o));
-      const auto delta = hn::Add(hn::Add(hn::Abs(hn::Sub(q0, p0)), hn::Abs(hn::Sub(q1, p1))),
-                                 hn::Abs(hn::Sub(q2, p2)));
+      VI q[C];
+      VI delta = hn::Zero(di);
+      for (int c = 0; c < C; ++c) {
+        q[c] = hn::PromoteTo(di, hn::LoadU(d8, centre[c] + x + offsets[k]));
+        delta = hn::Add(delta, hn::Abs(hn::Sub(q[c], p[c])));
+      }
       const auto w = hn::Mul(hn::Set(df, space_w[k]), hn::GatherIndex(df, colour_w, delta));
-      s0 = hn::Add(s0, hn::Mul(hn::ConvertTo(df, q0), w));
-      s1 = hn::Add(s1, hn::Mul(hn::ConvertTo(df, q1), w));
-      s2 = hn::Add(s2, hn::Mul(hn::ConvertTo(df, q2), w));
+      for (int c = 0; c < C; ++c) sum[c] = hn::Add(sum[c], hn::Mul(hn::ConvertTo(df, q[c]), w));
       wsum = hn::Add(wsum, w);
     }
     // Weighted means of values in [0, 255]: no clamping needed before rounding.
-    hn::StoreInterleaved3(hn::DemoteTo(d8, hn::NearestInt(hn::Div(s0, wsum))),
-                          hn::DemoteTo(d8, hn::NearestInt(hn::Div(s1, wsum))),
-                          hn::DemoteTo(d8, hn::NearestInt(hn::Div(s2, wsum))), d8, out + 3 * x);
+    const auto mean = [&](int c) {
+      return hn::DemoteTo(d8, hn::NearestInt(hn::Div(sum[c], wsum)));
+    };
+    if constexpr (C == 1)
+      hn::StoreU(mean(0), d8, out + x);
+    else
+      hn::StoreInterleaved3(mean(0), mean(1), mean(2), d8, out + 3 * x);
   }
   for (; x < n; ++x) {
-    const int p[3] = {c0[x], c1[x], c2[x]};
-    float sum[3] = {0, 0, 0}, wsum = 0;
+    float sum[C] = {}, wsum = 0;
     for (int k = 0; k < ntaps; ++k) {
-      const Index o = x + offsets[k];
-      const int q[3] = {c0[o], c1[o], c2[o]};
-      const int delta = std::abs(q[0] - p[0]) + std::abs(q[1] - p[1]) + std::abs(q[2] - p[2]);
+      int delta = 0;
+      for (int c = 0; c < C; ++c) delta += std::abs(int(centre[c][x + offsets[k]]) - centre[c][x]);
       const float w = space_w[k] * colour_w[delta];
-      for (int c = 0; c < 3; ++c) sum[c] += float(q[c]) * w;
+      for (int c = 0; c < C; ++c) sum[c] += float(centre[c][x + offsets[k]]) * w;
       wsum += w;
     }
-    for (int c = 0; c < 3; ++c) out[3 * x + c] = saturate<u8>(sum[c] / wsum);
+    for (int c = 0; c < C; ++c) out[C * x + c] = saturate<u8>(sum[c] / wsum);
   }
+}
+
+void BilateralRowGrey(const u8* const* centre, u8* out, Index n, const Index* offsets,
+                      const float* space_w, int ntaps, const float* colour_w) {
+  BilateralRow<1>(centre, out, n, offsets, space_w, ntaps, colour_w);
+}
+void BilateralRowRgb(const u8* const* centre, u8* out, Index n, const Index* offsets,
+                     const float* space_w, int ntaps, const float* colour_w) {
+  BilateralRow<3>(centre, out, n, offsets, space_w, ntaps, colour_w);
 }
 
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
@@ -217,13 +197,13 @@ HWY_EXPORT(BilateralRowGrey);
 HWY_EXPORT(BilateralRowRgb);
 HWY_EXPORT(BilateralBlockGrey);
 HWY_EXPORT(BilateralBlockRgb);
-void bilateral_row_grey_simd(const u8* centre, u8* out, Index n, const Index* offsets,
-                             const float* space_w, int ntaps, const float* colour_w) {
-  HWY_DYNAMIC_DISPATCH(BilateralRowGrey)(centre, out, n, offsets, space_w, ntaps, colour_w);
-}
-void bilateral_row_rgb_simd(const u8* const* centre, u8* out, Index n, const Index* offsets,
-                            const float* space_w, int ntaps, const float* colour_w) {
-  HWY_DYNAMIC_DISPATCH(BilateralRowRgb)(centre, out, n, offsets, space_w, ntaps, colour_w);
+void bilateral_row_simd(const u8* const* centre, int channels, u8* out, Index n,
+                        const Index* offsets, const float* space_w, int ntaps,
+                        const float* colour_w) {
+  if (channels == 1)
+    HWY_DYNAMIC_DISPATCH(BilateralRowGrey)(centre, out, n, offsets, space_w, ntaps, colour_w);
+  else
+    HWY_DYNAMIC_DISPATCH(BilateralRowRgb)(centre, out, n, offsets, space_w, ntaps, colour_w);
 }
 Index bilateral_block_work_floats(Index n, int radius, int ntaps) {
   return (radius + 1) * (ntaps / 2) * (n + 2 * radius) + n;
@@ -232,12 +212,10 @@ void bilateral_block_simd(const u8* const* centre, int channels, Index stride, u
                           Index out_stride, Index n, Index rows, int radius, const Index* dx,
                           const Index* dy, const float* space_w, int ntaps, const float* colour_w,
                           float* work) {
-  if (channels == 1)
-    HWY_DYNAMIC_DISPATCH(BilateralBlockGrey)
-    (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
-  else
-    HWY_DYNAMIC_DISPATCH(BilateralBlockRgb)
-    (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
+  if (channels == 1) HWY_DYNAMIC_DISPATCH(BilateralBlockGrey)
+  (centre, stride, out, out_stride, n, rows, radius, dx, dy, space_w, ntaps, colour_w, work);
+  else HWY_DYNAMIC_DISPATCH(BilateralBlockRgb)(centre, stride, out, out_stride, n, rows, radius, dx,
+                                               dy, space_w, ntaps, colour_w, work);
 }
 }  // namespace vc::imgproc::detail
 #endif

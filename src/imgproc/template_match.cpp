@@ -136,6 +136,66 @@ double score(const ScoreParams& p, double num, const double* wsum, const double*
   return num;
 }
 
+// The end of a band of match_u8_direct / match_f32_direct: acc holds Σ T·I of output rows
+// [y0, y1) (summed over channels); turns them into scores. Per-channel column sums of I and I²
+// slide down the band and window sums along each row, in Sum: exact int64 for u8 (equal to
+// the integral-image differences), double for f32.
+template <PixelType T, class Sum>
+void finish_band(ImageView<const T> image, Index y0, Index y1, Index tw, Index th,
+                 const ScoreParams& p, bool raw_ccorr, const std::vector<double>& acc,
+                 Image<f32>& out) {
+  const Index ow = out.width(), n = image.width() * image.channels();
+  const int ch = image.channels();
+  if (raw_ccorr) {
+    for (Index y = y0; y < y1; ++y) {
+      const double* a = acc.data() + (y - y0) * ow;
+      float* o = out.row(y);
+      for (Index x = 0; x < ow; ++x) o[x] = float(a[x]);
+    }
+    return;
+  }
+  // Column sums, element x·ch + c as in the image row.
+  std::vector<Sum> col1(static_cast<std::size_t>(n), 0), col2(col1);
+  for (Index j = 0; j < th; ++j) {
+    const T* src = image.row(y0 + j);
+    for (Index i = 0; i < n; ++i) {
+      const Sum v = Sum(src[i]);
+      col1[std::size_t(i)] += v, col2[std::size_t(i)] += v * v;
+    }
+  }
+  for (Index y = y0; y < y1; ++y) {
+    if (y > y0) {  // slide the column sums down one row
+      const T* old = image.row(y - 1);
+      const T* add = image.row(y + th - 1);
+      for (Index i = 0; i < n; ++i) {
+        const Sum va = Sum(add[i]), vo = Sum(old[i]);
+        col1[std::size_t(i)] += va - vo;
+        col2[std::size_t(i)] += va * va - vo * vo;
+      }
+    }
+    const double* a = acc.data() + (y - y0) * ow;
+    float* o = out.row(y);
+    Sum s1[4] = {}, s2[4] = {};
+    for (Index i = 0; i < tw; ++i)
+      for (int c = 0; c < ch; ++c)
+        s1[c] += col1[std::size_t(i * ch + c)], s2[c] += col2[std::size_t(i * ch + c)];
+    for (Index x = 0; x < ow; ++x) {
+      double ws[4], wq[4];
+      for (int c = 0; c < ch; ++c) {
+        if (x > 0) {
+          const std::size_t in = std::size_t((x + tw - 1) * ch + c),
+                            out_i = std::size_t((x - 1) * ch + c);
+          s1[c] += col1[in] - col1[out_i];
+          s2[c] += col2[in] - col2[out_i];
+        }
+        ws[c] = double(s1[c]);
+        wq[c] = double(s2[c]);
+      }
+      o[x] = float(score(p, a[x], ws, wq));
+    }
+  }
+}
+
 // u8, direct, any channel count: everything per band of output rows, nothing image-sized but
 // the output. For each channel in turn the band builds the 16-bit pixel pairs of its rows and
 // adds each row of Σ T·I (exact int32) into a band accumulator in double, in channel order as
@@ -180,52 +240,7 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
         for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
       }
     }
-    if (raw_ccorr) {
-      for (Index y = y0; y < y1; ++y) {
-        const double* a = acc.data() + (y - y0) * ow;
-        float* o = out.row(y);
-        for (Index x = 0; x < ow; ++x) o[x] = float(a[x]);
-      }
-      return;
-    }
-    // Column sums, element x·ch + c as in the image row.
-    const Index n = w * ch;
-    std::vector<std::int64_t> col1(static_cast<std::size_t>(n), 0), col2(col1);
-    for (Index j = 0; j < th; ++j) {
-      const u8* src = image.row(y0 + j);
-      for (Index i = 0; i < n; ++i)
-        col1[std::size_t(i)] += src[i], col2[std::size_t(i)] += src[i] * src[i];
-    }
-    for (Index y = y0; y < y1; ++y) {
-      if (y > y0) {  // slide the column sums down one row
-        const u8* old = image.row(y - 1);
-        const u8* add = image.row(y + th - 1);
-        for (Index i = 0; i < n; ++i) {
-          col1[std::size_t(i)] += add[i] - old[i];
-          col2[std::size_t(i)] += add[i] * add[i] - old[i] * old[i];
-        }
-      }
-      const double* a = acc.data() + (y - y0) * ow;
-      float* o = out.row(y);
-      std::int64_t s1[4] = {}, s2[4] = {};
-      for (Index i = 0; i < tw; ++i)
-        for (int c = 0; c < ch; ++c)
-          s1[c] += col1[std::size_t(i * ch + c)], s2[c] += col2[std::size_t(i * ch + c)];
-      for (Index x = 0; x < ow; ++x) {
-        double ws[4], wq[4];
-        for (int c = 0; c < ch; ++c) {
-          if (x > 0) {
-            const std::size_t in = std::size_t((x + tw - 1) * ch + c),
-                              out_i = std::size_t((x - 1) * ch + c);
-            s1[c] += col1[in] - col1[out_i];
-            s2[c] += col2[in] - col2[out_i];
-          }
-          ws[c] = double(s1[c]);
-          wq[c] = double(s2[c]);
-        }
-        o[x] = float(score(p, a[x], ws, wq));
-      }
-    }
+    finish_band<u8, std::int64_t>(image, y0, y1, tw, th, p, raw_ccorr, acc, out);
   });
 }
 
@@ -260,49 +275,7 @@ void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<
         for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
       }
     }
-    if (raw_ccorr) {
-      for (Index y = y0; y < y1; ++y) {
-        const double* a = acc.data() + (y - y0) * ow;
-        float* o = out.row(y);
-        for (Index x = 0; x < ow; ++x) o[x] = float(a[x]);
-      }
-      return;
-    }
-    const Index n = w * ch;
-    std::vector<double> col1(static_cast<std::size_t>(n), 0), col2(col1);
-    for (Index j = 0; j < th; ++j) {
-      const f32* src = image.row(y0 + j);
-      for (Index i = 0; i < n; ++i) {
-        const double v = src[i];
-        col1[std::size_t(i)] += v, col2[std::size_t(i)] += v * v;
-      }
-    }
-    for (Index y = y0; y < y1; ++y) {
-      if (y > y0) {  // slide the column sums down one row
-        const f32* old = image.row(y - 1);
-        const f32* add = image.row(y + th - 1);
-        for (Index i = 0; i < n; ++i) {
-          const double va = add[i], vo = old[i];
-          col1[std::size_t(i)] += va - vo;
-          col2[std::size_t(i)] += va * va - vo * vo;
-        }
-      }
-      const double* a = acc.data() + (y - y0) * ow;
-      float* o = out.row(y);
-      double s1[4] = {}, s2[4] = {};
-      for (Index i = 0; i < tw; ++i)
-        for (int c = 0; c < ch; ++c)
-          s1[c] += col1[std::size_t(i * ch + c)], s2[c] += col2[std::size_t(i * ch + c)];
-      for (Index x = 0; x < ow; ++x) {
-        for (int c = 0; c < ch && x > 0; ++c) {
-          const std::size_t in = std::size_t((x + tw - 1) * ch + c),
-                            out_i = std::size_t((x - 1) * ch + c);
-          s1[c] += col1[in] - col1[out_i];
-          s2[c] += col2[in] - col2[out_i];
-        }
-        o[x] = float(score(p, a[x], s1, s2));
-      }
-    }
+    finish_band<f32, double>(image, y0, y1, tw, th, p, raw_ccorr, acc, out);
   });
 }
 

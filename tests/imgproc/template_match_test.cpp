@@ -14,6 +14,11 @@ namespace {
 using vc::test::as_mat;
 using vc::test::random_image;
 
+// OpenCV's six methods (all but Sad).
+constexpr MatchMethod kOpenCvMethods[] = {MatchMethod::SqDiff, MatchMethod::SqDiffNormed,
+                                          MatchMethod::CCorr,  MatchMethod::CCorrNormed,
+                                          MatchMethod::CCoeff, MatchMethod::CCoeffNormed};
+
 int cv_method(MatchMethod m) {
   switch (m) {
     case MatchMethod::SqDiff:
@@ -67,14 +72,18 @@ void expect_matches_opencv(const Image<T>& img, const Image<T>& tpl, MatchPath p
   }
 }
 
-// A template cut from the image at (31, 17), so there is one clear best match.
+// A template cut from the image at (x, y), so there is one clear best match.
 template <PixelType T>
-Image<T> cut(const Image<T>& img, Index x, Index y, Index w, Index h) {
+Image<T> cut(ImageView<const T> img, Index x, Index y, Index w, Index h) {
   Image<T> t(w, h, img.channels());
   for (Index j = 0; j < h; ++j)
     for (Index i = 0; i < w * img.channels(); ++i)
       t.row(j)[i] = img.row(y + j)[x * img.channels() + i];
   return t;
+}
+template <PixelType T>
+Image<T> cut(const Image<T>& img, Index x, Index y, Index w, Index h) {
+  return cut(img.view(), x, y, w, h);
 }
 
 TEST(MatchTemplate, U8AllMethodsDirect) {
@@ -148,12 +157,8 @@ TEST(MatchTemplate, U8BandedEqualsReference) {
   for (int ch : {1, 2, 3, 4}) {
     Image<u8> big = random_image<u8>(53, 97, ch, 40u + unsigned(ch));
     ImageView<const u8> img = big.view().sub({3, 2, 47, 90});
-    Image<u8> tpl(9, 7, ch);
-    for (Index y = 0; y < 7; ++y)
-      for (Index i = 0; i < 9 * ch; ++i) tpl.row(y)[i] = img.row(y + 20)[5 * ch + i];
-    for (MatchMethod m :
-         {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
-          MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+    const Image<u8> tpl = cut(img, 5, 20, 9, 7);
+    for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> ref = match_template_reference<u8>(img, tpl.view(), m, MatchPath::Direct);
       for (int t : {1, 2}) {
         set_threads(t);
@@ -178,12 +183,8 @@ TEST(MatchTemplate, F32BandedMatchesReference) {
     const Index sw = 45 + 50 * (ch - 1);
     Image<f32> big = random_image<f32>(sw + 6, 83, ch, 50u + unsigned(ch), 0.0, 1.0);
     ImageView<const f32> img = big.view().sub({2, 3, sw, 77});
-    Image<f32> tpl(8, 9, ch);
-    for (Index y = 0; y < 9; ++y)
-      for (Index i = 0; i < 8 * ch; ++i) tpl.row(y)[i] = img.row(y + 30)[11 * ch + i];
-    for (MatchMethod m :
-         {MatchMethod::SqDiff, MatchMethod::SqDiffNormed, MatchMethod::CCorr,
-          MatchMethod::CCorrNormed, MatchMethod::CCoeff, MatchMethod::CCoeffNormed}) {
+    const Image<f32> tpl = cut(img, 11, 30, 8, 9);
+    for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> ref = match_template_reference<f32>(img, tpl.view(), m, MatchPath::Direct);
       const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
                           m == MatchMethod::CCoeffNormed;
