@@ -120,18 +120,26 @@ void RgbToHsvU8(const u8* s, u8* d, Index w) {
   }
 }
 
-// cbrt(t) for t in [0.008856, 2]: a float estimate exp(log(t) / 3) (about 1e-7 relative,
-// in float lanes: far cheaper than double exp and log), then one Halley step in double,
-// y ← y (y^3 + 2t) / (2y^3 + t), which cubes the error: to within an ulp or so of the
-// root, with one division. (The exhaustive test of all 2^24 colours holds the u8 results to
-// the reference's, which uses std::cbrt.)
+// cbrt(t) for t in [0.008856, 2] without exp or log: the float bit-pattern estimate
+// (the bits divided by 3 plus a bias: within 3.5 %), one Halley step in float,
+// y ← y (y^3 + 2t) / (2y^3 + t), which cubes the relative error (3e-5), then one in double
+// (2e-14 relative, about 1e-11 in the u8 output's units, where std::cbrt is within an ulp).
+// The exhaustive test of all 2^24 colours on every target shows that no u8 result moves.
 template <class D, class V>
 HWY_INLINE V Cbrt(D d, V t) {
   const hn::Rebind<float, D> df;
+  const hn::Rebind<int32_t, D> di;
   const auto tf = hn::DemoteTo(df, t);
-  const auto y = hn::PromoteTo(d, hn::Exp(df, hn::Mul(hn::Log(df, tf), hn::Set(df, 1.0f / 3))));
-  const auto y3 = hn::Mul(hn::Mul(y, y), y);
-  return hn::Div(hn::Mul(y, hn::Add(y3, hn::Add(t, t))), hn::Add(hn::Add(y3, y3), t));
+  const auto bits = hn::ConvertTo(df, hn::BitCast(di, tf));
+  auto yf = hn::BitCast(
+      df, hn::Add(hn::ConvertTo(di, hn::Mul(bits, hn::Set(df, 1.0f / 3))), hn::Set(di, 709921077)));
+  auto halley = [](auto y, auto x) {
+    const auto y3 = hn::Mul(hn::Mul(y, y), y);
+    return hn::Div(hn::Mul(y, hn::Add(y3, hn::Add(x, x))), hn::Add(hn::Add(y3, y3), x));
+  };
+  yf = halley(yf, tf);
+  auto y = hn::PromoteTo(d, yf);
+  return halley(y, t);
 }
 
 // colour.cpp's linear_rgb_to_lab_d in double lanes, the same operations in the same order

@@ -148,9 +148,10 @@ TEST(ColourSimd, GreyYCrCbAndHsvOfEveryColourEqualReferenceAndCvtColor) {
 }
 
 TEST(ColourSimd, LabOfEveryColourEqualsReferenceOnEveryTarget) {
-  // The u8 Lab row computes the cube root by SIMD exp/log and a Newton step rather than
-  // std::cbrt; a u8 result can differ only where a value falls within an ulp of a rounding
-  // boundary. All 2^24 colours on every target show that it never does.
+  // The u8 Lab row computes the cube root from a float bit-pattern estimate and Halley steps
+  // (float, then double) rather than std::cbrt; a u8 result can differ only where a value
+  // falls within about 1e-11 of a rounding boundary. All 2^24 colours on every target show
+  // that it never does.
   const Image<u8> all = all_colours();
   const Image<u8> ref = reference_of(all.cview(), ColourSpace::Lab);
   Image<u8> out(4096, 4096, 3);
