@@ -40,6 +40,15 @@ Resolved resolve(const GaussianParams& p, Depth depth) {
   return r;
 }
 
+// The largest s with 2^s dividing every weight (zeros divide by anything; 8 at most, the
+// weights being ≤ 256).
+int common_twos(const std::vector<u16>& q) {
+  int s = 8;
+  for (u16 v : q)
+    while (s > 0 && v % (1u << s) != 0) --s;
+  return s;
+}
+
 template <bool kSimd>
 void blur_u8_fixed(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r, Border border) {
   std::vector<u16> qx, qy;
@@ -62,6 +71,20 @@ void blur_u8_fixed(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r
     else
       detail::q8_col_reference(rows, out, n, qy.data(), r.ky);
   };
+  // Weights sharing 2^s with s ≥ 8 (the binomial 3 × 3 and 5 × 5): the same sums scaled down
+  // by 2^s fit 16 bits, so the column pass runs in 16-bit lanes (q8_col16_reference says why
+  // that is exact).
+  const int sx = common_twos(qx), sy = common_twos(qy);
+  if (kSimd && sx + sy >= 8 && sx + sy <= 15) {
+    for (u16& v : qx) v = u16(v >> sx);
+    for (u16& v : qy) v = u16(v >> sy);
+    const int shift = 16 - sx - sy;
+    auto col16 = [&](const u16* const* rows, u8* out, Index n) {
+      detail::q8_col16_simd(rows, out, n, qy.data(), r.ky, shift);
+    };
+    detail::run_separable<u8, u16, u16, u8>(src, dst, g, u16(0), to_pad, row_op, col16);
+    return;
+  }
   detail::run_separable<u8, u16, u16, u8>(src, dst, g, u16(0), to_pad, row_op, col_op);
 }
 

@@ -85,6 +85,41 @@ void Q8Col(const u16* const* rows, u8* HWY_RESTRICT out, Index n, const u16* q, 
   }
 }
 
+// 16-bit lanes (see q8_col16_reference): twice the pixels per instruction of Q8Col. Exact in
+// any order: every partial sum is ≤ the final T < 2^16.
+void Q8Col16(const u16* const* rows, u8* HWY_RESTRICT out, Index n, const u16* q, Index taps,
+             int shift) {
+  const hn::ScalableTag<uint16_t> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const hn::Rebind<uint8_t, decltype(d)> d8;
+  const Index L = Index(hn::Lanes(d));
+  const auto half = hn::Set(d, u16(1u << (shift - 1)));
+  const bool sym = symmetric(q, taps);
+  const Index c = taps / 2;
+  Index i = 0;
+  for (; i + L <= n; i += L) {
+    hn::Vec<decltype(d)> acc;
+    if (sym) {
+      acc = hn::Mul(hn::Set(d, q[c]), hn::LoadU(d, rows[c] + i));
+      for (Index t = 0; t < c; ++t) {
+        const auto pair = hn::Add(hn::LoadU(d, rows[t] + i), hn::LoadU(d, rows[taps - 1 - t] + i));
+        acc = hn::Add(acc, hn::Mul(hn::Set(d, q[t]), pair));
+      }
+    } else {
+      acc = hn::Mul(hn::Set(d, q[0]), hn::LoadU(d, rows[0] + i));
+      for (Index t = 1; t < taps; ++t)
+        acc = hn::Add(acc, hn::Mul(hn::Set(d, q[t]), hn::LoadU(d, rows[t] + i)));
+    }
+    const auto r = hn::ShiftRightSame(hn::Add(acc, half), shift);  // ≤ 255
+    hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di, r)), d8, out + i);
+  }
+  if (i < n) {
+    const u16* tail[4096];
+    for (Index t = 0; t < taps; ++t) tail[t] = rows[t] + i;
+    q8_col16_reference(tail, out + i, n - i, q, taps, shift);
+  }
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -92,6 +127,10 @@ HWY_AFTER_NAMESPACE();
 namespace vc::imgproc::detail {
 HWY_EXPORT(Q8Row);
 HWY_EXPORT(Q8Col);
+HWY_EXPORT(Q8Col16);
+void q8_col16_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps, int shift) {
+  HWY_DYNAMIC_DISPATCH(Q8Col16)(rows, out, n, q, taps, shift);
+}
 void q8_row_simd(const u16* pad, u16* out, Index n, Index step, const u16* q, Index taps) {
   HWY_DYNAMIC_DISPATCH(Q8Row)(pad, out, n, step, q, taps);
 }

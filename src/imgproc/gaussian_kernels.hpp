@@ -23,7 +23,22 @@ inline void q8_col_reference(const u16* const* rows, u8* out, Index n, const u16
   }
 }
 
+// The column pass in 16-bit lanes, for kernels whose Q8 weights share 2^s (s = sx + sy ≥ 8,
+// ≤ 15; the binomial 3 × 3 and 5 × 5 have s = 12 and 8): with q' = q >> sy and rows filtered by
+// qx >> sx, Σ q·v = 2^s · T where T = Σ q'[t] · rows[t][i] ≤ 255 · 2^(16−s) fits u16, and
+//   out[i] = (2^s · T + 2^15) >> 16 = (T + 2^(shift−1)) >> shift,   shift = 16 − s,
+// exactly q8_col_reference's result on the unscaled rows and weights.
+inline void q8_col16_reference(const u16* const* rows, u8* out, Index n, const u16* q, Index taps,
+                               int shift) {
+  for (Index i = 0; i < n; ++i) {
+    unsigned acc = 0;
+    for (Index t = 0; t < taps; ++t) acc += unsigned(q[t]) * rows[t][i];
+    out[i] = u8((acc + (1u << (shift - 1))) >> shift);
+  }
+}
+
 void q8_row_simd(const u16* pad, u16* out, Index n, Index step, const u16* q, Index taps);
+void q8_col16_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps, int shift);
 void q8_col_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps);
 
 }  // namespace vc::imgproc::detail

@@ -100,6 +100,32 @@ TEST(Gaussian, SimdEqualsReferenceAndThreadCountDoesNotMatter) {
   EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast2.view()));
 }
 
+// The binomial 3 × 3 and 5 × 5 (sigma 0) run the column pass in 16-bit lanes on weights
+// scaled down by their common power of two: byte-equal to the 32-bit reference, 1-4 channels,
+// odd widths in a sub-view with an inner stride, every border, 1 and 2 threads; and a kernel
+// whose weights share too small a power of two (sigma 1.2) keeps the 32-bit path, also equal.
+TEST(Gaussian, SixteenBitColumnPassEqualsReference) {
+  for (int ch : {1, 2, 3, 4}) {
+    Image<u8> big = random_image<u8>(83, 41, ch, 20u + unsigned(ch));
+    ImageView<const u8> src = big.view().sub({3, 2, 77, 37});
+    for (Border b :
+         {Border::Reflect101, Border::Replicate, Border::Reflect, Border::Wrap, Border::Constant})
+      for (auto [ksize, sigma] : {std::pair{3, 0.0}, {5, 0.0}, {5, 1.2}}) {
+        const GaussianParams p{sigma, ksize, 0, 0, b};
+        Image<u8> ref(77, 37, ch);
+        gaussian_blur_u8_reference(src, ref.view(), p);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          Image<u8> fast(77, 37, ch);
+          gaussian_blur<u8>(src, fast.view(), p);
+          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+              << "ch " << ch << " k " << ksize << " " << to_string(b) << " t " << t;
+        }
+      }
+  }
+  set_threads(0);
+}
+
 TEST(Gaussian, InPlaceEqualsOutOfPlace) {
   Image<u8> src = random_image<u8>(64, 40, 1, 5);
   Image<u8> out = gaussian_blur<u8>(src.view(), 1.5);
