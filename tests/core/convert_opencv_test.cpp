@@ -21,23 +21,14 @@
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "../support/cv_mat_util.hpp"
 #include "vc/core/convert.hpp"
 
 using namespace vc;
 
 namespace {
 
-template <class T>
-constexpr int cv_depth() {
-  if constexpr (std::is_same_v<T, u8>)
-    return CV_8U;
-  else if constexpr (std::is_same_v<T, u16>)
-    return CV_16U;
-  else if constexpr (std::is_same_v<T, s16>)
-    return CV_16S;
-  else
-    return CV_32F;
-}
+using vc::test::cv_depth;
 
 template <class T>
 ImageView<T> view_of(cv::Mat& m) {

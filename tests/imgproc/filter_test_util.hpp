@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "cv_mat_util.hpp"
+#include "../support/cv_mat_util.hpp"
 #include "vc/core/image.hpp"
 
 namespace vc::test {

@@ -12,28 +12,15 @@
 #include <random>
 #include <string>
 
-#include "cv_mat_util.hpp"
+#include "../support/cv_mat_util.hpp"
+#include "../support/hwy_targets.hpp"
 #include "vc/core/image.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/interpolation.hpp"
 
 namespace vc::test1 {
 
-// Runs body once per Highway target compiled into this binary and runnable on this CPU,
-// with dynamic dispatch restricted to it (hwy::SetSupportedTargetsForTest), so every SIMD
-// kernel is held to its reference on SSE4, AVX2, AVX-512 and the scalar/EMU128 fallback.
-template <class F>
-void for_each_target(F&& body) {
-  const int64_t all = HWY_TARGETS & hwy::SupportedTargets();
-  ASSERT_NE(all, 0);
-  for (int64_t bits = all; bits != 0; bits &= bits - 1) {
-    const int64_t t = bits & -bits;
-    hwy::SetSupportedTargetsForTest(t);
-    SCOPED_TRACE(std::string("Highway target ") + hwy::TargetName(t));
-    body();
-  }
-  hwy::SetSupportedTargetsForTest(0);
-}
+using vc::test::for_each_target;  // every Highway target (tests/support/hwy_targets.hpp)
 
 // Runs body at 1 and at 2 threads, then restores the default.
 template <class F>

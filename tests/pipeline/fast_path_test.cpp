@@ -195,7 +195,7 @@ TEST(FastPath, SameBytesAsReference) {
     SCOPED_TRACE(k.name);
     const Bytes ref =
         render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
-    vc::test::for_each_simd_target([&] {
+    vc::test::for_each_target([&] {
       const Bytes fast1 =
           render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 1);
       EXPECT_TRUE(ref == fast1);
@@ -211,7 +211,7 @@ TEST(FastPath, DiscardingProgramSameBytesAsReference) {
   for (const Case& k : cases()) {
     SCOPED_TRACE(k.name);
     const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
-    vc::test::for_each_simd_target([&] {
+    vc::test::for_each_target([&] {
       const Bytes fast =
           render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
       EXPECT_TRUE(ref == fast);

@@ -13,7 +13,7 @@
 namespace vc::test {
 
 template <class F>
-void for_each_simd_target(F&& body) {
+void for_each_target(F&& body) {
   const std::int64_t all = HWY_TARGETS & hwy::SupportedTargets();
   ASSERT_NE(all, 0);
   for (std::int64_t bits = all; bits != 0; bits &= bits - 1) {

@@ -242,16 +242,8 @@ class TileRasteriser {
     for (int by = qy0; by <= r.y1; by += 8)
       for (int bx = qx0; bx <= r.x1; bx += 8) {
         const int bx1 = std::min(bx + 7, r.x1), by1 = std::min(by + 7, r.y1);
-        bool full = true;
-        bool empty = false;
-        for (int i = 0; i < 3 && !empty; ++i) {
-          const std::int64_t hx = (t.a[i] >= 0 ? bx1 : bx) * kSubPixel + kSubPixel / 2;
-          const std::int64_t hy = (t.b[i] >= 0 ? by1 : by) * kSubPixel + kSubPixel / 2;
-          const std::int64_t lx = (t.a[i] >= 0 ? bx : bx1) * kSubPixel + kSubPixel / 2;
-          const std::int64_t ly = (t.b[i] >= 0 ? by : by1) * kSubPixel + kSubPixel / 2;
-          if (t.a[i] * hx + t.b[i] * hy + t.c[i] - t.bias[i] < 0) empty = true;
-          if (t.a[i] * lx + t.b[i] * ly + t.c[i] - t.bias[i] < 0) full = false;
-        }
+        bool empty, full;
+        block_test(t, bx, by, bx1, by1, empty, full);
         if (empty) continue;
         for (int qy = by; qy <= by1; qy += 2)
           for (int qx = bx; qx <= bx1; qx += 2) quad(t, vv, r, qx, qy, full);
