@@ -9,6 +9,9 @@
 // while depth is interpolated linearly in screen space (z_window is affine there).
 // When the program neither discards nor writes depth, the depth and stencil tests run before
 // the fragment shader (early-z); the result is the same as testing after it.
+// The fast path hands the blocks of larger triangles to the SIMD kernels of
+// detail/rasterise_block.hpp (coverage, depth, early-z and the weights of 64 pixels at once,
+// then the block's colour write); the scalar loops here are the reference they are held to.
 //
 // The template arguments fix what would otherwise be per-pixel branches: the program, the
 // depth function and whether blending is on. Only the common depth functions get their own
