@@ -2,6 +2,7 @@
 // (bit-exact with OpenCV 4) or f32 weights through separable_filter.
 #include "vc/imgproc/gaussian.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,8 +50,9 @@ int common_twos(const std::vector<u16>& q) {
   return s;
 }
 
-template <bool kSimd>
-void blur_u8_fixed(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r, Border border) {
+// The reference: u16 padded rows, the scalar row and column passes.
+void blur_u8_fixed_reference(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r,
+                             Border border) {
   std::vector<u16> qx, qy;
   for (int v : gaussian_kernel_q8(r.kx, r.sx)) qx.push_back(u16(v));
   for (int v : gaussian_kernel_q8(r.ky, r.sy)) qy.push_back(u16(v));
@@ -60,32 +62,43 @@ void blur_u8_fixed(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r
     for (Index i = 0; i < n; ++i) p[i] = s[i];
   };
   auto row_op = [&](const u16* pad, u16* out, Index n) {
-    if constexpr (kSimd)
-      detail::q8_row_simd(pad, out, n, step, qx.data(), r.kx);
-    else
-      detail::q8_row_reference(pad, out, n, step, qx.data(), r.kx);
+    detail::q8_row_reference(pad, out, n, step, qx.data(), r.kx);
   };
   auto col_op = [&](const u16* const* rows, u8* out, Index n) {
-    if constexpr (kSimd)
-      detail::q8_col_simd(rows, out, n, qy.data(), r.ky);
-    else
-      detail::q8_col_reference(rows, out, n, qy.data(), r.ky);
+    detail::q8_col_reference(rows, out, n, qy.data(), r.ky);
   };
+  detail::run_separable<u8, u16, u16, u8>(src, dst, g, u16(0), to_pad, row_op, col_op);
+}
+
+// SIMD: u8 padded rows (copied, widened by the row pass as it reads them), Q8 row pass into
+// u16, column pass in 32-bit sums (two rows per multiply-add) or 16-bit lanes.
+void blur_u8_fixed(ImageView<const u8> src, ImageView<u8> dst, const Resolved& r, Border border) {
+  std::vector<u16> qx, qy;
+  for (int v : gaussian_kernel_q8(r.kx, r.sx)) qx.push_back(u16(v));
+  for (int v : gaussian_kernel_q8(r.ky, r.sy)) qy.push_back(u16(v));
+  detail::SeparableGeometry g{r.kx, r.ky, r.kx / 2, r.ky / 2, border};
+  const Index step = src.channels();
+  auto to_pad = [](const u8* s, u8* p, Index n) { std::copy(s, s + n, p); };
   // Weights sharing 2^s with s ≥ 8 (the binomial 3 × 3 and 5 × 5): the same sums scaled down
   // by 2^s fit 16 bits, so the column pass runs in 16-bit lanes (q8_col16_reference says why
   // that is exact).
   const int sx = common_twos(qx), sy = common_twos(qy);
-  if (kSimd && sx + sy >= 8 && sx + sy <= 15) {
+  const bool col16 = sx + sy >= 8 && sx + sy <= 15;
+  if (col16) {
     for (u16& v : qx) v = u16(v >> sx);
     for (u16& v : qy) v = u16(v >> sy);
-    const int shift = 16 - sx - sy;
-    auto col16 = [&](const u16* const* rows, u8* out, Index n) {
-      detail::q8_col16_simd(rows, out, n, qy.data(), r.ky, shift);
-    };
-    detail::run_separable<u8, u16, u16, u8>(src, dst, g, u16(0), to_pad, row_op, col16);
-    return;
   }
-  detail::run_separable<u8, u16, u16, u8>(src, dst, g, u16(0), to_pad, row_op, col_op);
+  const int shift = 16 - sx - sy;
+  auto row_op = [&](const u8* pad, u16* out, Index n) {
+    detail::q8_row_u8_simd(pad, out, n, step, qx.data(), r.kx);
+  };
+  auto col_op = [&](const u16* const* rows, u8* out, Index n) {
+    if (col16)
+      detail::q8_col16_simd(rows, out, n, qy.data(), r.ky, shift);
+    else
+      detail::q8_col_simd(rows, out, n, qy.data(), r.ky);
+  };
+  detail::run_separable<u8, u8, u16, u8>(src, dst, g, u8(0), to_pad, row_op, col_op);
 }
 
 // A copy of src when it shares memory with dst (the engine reads rows around each output).
@@ -109,7 +122,7 @@ void gaussian_blur(ImageView<const T> src, ImageView<T> dst, const GaussianParam
   if (src.empty()) return;
   if constexpr (std::is_same_v<T, u8>) {
     Image<u8> keep = copy_if_aliased(src, dst);
-    blur_u8_fixed<true>(src, dst, r, params.border);
+    blur_u8_fixed(src, dst, r, params.border);
   } else {
     std::vector<float> kx, ky;
     for (double v : gaussian_kernel(r.kx, r.sx)) kx.push_back(float(v));
@@ -126,7 +139,7 @@ void gaussian_blur_u8_reference(ImageView<const u8> src, ImageView<u8> dst,
   const Resolved r = resolve(params, Depth::U8);
   if (src.empty()) return;
   Image<u8> keep = copy_if_aliased(src, dst);
-  blur_u8_fixed<false>(src, dst, r, params.border);
+  blur_u8_fixed_reference(src, dst, r, params.border);
 }
 
 template void gaussian_blur<u8>(ImageView<const u8>, ImageView<u8>, const GaussianParams&);

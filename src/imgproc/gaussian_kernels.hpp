@@ -5,8 +5,9 @@
 
 namespace vc::imgproc::detail {
 
-// out[i] = Σ_t q[t] · pad[i + t·step]   (≤ 256 · 255, fits u16)
-inline void q8_row_reference(const u16* pad, u16* out, Index n, Index step, const u16* q,
+// out[i] = Σ_t q[t] · pad[i + t·step]   (≤ 256 · 255, fits u16); pad u16 or u8.
+template <class P>
+inline void q8_row_reference(const P* pad, u16* out, Index n, Index step, const u16* q,
                              Index taps) {
   for (Index i = 0; i < n; ++i) {
     unsigned acc = 0;
@@ -37,7 +38,8 @@ inline void q8_col16_reference(const u16* const* rows, u8* out, Index n, const u
   }
 }
 
-void q8_row_simd(const u16* pad, u16* out, Index n, Index step, const u16* q, Index taps);
+// q8_row_reference on a u8 padded row (the same sums; the row is widened as it is read).
+void q8_row_u8_simd(const u8* pad, u16* out, Index n, Index step, const u16* q, Index taps);
 void q8_col16_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps, int shift);
 void q8_col_simd(const u16* const* rows, u8* out, Index n, const u16* q, Index taps);
 

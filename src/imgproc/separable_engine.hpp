@@ -27,6 +27,15 @@ struct SeparableGeometry {
   Border border = Border::Reflect101;
 };
 
+// Elements between ring rows of n elements of W: whole cache lines, an odd number of them.
+template <class W>
+Index ring_row_stride(Index n) {
+  constexpr Index line = 64 / Index(sizeof(W));
+  Index lines = (n + line - 1) / line;
+  if (lines % 2 == 0) ++lines;
+  return lines * line;
+}
+
 template <class S, class P, class W, class D, class ToPad, class RowOp, class ColOp>
 void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeometry& g,
                    P border_value, const ToPad& to_pad, const RowOp& row_op, const ColOp& col_op) {
@@ -40,11 +49,14 @@ void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeom
     col_map[std::size_t(j)] = border_index(j - g.ax, width, g.border);
   const Index left = std::min(g.ax, width + g.kw - 1);
 
-  // Bands of at least 4·kh rows keep the kh - 1 extra row passes per band small.
-  const Index grain = std::max({Index(16), 4 * g.kh, (Index(1) << 16) / std::max(n, Index(1))});
+  // Bands of at least 8·kh rows keep the kh - 1 extra row passes per band below 1/8.
+  const Index grain = std::max({Index(16), 8 * g.kh, (Index(1) << 16) / std::max(n, Index(1))});
   parallel_for(0, height, grain, [&](Index y0, Index y1) {
     std::vector<P> pad(static_cast<std::size_t>(pad_len));
-    std::vector<W> ring(static_cast<std::size_t>(n * g.kh));
+    // Ring rows an odd number of cache lines apart: rows a multiple of 4 KiB apart (a 4096-wide
+    // u16 row) map to the same L1 sets, and the column pass reads kh of them at once.
+    const Index ring_stride = ring_row_stride<W>(n);
+    std::vector<W> ring(static_cast<std::size_t>(ring_stride * g.kh));
     std::vector<const W*> rows(static_cast<std::size_t>(g.kh));
     auto filter_row = [&](Index r, W* out) {
       const Index sr = border_index(r, height, g.border);
@@ -68,7 +80,7 @@ void run_separable(ImageView<const S> src, ImageView<D> dst, const SeparableGeom
     };
     // Source row r lives in ring slot r mod kh (r may be negative: shift to non-negative).
     const Index shift = g.kh * (1 + (g.ay + g.kh) / g.kh);
-    auto slot = [&](Index r) { return ring.data() + ((r + shift) % g.kh) * n; };
+    auto slot = [&](Index r) { return ring.data() + ((r + shift) % g.kh) * ring_stride; };
     for (Index t = 0; t < g.kh - 1; ++t) filter_row(y0 - g.ay + t, slot(y0 - g.ay + t));
     for (Index y = y0; y < y1; ++y) {
       const Index last = y - g.ay + g.kh - 1;

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../support/hwy_targets.hpp"
 #include "filter_test_util.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/kernel.hpp"
@@ -123,6 +124,37 @@ TEST(Gaussian, SixteenBitColumnPassEqualsReference) {
         }
       }
   }
+  set_threads(0);
+}
+
+// Every SIMD path of the u8 blur (the u8-reading row pass, the two-rows-per-multiply-add
+// column pass, the 16-bit column pass, their scalar tails) on every Highway target, against
+// the reference byte for byte: kernels of 3 to 19 taps (sigma 3 gives 19), unequal x and y,
+// 1-4 channels, an odd-width sub-view with an inner stride, wide enough for whole vectors of
+// every target, every border, 1 and 2 threads.
+TEST(Gaussian, SimdPathsEqualReferenceOnEveryTarget) {
+  const GaussianParams kernels[] = {{0, 3}, {0, 5}, {1.2, 5}, {0, 7}, {0, 9}, {3.0}, {2.0, 0, 0.8}};
+  vc::test::for_each_target([&] {
+    for (int ch : {1, 2, 3, 4}) {
+      Image<u8> big = random_image<u8>(157, 47, ch, 40u + unsigned(ch));
+      ImageView<const u8> src = big.view().sub({5, 3, 139, 41});
+      for (Border b :
+           {Border::Reflect101, Border::Replicate, Border::Reflect, Border::Wrap, Border::Constant})
+        for (GaussianParams p : kernels) {
+          p.border = b;
+          Image<u8> ref(139, 41, ch);
+          gaussian_blur_u8_reference(src, ref.view(), p);
+          for (int t : {1, 2}) {
+            set_threads(t);
+            Image<u8> fast(139, 41, ch);
+            gaussian_blur<u8>(src, fast.view(), p);
+            EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+                << "ch " << ch << " k " << p.ksize_x << " s " << p.sigma_x << " " << to_string(b)
+                << " t " << t;
+          }
+        }
+    }
+  });
   set_threads(0);
 }
 
