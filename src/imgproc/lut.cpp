@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "checks.hpp"
+#include "lut_kernels.hpp"
 #include "point_rows.hpp"
 #include "vc/core/parallel.hpp"
 
@@ -27,19 +28,18 @@ void check_lut_args(ImageView<const T> src, ImageView<T> dst, std::span<const T>
       "must have " + std::to_string(n) + " entries (or " + std::to_string(n) + " × channels)");
 }
 
-template <class T>
-void lut_fast(ImageView<const T> src, ImageView<T> dst, std::span<const T> table) {
+// u16: a scalar loop (a 65536-entry table is far too large for registers).
+void lut_fast(ImageView<const u16> src, ImageView<u16> dst, std::span<const u16> table) {
   const Index n = src.row_elements();
   const int ch = src.channels();
-  const T* tab = table.data();
-  const bool per_channel = table.size() != kEntries<T>;
-  if (!per_channel) {
+  const u16* tab = table.data();
+  if (table.size() == kEntries<u16>) {
     // One table for every channel: the shared row driver (one long row when contiguous).
-    detail::for_each_span<T>(src, dst, [tab](const T* s, T* d, Index len) {
+    detail::for_each_span<u16>(src, dst, [tab](const u16* s, u16* d, Index len) {
       Index i = 0;
       // Four independent loads per step keep the load ports busy.
       for (; i + 4 <= len; i += 4) {
-        const T a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
+        const u16 a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
         d[i] = a, d[i + 1] = b, d[i + 2] = c, d[i + 3] = e;
       }
       for (; i < len; ++i) d[i] = tab[s[i]];
@@ -48,11 +48,31 @@ void lut_fast(ImageView<const T> src, ImageView<T> dst, std::span<const T> table
   }
   parallel_rows(src.height(), n, [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
-      const T* s = src.row(y);
-      T* d = dst.row(y);
+      const u16* s = src.row(y);
+      u16* d = dst.row(y);
       for (Index i = 0; i < n; i += ch)
         for (int c = 0; c < ch; ++c) d[i + c] = tab[std::size_t(s[i + c]) * ch + c];
     }
+  });
+}
+
+// u8: the row kernels of lut_hwy.cpp (a vector look-up where the CPU has one).
+void lut_fast(ImageView<const u8> src, ImageView<u8> dst, std::span<const u8> table) {
+  const int ch = src.channels();
+  if (table.size() == kEntries<u8> || ch == 1) {
+    const u8* tab = table.data();
+    detail::for_each_span<u8>(
+        src, dst, [tab](const u8* s, u8* d, Index len) { detail::lut_u8_row(s, d, len, tab); });
+    return;
+  }
+  // The interleaved tables (entry v * ch + c) made planar once, for the kernel.
+  u8 planar[4 * kEntries<u8>];
+  for (std::size_t v = 0; v < kEntries<u8>; ++v)
+    for (int c = 0; c < ch; ++c) planar[std::size_t(c) * kEntries<u8> + v] = table[v * ch + c];
+  const Index n = src.row_elements();
+  parallel_rows(src.height(), n, [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y)
+      detail::lut_u8_channels_row(src.row(y), dst.row(y), n, planar, ch);
   });
 }
 

@@ -1,18 +1,22 @@
 // Point operations: each is a function F(v) on values in [0, M]; integer images evaluate F
 // once per possible value into a table (apply_lut), f32 images evaluate it per pixel.
 // Fast paths through the one row driver (point_rows.hpp) with SIMD row kernels
-// (point_hwy.cpp): negate of u8/u16, and brightness/contrast of u8 whenever the float
-// formula of the kernel reproduces the exact table for all 256 values (checked per call).
+// (point_hwy.cpp): negate of u8/u16; u8 tables as vectors where the CPU has AVX-512 VBMI
+// (lut_hwy.cpp), and otherwise brightness/contrast of u8 as a float multiply-add whenever
+// that reproduces the exact table for all 256 values (checked per call).
 #include "vc/imgproc/point_ops.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "checks.hpp"
+#include "lut_kernels.hpp"
 #include "point_kernels.hpp"
 #include "point_rows.hpp"
 #include "vc/core/saturate.hpp"
+#include "vc/imgproc/histogram.hpp"
 #include "vc/imgproc/lut.hpp"
 
 namespace vc::imgproc {
@@ -54,32 +58,30 @@ Image<T> like(ImageView<const T> src) {
 
 // The value at fraction q of the sorted values of channel c: the smallest v with more than
 // q × N values <= v (q = 0: the minimum), or for `from_top` the largest v with more than
-// q × N values >= v (q = 0: the maximum).
-template <class T>
-double channel_percentile(ImageView<const T> src, int c, double q, bool from_top) {
+// q × N values >= v (q = 0: the maximum). Integer types read it off the channel's histogram
+// (`counts`, one bin per value); f32 sorts the values.
+double channel_percentile(ImageView<const f32> src, int c, double q, bool from_top) {
   const double total = double(src.width()) * double(src.height());
   const double need = q * total;
-  if constexpr (std::is_same_v<T, f32>) {
-    std::vector<f32> v;
-    v.reserve(std::size_t(total));
-    for (Index y = 0; y < src.height(); ++y)
-      for (Index x = 0; x < src.width(); ++x) v.push_back(src.at(x, y, c));
-    std::sort(v.begin(), v.end());
-    std::size_t k = std::min(v.size() - 1, std::size_t(std::floor(need)));
-    return from_top ? v[v.size() - 1 - k] : v[k];
-  } else {
-    std::vector<double> hist(std::size_t(kMax<T>) + 1, 0.0);
-    for (Index y = 0; y < src.height(); ++y)
-      for (Index x = 0; x < src.width(); ++x) hist[src.at(x, y, c)] += 1;
-    double acc = 0;
-    const Index n = Index(hist.size());
-    for (Index i = 0; i < n; ++i) {
-      const Index v = from_top ? n - 1 - i : i;
-      acc += hist[std::size_t(v)];
-      if (acc > need) return double(v);
-    }
-    return from_top ? 0 : kMax<T>;
+  std::vector<f32> v;
+  v.reserve(std::size_t(total));
+  for (Index y = 0; y < src.height(); ++y)
+    for (Index x = 0; x < src.width(); ++x) v.push_back(src.at(x, y, c));
+  std::sort(v.begin(), v.end());
+  std::size_t k = std::min(v.size() - 1, std::size_t(std::floor(need)));
+  return from_top ? v[v.size() - 1 - k] : v[k];
+}
+double histogram_percentile(const std::vector<std::uint64_t>& counts, double total, double q,
+                            bool from_top) {
+  const double need = q * total;
+  double acc = 0;
+  const Index n = Index(counts.size());
+  for (Index i = 0; i < n; ++i) {
+    const Index v = from_top ? n - 1 - i : i;
+    acc += double(counts[std::size_t(v)]);
+    if (acc > need) return double(v);
   }
+  return from_top ? 0 : double(n - 1);
 }
 
 }  // namespace
@@ -123,7 +125,8 @@ void scale_add(std::string_view op, ImageView<const T> src, ImageView<T> dst, do
   if constexpr (std::is_same_v<T, u8>) {
     detail::check_not_empty(op, src);
     check_same_shape(op, src, dst);
-    if (std::fabs(gain) <= 1e30 && std::fabs(bias) <= 1e30) {
+    // With a vector table look-up the table is the fastest form, and exact by construction.
+    if (!detail::lut_u8_is_vector() && std::fabs(gain) <= 1e30 && std::fabs(bias) <= 1e30) {
       const float gf = float(gain), bf = float(bias);
       bool same = true;
       for (int v = 0; v < 256 && same; ++v)
@@ -182,9 +185,19 @@ void stretch(ImageView<const T> src, ImageView<T> dst, double percentile) {
   check_same_shape("stretch", src, dst);
   const int ch = src.channels();
   double lo[4], hi[4];
-  for (int c = 0; c < ch; ++c) {
-    lo[c] = channel_percentile(src, c, percentile / 100, false);
-    hi[c] = channel_percentile(src, c, percentile / 100, true);
+  if constexpr (std::is_same_v<T, f32>) {
+    for (int c = 0; c < ch; ++c) {
+      lo[c] = channel_percentile(src, c, percentile / 100, false);
+      hi[c] = channel_percentile(src, c, percentile / 100, true);
+    }
+  } else {
+    // One bin per value: the exact counts, from the threaded SIMD histogram.
+    const Histogram h = histogram<T>(src, int(kMax<T>) + 1);
+    const double total = double(src.width()) * double(src.height());
+    for (int c = 0; c < ch; ++c) {
+      lo[c] = histogram_percentile(h.counts[std::size_t(c)], total, percentile / 100, false);
+      hi[c] = histogram_percentile(h.counts[std::size_t(c)], total, percentile / 100, true);
+    }
   }
   auto f = [&](int c, double v) {
     if (!(hi[c] > lo[c])) return v;

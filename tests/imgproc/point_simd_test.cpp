@@ -2,6 +2,10 @@
 // references bit for bit, on every Highway target, at 1 and 2 threads, on odd widths, 1–4
 // channels, contiguous images (one long row) and sub-views (strided rows); and the u8
 // multiply-add against cv::Mat::convertTo where both define the same rounding.
+// AVX3_DL is asked for so that for_each_target includes it: there u8 brightness/contrast run
+// as their table through the VBMI look-up (lut_hwy.cpp).
+#define HWY_WANT_AVX3_DL
+
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -21,7 +21,8 @@ void apply_lut(ImageView<const u16> src, ImageView<u16> dst, std::span<const u16
 Image<u16> apply_lut(ImageView<const u16> src, std::span<const u16> table);
 
 // Scalar reference of apply_lut (one pixel at a time, one thread): what the fast path
-// (rows split over threads, channel loop unrolled) is tested against.
+// (rows split over threads; u8 as 64-byte vectors through AVX-512 VBMI byte permutes where
+// the CPU has them) is tested against.
 template <class T>
 void apply_lut_reference(ImageView<const T> src, ImageView<T> dst, std::span<const T> table);
 

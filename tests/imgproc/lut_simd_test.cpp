@@ -1,0 +1,192 @@
+// The u8 table look-up's row kernels (lut_hwy.cpp: AVX-512 VBMI byte permutes on Highway's
+// AVX3_DL target, the scalar loop elsewhere) held to apply_lut_reference bit for bit, on
+// every Highway target, at 1 and 2 threads, on odd widths, 1–4 channels with one table and
+// with a table per channel, contiguous images (one long row cut into chunks) and strided
+// sub-views, in place; and the u8 point operations that run through the table held to
+// their definitions the same way.
+//
+// Highway 1.0.3 leaves AVX3_DL out of HWY_TARGETS unless a file asks for it; this file asks,
+// so that for_each_target runs the tests on the target the VBMI kernels are compiled for.
+#define HWY_WANT_AVX3_DL
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "imgproc/lut_kernels.hpp"
+#include "imgproc1_util.hpp"
+#include "vc/core/saturate.hpp"
+#include "vc/imgproc/lut.hpp"
+#include "vc/imgproc/point_ops.hpp"
+
+using namespace vc::test1::simd_names;
+
+namespace {
+
+// Whole images (contiguous where width × channels is a multiple of 64, so there is no row
+// padding; 1024 × 70 × 1 is longer than one 64 KiB chunk of the row driver) and sub-views
+// whose rows are strided and start at odd offsets. Widths around one and two vectors.
+struct Inputs {
+  std::vector<Image<u8>> images;
+  std::vector<ImageView<const u8>> views;
+};
+Inputs inputs(unsigned seed) {
+  Inputs in;
+  const Index widths[] = {1, 7, 63, 64, 65, 127, 128, 129, 131, 256, 1921};
+  for (int ch = 1; ch <= 4; ++ch)
+    for (Index w : widths) in.images.push_back(random_image<u8>(w, 9, ch, seed++));
+  in.images.push_back(random_image<u8>(1024, 70, 1, seed++));
+  for (auto& img : in.images) {
+    in.views.push_back(img.cview());
+    if (img.width() > 2) in.views.push_back(img.cview().sub({1, 2, img.width() - 2, 6}));
+  }
+  return in;
+}
+
+std::vector<u8> random_table(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<u8> t(n);
+  for (auto& v : t) v = u8(rng());
+  return t;
+}
+
+void expect_lut_equals_reference(ImageView<const u8> v, const std::vector<u8>& table) {
+  Image<u8> got(v.width(), v.height(), v.channels()), want(v.width(), v.height(), v.channels());
+  apply_lut(v, got.view(), std::span<const u8>(table));
+  apply_lut_reference<u8>(v, want.view(), std::span<const u8>(table));
+  EXPECT_TRUE(same_pixels<u8>(got.cview(), want.cview()))
+      << v.width() << "x" << v.height() << "x" << v.channels() << ", " << table.size()
+      << " entries";
+}
+
+}  // namespace
+
+TEST(LutSimd, VectorLookUpExactlyOnTheVbmiTarget) {
+  // The dispatch reaches the VBMI kernel when (and only when) the AVX3_DL target is chosen,
+  // so the tests below do exercise it on a CPU that has it.
+  static_assert((HWY_TARGETS & HWY_AVX3_DL) != 0, "HWY_WANT_AVX3_DL did not take effect");
+  bool saw_vector = false;
+  for_each_target([&] {
+    const bool dl = hwy::SupportedTargets() == HWY_AVX3_DL;
+    EXPECT_EQ(vc::imgproc::detail::lut_u8_is_vector(), dl);
+    saw_vector = saw_vector || dl;
+  });
+  if (hwy::SupportedTargets() & HWY_AVX3_DL) {
+    EXPECT_TRUE(saw_vector);
+  }
+}
+
+TEST(LutSimd, OneTableEqualsReferenceOnEveryTarget) {
+  const auto in = inputs(100);
+  const auto table = random_table(256, 1);
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : in.views) expect_lut_equals_reference(v, table);
+    });
+  });
+}
+
+TEST(LutSimd, TablePerChannelEqualsReferenceOnEveryTarget) {
+  const auto in = inputs(200);
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : in.views)
+        expect_lut_equals_reference(v, random_table(256 * std::size_t(v.channels()), 2));
+    });
+  });
+}
+
+TEST(LutSimd, InPlaceEqualsOutOfPlace) {
+  for_each_target([&] {
+    for (int ch = 1; ch <= 4; ++ch) {
+      for (std::size_t entries : {std::size_t(256), 256 * std::size_t(ch)}) {
+        auto img = random_image<u8>(1921, 5, ch, unsigned(ch));
+        const auto table = random_table(entries, 3);
+        const auto want = apply_lut(img.cview(), std::span<const u8>(table));
+        apply_lut(img.cview(), img.view(), std::span<const u8>(table));
+        EXPECT_TRUE(same_pixels<u8>(img.cview(), want.cview())) << ch << " " << entries;
+      }
+    }
+  });
+}
+
+// Gamma, solarise, quantise and brightness/contrast are their 256-entry tables (on the VBMI
+// target contrast/brightness take the table instead of the float multiply-add); each table
+// entry is the definition's value, so the image must equal the per-pixel definition.
+TEST(LutSimd, PointOpsThroughTheTableEqualDefinitionsOnEveryTarget) {
+  const auto in = inputs(300);
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (auto v : in.views) {
+        auto check = [&](const Image<u8>& got, const std::function<double(double)>& f) {
+          Image<u8> want(v.width(), v.height(), v.channels());
+          vc::imgproc::detail::point_reference<u8>(v, want.view(), f);
+          EXPECT_TRUE(same_pixels<u8>(got.cview(), want.cview()))
+              << v.width() << "x" << v.height() << "x" << v.channels();
+        };
+        check(gamma<u8>(v, 0.45), [](double x) { return 255 * std::pow(x / 255, 0.45); });
+        check(solarise<u8>(v, 100), [](double x) { return x > 100 ? 255 - x : x; });
+        check(quantise<u8>(v, 5),
+              [](double x) { return std::min(std::floor(x * 5 / 256), 4.0) * 255 / 4; });
+        check(contrast<u8>(v, 0.1, 3.5), [](double x) { return 0.1 * x + 3.5; });
+        check(contrast<u8>(v, 1.5, -20), [](double x) { return 1.5 * x - 20; });
+        check(brightness<u8>(v, -41.5), [](double x) { return x - 41.5; });
+      }
+    });
+  });
+}
+
+// stretch's limits per channel come from the threaded histogram; here from the definition
+// (sort the channel's N values: the lower limit is the value at index floor(qN), the upper
+// one at N - 1 - floor(qN)), then each value maps through (v - lo) × M / (hi - lo).
+template <class T>
+Image<T> stretch_by_definition(ImageView<const T> src, double percentile) {
+  Image<T> out(src.width(), src.height(), src.channels());
+  for (int c = 0; c < src.channels(); ++c) {
+    std::vector<T> vals;
+    for (Index y = 0; y < src.height(); ++y)
+      for (Index x = 0; x < src.width(); ++x) vals.push_back(src.at(x, y, c));
+    std::sort(vals.begin(), vals.end());
+    const std::size_t k = std::size_t(std::floor(percentile / 100 * double(vals.size())));
+    const double lo = vals[k], hi = vals[vals.size() - 1 - k], m = full_scale<T>();
+    for (Index y = 0; y < src.height(); ++y)
+      for (Index x = 0; x < src.width(); ++x) {
+        const double v = src.at(x, y, c);
+        out.at(x, y, c) = saturate<T>(hi > lo ? (v - lo) * m / (hi - lo) : v);
+      }
+  }
+  return out;
+}
+
+TEST(LutSimd, StretchEqualsDefinitionOnEveryTarget) {
+  std::vector<Image<u8>> u8s;
+  std::vector<Image<u16>> u16s;
+  for (int ch = 1; ch <= 4; ++ch) {
+    // Values in a band, so the limits are inside the range and the stretch does something.
+    auto a = random_image<u8>(131, 17, ch, unsigned(40 + ch));
+    for (Index y = 0; y < a.height(); ++y)
+      for (Index i = 0; i < a.row_elements(); ++i) a.row(y)[i] = u8(60 + a.row(y)[i] / 3);
+    u8s.push_back(std::move(a));
+    u16s.push_back(random_image<u16>(67, 11, ch, unsigned(50 + ch)));
+  }
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (double p : {0.0, 1.0, 5.0, 25.7}) {
+        for (const auto& img : u8s) {
+          for (auto v : {img.cview(), img.cview().sub({3, 1, 101, 15})}) {
+            EXPECT_TRUE(
+                same_pixels<u8>(stretch<u8>(v, p).cview(), stretch_by_definition<u8>(v, p).cview()))
+                << v.channels() << " channels, " << p << " %";
+          }
+        }
+        for (const auto& img : u16s)
+          EXPECT_TRUE(same_pixels<u16>(stretch<u16>(img.cview(), p).cview(),
+                                       stretch_by_definition<u16>(img.cview(), p).cview()))
+              << img.channels() << " channels, " << p << " %";
+      }
+    });
+  });
+}
