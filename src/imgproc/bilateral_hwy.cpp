@@ -7,7 +7,10 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 
 #include "bilateral_kernels.hpp"
 #include "vc/core/saturate.hpp"
@@ -15,6 +18,58 @@
 HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+// The grey colour table (256 floats) held in registers and looked up 32 lanes at a time with
+// AVX-512BW word permutes instead of gathers (a 16-lane gather costs about three times as
+// much on the CPUs measured): each float's low and high 16-bit halves form two 256-entry word
+// tables, four vpermt2w (64 entries each) and a select on index bits 6 and 7 per half, then
+// the halves are zipped back into floats. The same table entries, so the same floats.
+class GreyTableInRegisters {
+ public:
+  explicit GreyTableInRegisters(const float* colour_w) {
+    alignas(64) std::uint16_t lo[256], hi[256], zip0[32], zip1[32];
+    for (int i = 0; i < 256; ++i) {
+      std::uint32_t bits;
+      std::memcpy(&bits, colour_w + i, 4);
+      lo[i] = std::uint16_t(bits & 0xffff);
+      hi[i] = std::uint16_t(bits >> 16);
+    }
+    for (int j = 0; j < 8; ++j) {
+      lo_[j] = _mm512_load_si512(lo + 32 * j);
+      hi_[j] = _mm512_load_si512(hi + 32 * j);
+    }
+    // Word k of the result: lanes 0..15 (zip0) or 16..31 (zip1) of lo, hi alternating.
+    for (int k = 0; k < 16; ++k) {
+      zip0[2 * k] = std::uint16_t(k), zip0[2 * k + 1] = std::uint16_t(32 + k);
+      zip1[2 * k] = std::uint16_t(16 + k), zip1[2 * k + 1] = std::uint16_t(48 + k);
+    }
+    zip0_ = _mm512_load_si512(zip0);
+    zip1_ = _mm512_load_si512(zip1);
+  }
+  // out[0..31] = sw · colour_w[delta[k]] for the 32 word lanes of delta (each in [0, 255]).
+  void weights(__m512i delta, float sw, float* out) const {
+    const __mmask32 b6 = _mm512_test_epi16_mask(delta, _mm512_set1_epi16(64));
+    const __mmask32 b7 = _mm512_test_epi16_mask(delta, _mm512_set1_epi16(128));
+    const auto look = [&](const __m512i* t) {
+      const __m512i a = _mm512_mask_mov_epi16(_mm512_permutex2var_epi16(t[0], delta, t[1]), b6,
+                                              _mm512_permutex2var_epi16(t[2], delta, t[3]));
+      const __m512i b = _mm512_mask_mov_epi16(_mm512_permutex2var_epi16(t[4], delta, t[5]), b6,
+                                              _mm512_permutex2var_epi16(t[6], delta, t[7]));
+      return _mm512_mask_mov_epi16(a, b7, b);
+    };
+    const __m512i l = look(lo_), h = look(hi_);
+    const __m512 w = _mm512_set1_ps(sw);
+    _mm512_storeu_ps(out,
+                     _mm512_mul_ps(w, _mm512_castsi512_ps(_mm512_permutex2var_epi16(l, zip0_, h))));
+    _mm512_storeu_ps(out + 16,
+                     _mm512_mul_ps(w, _mm512_castsi512_ps(_mm512_permutex2var_epi16(l, zip1_, h))));
+  }
+
+ private:
+  __m512i lo_[8], hi_[8], zip0_, zip1_;
+};
+#endif
 
 // C = 1 or 3 bordered planes (the same layout); out interleaved.
 template <int C>
@@ -40,6 +95,10 @@ void BilateralBlock(const u8* const* HWY_RESTRICT centre, Index stride, u8* HWY_
   for (Index x = 0; x < n; ++x) centre_row[x] = centre_w;
   const float* wrow[kBilateralBlockMaxTaps];
   Index voff[kBilateralBlockMaxTaps];
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  std::optional<GreyTableInRegisters> grey;
+  if constexpr (C == 1) grey.emplace(colour_w);
+#endif
   for (Index y = -r; y < rows; ++y) {
     const u8* row[C];
     for (int c = 0; c < C; ++c) row[c] = centre[c] + y * stride;
@@ -49,6 +108,15 @@ void BilateralBlock(const u8* const* HWY_RESTRICT centre, Index stride, u8* HWY_
       const float sw = space_w[k];
       float* HWY_RESTRICT wk = weights(y, kf);
       Index i = 0;
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+      if constexpr (C == 1)
+        for (; i + 32 <= ext; i += 32) {
+          const u8* p0 = row[0] - r + i;
+          const __m512i p = _mm512_cvtepu8_epi16(_mm256_loadu_si256((const __m256i*)p0));
+          const __m512i q = _mm512_cvtepu8_epi16(_mm256_loadu_si256((const __m256i*)(p0 + off)));
+          grey->weights(_mm512_abs_epi16(_mm512_sub_epi16(q, p)), sw, wk + i);
+        }
+#endif
       for (; i + L <= ext; i += L) {
         VI delta = hn::Zero(di);
         for (int c = 0; c < C; ++c) {

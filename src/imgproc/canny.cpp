@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <type_traits>
 #include <utility>
@@ -24,19 +25,28 @@ namespace {
 constexpr u8 kWeak = 0, kNone = 1, kEdge = 2;
 using Mag = std::int64_t;
 
-// Hysteresis: marks every weak pixel 8-connected to a seed (an edge pixel) as an edge. map has
-// a one-pixel frame of kNone, mw elements a row. The grown set does not depend on the seeds'
-// order. seeds is used as the work stack.
-void grow_edges(std::vector<u8>& map, Index mw, std::vector<Index> seeds) {
+// Hysteresis: marks every weak pixel 8-connected to a seed (an edge pixel) as an edge, within
+// map rows [lo, hi); a neighbour outside those rows is not read but put in `outside` (another
+// band owns it: the caller grows from it later), or, with outside == nullptr, the rows are
+// the whole map. map has a one-pixel frame of kNone, mw elements a row. The grown set does not
+// depend on the seeds' order. seeds is used as the work stack.
+void grow_edges(u8* map, Index mw, std::vector<Index> seeds, Index lo = 0,
+                Index hi = std::numeric_limits<Index>::max() / 4,
+                std::vector<Index>* outside = nullptr) {
   const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
+  const Index first = lo * mw, end = hi * mw;
   while (!seeds.empty()) {
     const Index i = seeds.back();
     seeds.pop_back();
-    for (Index d : nb)
-      if (map[std::size_t(i + d)] == kWeak) {
-        map[std::size_t(i + d)] = kEdge;
-        seeds.push_back(i + d);
+    for (Index d : nb) {
+      const Index j = i + d;
+      if (outside && (j < first || j >= end)) {
+        outside->push_back(j);
+      } else if (map[j] == kWeak) {
+        map[j] = kEdge;
+        seeds.push_back(j);
       }
+    }
   }
 }
 
@@ -127,7 +137,7 @@ Image<u8> canny_from_derivatives_reference(ImageView<const s16> dx, ImageView<co
   std::vector<Index> strong;
   for (Index i = 0; i < Index(map.size()); ++i)
     if (map[std::size_t(i)] == kEdge) strong.push_back(i);
-  grow_edges(map, mw, std::move(strong));
+  grow_edges(map.data(), mw, std::move(strong));
   Image<u8> edges(w, h, 1);
   for (Index y = 0; y < h; ++y)
     for (Index x = 0; x < w; ++x)
@@ -152,19 +162,24 @@ inline bool nms_keep(const M* mp, const M* ma, const M* mn, Index x, int xs, int
 
 // One channel, in fixed row bands: each band computes the magnitudes of its rows and the
 // rows either side into a ring of three (zero outside the image), suppresses non-maxima into
-// the shared map and collects its strong pixels; the hysteresis then grows from all seeds
-// (the grown set does not depend on the seeds' order, so any thread count gives the same map).
+// the shared map, and grows edges from its strong pixels through its own rows; growth that
+// reaches another band's rows is deferred, and one pass over the whole map then grows from
+// the deferred pixels. The grown set is the closure of the strong pixels whatever the order,
+// so any thread count gives the same map.
 // Rows: a factory of per-band row sources; rows(y) returns (dx row, dy row) of image row y,
 // called for y = y0 - 1, y0, y0 + 1, … in order, the last three results staying valid.
 template <class M, class MakeRows>
 Image<u8> canny_grey_banded(Index w, Index h, const MakeRows& make_rows, Thresholds t, bool l2,
                             bool simd) {
   const Index mw = w + 2;
-  std::vector<u8> map(static_cast<std::size_t>(mw * (h + 2)));
-  std::fill(map.begin(), map.begin() + mw, kNone);
-  std::fill(map.end() - mw, map.end(), kNone);
-  std::mutex seeds_mutex;
-  std::vector<std::pair<Index, std::vector<Index>>> seeds;  // (band start, strong pixels)
+  // Not zeroed: the bands write every element of their rows (the frame columns too), and the
+  // frame rows are filled here (first-touch page faults then happen in the bands, in parallel).
+  const std::unique_ptr<u8[]> map_owner(new u8[std::size_t(mw * (h + 2))]);
+  u8* const map = map_owner.get();
+  std::fill(map, map + mw, kNone);
+  std::fill(map + (h + 1) * mw, map + (h + 2) * mw, kNone);
+  std::mutex deferred_mutex;
+  std::vector<Index> deferred;  // pixels other bands' growth reached
   const Index grain = std::max<Index>(8, (Index(1) << 15) / w);
   parallel_for(0, h, grain, [&](Index y0, Index y1) {
     std::vector<M> ring(static_cast<std::size_t>(3 * mw), 0);
@@ -201,14 +216,15 @@ Image<u8> canny_grey_banded(Index w, Index h, const MakeRows& make_rows, Thresho
       const M* mn = slot(y + 1);
       const s16* a = drow[(y + 3) % 3][0];
       const s16* b = drow[(y + 3) % 3][1];
-      u8* out = map.data() + (y + 1) * mw;
+      u8* out = map + (y + 1) * mw;
       out[0] = out[w + 1] = kNone;
       ++out;
       if constexpr (std::is_same_v<M, std::int32_t>) {
         if (simd) {
           detail::canny_nms_row_simd(mp, ma, mn, a, b, out, w, t.low, t.high);
-          for (Index x = 0; x < w; ++x)
-            if (out[x] == kEdge) strong.push_back((y + 1) * mw + x + 1);
+          for (Index x = detail::find_byte_simd(out, 0, w, kEdge); x < w;
+               x = detail::find_byte_simd(out, x + 1, w, kEdge))
+            strong.push_back((y + 1) * mw + x + 1);
           continue;
         }
       }
@@ -223,21 +239,23 @@ Image<u8> canny_grey_banded(Index w, Index h, const MakeRows& make_rows, Thresho
         }
       }
     }
-    const std::lock_guard<std::mutex> lock(seeds_mutex);
-    seeds.emplace_back(y0, std::move(strong));
+    std::vector<Index> outside;
+    grow_edges(map, mw, std::move(strong), y0 + 1, y1 + 1, &outside);
+    const std::lock_guard<std::mutex> lock(deferred_mutex);
+    deferred.insert(deferred.end(), outside.begin(), outside.end());
   });
-  std::sort(seeds.begin(), seeds.end(),
-            [](const auto& p, const auto& q) { return p.first < q.first; });
-  std::vector<Index> strong;
-  for (auto& [y0, s] : seeds) strong.insert(strong.end(), s.begin(), s.end());
-  grow_edges(map, mw, std::move(strong));
+  // Weak pixels reached from another band: edges now, and growth goes on from them.
+  std::vector<Index> seeds;
+  for (Index i : deferred)
+    if (map[i] == kWeak) {
+      map[i] = kEdge;
+      seeds.push_back(i);
+    }
+  grow_edges(map, mw, std::move(seeds));
   Image<u8> edges(w, h, 1);
   parallel_rows(h, w, [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const u8* m = map.data() + (y + 1) * mw + 1;
-      u8* e = edges.row(y);
-      for (Index x = 0; x < w; ++x) e[x] = m[x] == kEdge ? 255 : 0;
-    }
+    for (Index y = y0; y < y1; ++y)
+      detail::edges_from_states_simd(map + (y + 1) * mw + 1, edges.row(y), w);
   });
   return edges;
 }

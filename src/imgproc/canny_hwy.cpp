@@ -95,6 +95,30 @@ void CannyNmsRow(const std::int32_t* HWY_RESTRICT mp, const std::int32_t* HWY_RE
   }
 }
 
+Index FindByte(const u8* HWY_RESTRICT row, Index from, Index n, u8 value) {
+  const hn::ScalableTag<std::uint8_t> d;
+  const Index L = Index(hn::Lanes(d));
+  const auto v = hn::Set(d, value);
+  Index x = from;
+  for (; x + L <= n; x += L) {
+    const intptr_t k = hn::FindFirstTrue(d, hn::Eq(hn::LoadU(d, row + x), v));
+    if (k >= 0) return x + Index(k);
+  }
+  for (; x < n; ++x)
+    if (row[x] == value) return x;
+  return n;
+}
+
+void EdgesFromStates(const u8* HWY_RESTRICT states, u8* HWY_RESTRICT out, Index n) {
+  const hn::ScalableTag<std::uint8_t> d;
+  const Index L = Index(hn::Lanes(d));
+  const auto edge = hn::Set(d, 2);
+  Index x = 0;
+  for (; x + L <= n; x += L)
+    hn::StoreU(hn::VecFromMask(d, hn::Eq(hn::LoadU(d, states + x), edge)), d, out + x);
+  for (; x < n; ++x) out[x] = states[x] == 2 ? 255 : 0;
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -102,6 +126,14 @@ HWY_AFTER_NAMESPACE();
 namespace vc::imgproc::detail {
 HWY_EXPORT(CannyMagnitudeRow);
 HWY_EXPORT(CannyNmsRow);
+HWY_EXPORT(FindByte);
+HWY_EXPORT(EdgesFromStates);
+Index find_byte_simd(const u8* row, Index from, Index n, u8 value) {
+  return HWY_DYNAMIC_DISPATCH(FindByte)(row, from, n, value);
+}
+void edges_from_states_simd(const u8* states, u8* out, Index n) {
+  HWY_DYNAMIC_DISPATCH(EdgesFromStates)(states, out, n);
+}
 void canny_magnitude_row_simd(const s16* a, const s16* b, std::int32_t* m, Index w, bool l2) {
   HWY_DYNAMIC_DISPATCH(CannyMagnitudeRow)(a, b, m, w, l2);
 }

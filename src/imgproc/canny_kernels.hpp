@@ -20,4 +20,10 @@ void canny_nms_row_simd(const std::int32_t* mp, const std::int32_t* ma, const st
                         const s16* dx, const s16* dy, u8* out, Index w, std::int32_t low,
                         std::int32_t high);
 
+// The first x in [from, n) with row[x] == value, or n.
+Index find_byte_simd(const u8* row, Index from, Index n, u8 value);
+
+// out[x] = 255 where states[x] == 2 (an edge), else 0, x in [0, n).
+void edges_from_states_simd(const u8* states, u8* out, Index n);
+
 }  // namespace vc::imgproc::detail

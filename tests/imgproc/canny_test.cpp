@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../support/hwy_targets.hpp"
 #include "filter_test_util.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/gaussian.hpp"
@@ -94,6 +95,30 @@ TEST(Canny, BandedEqualsReference) {
               << ap << " " << l2 << " " << lo << " t" << t;
         }
       }
+  set_threads(0);
+}
+
+// Several row bands (each grows edges through its own rows and defers what reaches another
+// band's): a picture tall enough for five bands, whose bar and disc edges and noise chains
+// cross the band boundaries, on every Highway target, at 1 and 2 threads, equal to the
+// reference byte for byte.
+TEST(Canny, BandsGrowAcrossBoundariesAsReference) {
+  Image<u8> scene = vc::test::test_scene(157, 1000, 9);
+  Image<u8> blurred = gaussian_blur<u8>(scene.view(), 0.7);
+  ImageView<const u8> src = blurred.view().sub({0, 1, 157, 997});
+  vc::test::for_each_target([&] {
+    for (auto [lo, hi] : {std::pair{5.0, 40.0}, {20.0, 60.0}, {50.0, 150.0}})
+      for (bool l2 : {false, true}) {
+        const CannyOptions o{3, l2};
+        Image<u8> ref = canny_reference(src, lo, hi, o);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          Image<u8> fast = canny(src, lo, hi, o);
+          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
+              << lo << " " << l2 << " t" << t;
+        }
+      }
+  });
   set_threads(0);
 }
 

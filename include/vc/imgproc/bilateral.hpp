@@ -18,8 +18,9 @@ Image<u8> bilateral_filter(ImageView<const u8> src, int diameter, double sigma_c
                            double sigma_space, Border border = Border::Reflect101);
 
 // The per-pixel scalar reference (same tables and summation order). bilateral_filter runs a
-// SIMD kernel over bordered planes for 1 and 3 channels with a non-Constant border and gives
-// the same bytes as this reference; tests hold it to that.
+// SIMD kernel over bordered planes for 1 and 3 channels (with a Constant border, on the
+// interior, where no tap falls outside, and this reference's sum on the frame of width r) and
+// gives the same bytes as this reference; tests hold it to that.
 Image<u8> bilateral_filter_reference(ImageView<const u8> src, int diameter, double sigma_colour,
                                      double sigma_space, Border border = Border::Reflect101);
 
