@@ -1,7 +1,10 @@
 // imgproc1 benchmark: point ops, histograms, thresholds, colour and geometry against OpenCV
 // in the same run, on 1920×1080 grey and RGB and 4096×4096 grey, at 1 and 2 threads; plus
 // a STREAM-style copy bandwidth. Prints one table row per case: the medians of both and
-// the ratio ours/OpenCV (< 1: we are faster).
+// the ratio ours/OpenCV (< 1: we are faster); for point operations also our GB/s (bytes
+// read + written) and that as % of the STREAM copy. The 4096² image (16 MiB in, 16 MiB out)
+// partly stays in the last-level cache between runs, so those can pass 100 %; the
+// "copy (memcpy)" row of each size is the same bytes through memcpy, for comparison.
 //   imgproc1_bench [--runs N] [--filter SUBSTRING]
 #include <algorithm>
 #include <chrono>
@@ -22,6 +25,7 @@
 #include "vc/imgproc/histogram.hpp"
 #include "vc/imgproc/lut.hpp"
 #include "vc/imgproc/point_ops.hpp"
+#include "vc/imgproc/remap.hpp"
 #include "vc/imgproc/resize.hpp"
 #include "vc/imgproc/threshold.hpp"
 #include "vc/imgproc/warp.hpp"
@@ -60,13 +64,23 @@ Image<u8> picture(Index w, Index h, int ch) {
   return img;
 }
 
-void stream_copy() {
+// Returns GB/s.
+double stream_copy() {
   const std::size_t n = std::size_t(256) << 20;
   std::vector<char> a(n, 1), b(n, 0);
   const double ms = median_ms([&] { std::memcpy(b.data(), a.data(), n); });
   // STREAM counts the bytes read plus the bytes written.
-  std::printf("STREAM-style copy (memcpy 256 MiB): %.1f GB/s (read + write), %.2f ms\n\n",
-              2.0 * double(n) / (ms * 1e6), ms);
+  const double gbs = 2.0 * double(n) / (ms * 1e6);
+  std::printf("STREAM-style copy (memcpy 256 MiB): %.1f GB/s (read + write), %.2f ms\n\n", gbs, ms);
+  return gbs;
+}
+
+// A 3 × 3 matrix as a cv::Mat of doubles (rows × 3).
+cv::Mat cv_matrix(const math::Mat3d& m, int rows) {
+  cv::Mat out(rows, 3, CV_64F);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < 3; ++c) out.at<double>(r, c) = m(r, c);
+  return out;
 }
 
 struct Case {
@@ -84,9 +98,9 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--filter") filter = argv[i + 1];
   }
   std::printf("imgproc1 benchmark: median of %d runs, ours vs OpenCV %s\n", g_runs, CV_VERSION);
-  stream_copy();
-  std::printf("%-34s %-10s %3s %10s %10s %7s %9s\n", "op", "image", "thr", "ours_ms", "cv_ms",
-              "ratio", "ours_GB/s");
+  const double copy_gbs = stream_copy();
+  std::printf("%-34s %-10s %3s %10s %10s %7s %9s %6s\n", "op", "image", "thr", "ours_ms", "cv_ms",
+              "ratio", "ours_GB/s", "%copy");
   struct Sz {
     const char* name;
     Index w, h;
@@ -104,10 +118,38 @@ int main(int argc, char** argv) {
     const cv::Mat cvtable(1, 256, CV_8U, table.data());
     const double px_bytes = double(sz.w) * double(sz.h) * sz.ch * 2;
     const auto rot = rotation_matrix(sz.w / 2.0, sz.h / 2.0, 17.0);
-    cv::Mat cvrot(2, 3, CV_64F);
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 3; ++c) cvrot.at<double>(r, c) = rot(r, c);
+    const cv::Mat cvrot = cv_matrix(rot, 2);
+    // A keystone: w = 1.1 - 0.2 y / h, so rows shrink by 1/w (more at the top).
+    math::Mat3d persp = math::Mat3d::identity();
+    persp(2, 1) = -0.2 / double(sz.h);
+    persp(2, 2) = 1.1;
+    const cv::Mat cvpersp = cv_matrix(persp, 3);
+    // A barrel-like map: positions moved towards the centre by a radius-dependent factor.
+    Image<f32> map_x(sz.w, sz.h, 1), map_y(sz.w, sz.h, 1);
+    for (Index y = 0; y < sz.h; ++y)
+      for (Index x = 0; x < sz.w; ++x) {
+        const double u = (x - sz.w / 2.0) / sz.w, v = (y - sz.h / 2.0) / sz.h;
+        const double k = 1 + 0.15 * (u * u + v * v);
+        map_x.at(x, y) = f32(sz.w / 2.0 + u * k * sz.w);
+        map_y.at(x, y) = f32(sz.h / 2.0 + v * k * sz.h);
+      }
+    const cv::Mat cvmx(int(sz.h), int(sz.w), CV_32F, map_x.data(),
+                       std::size_t(map_x.cview().stride_bytes()));
+    const cv::Mat cvmy(int(sz.h), int(sz.w), CV_32F, map_y.data(),
+                       std::size_t(map_y.cview().stride_bytes()));
+    // Tables the peer's idiom builds per call (OpenCV has no gamma or solarise).
+    auto cv_table_lut = [&](auto f) {
+      u8 t[256];
+      for (int i = 0; i < 256; ++i) t[i] = cv::saturate_cast<u8>(f(double(i)));
+      cv::LUT(s, cv::Mat(1, 256, CV_8U, t), d);
+    };
     std::vector<Case> cases = {
+        {"copy (memcpy)",
+         [&] {
+           for (Index y = 0; y < sz.h; ++y)
+             std::memcpy(dst.row(y), src.cview().row(y), std::size_t(sz.w * sz.ch));
+         },
+         [&] { s.copyTo(d); }, px_bytes},
         {"lut (table look-up)",
          [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); },
          [&] { cv::LUT(s, cvtable, d); }, px_bytes},
@@ -115,6 +157,12 @@ int main(int argc, char** argv) {
          px_bytes},
         {"contrast gain 1.5 bias -20", [&] { contrast<u8>(src.cview(), dst.view(), 1.5, -20); },
          [&] { s.convertTo(d, CV_8U, 1.5, -20); }, px_bytes},
+        {"brightness +40", [&] { brightness<u8>(src.cview(), dst.view(), 40); },
+         [&] { cv::add(s, cv::Scalar::all(40), d); }, px_bytes},
+        {"gamma 0.45 (cv: LUT of pow)", [&] { gamma<u8>(src.cview(), dst.view(), 0.45); },
+         [&] { cv_table_lut([](double v) { return 255 * std::pow(v / 255, 0.45); }); }, px_bytes},
+        {"solarise 128 (cv: LUT)", [&] { solarise<u8>(src.cview(), dst.view(), 128); },
+         [&] { cv_table_lut([](double v) { return v > 128 ? 255 - v : v; }); }, px_bytes},
         {"threshold binary 128", [&] { threshold<u8>(src.cview(), dst.view(), 128, 255); },
          [&] { cv::threshold(s, d, 128, 255, cv::THRESH_BINARY); }, px_bytes},
         {"histogram 256 bins", [&] { (void)histogram<u8>(src.cview(), 256); },
@@ -150,8 +198,18 @@ int main(int argc, char** argv) {
          }},
         {"warp_affine rotate 17 linear", [&] { warp_affine<u8>(src.cview(), dst.view(), rot); },
          [&] { cv::warpAffine(s, d, cvrot, s.size()); }},
+        {"warp_perspective keystone linear",
+         [&] { warp_perspective<u8>(src.cview(), dst.view(), persp); },
+         [&] { cv::warpPerspective(s, d, cvpersp, s.size()); }},
+        {"remap barrel linear",
+         [&] { remap<u8>(src.cview(), dst.view(), map_x.cview(), map_y.cview()); },
+         [&] { cv::remap(s, d, cvmx, cvmy, cv::INTER_LINEAR); }},
     };
     if (sz.ch == 1) {
+      // cv::normalize stretches with the image's min and max over all channels: grey only.
+      cases.push_back({"stretch min-max (cv: normalize)",
+                       [&] { stretch<u8>(src.cview(), dst.view(), 0); },
+                       [&] { cv::normalize(s, d, 0, 255, cv::NORM_MINMAX); }, px_bytes});
       cases.push_back({"equalize_hist", [&] { equalize_hist<u8>(src.cview(), dst.view()); },
                        [&] { cv::equalizeHist(s, d); }});
       cases.push_back({"clahe clip 2 tiles 8",
@@ -198,10 +256,14 @@ int main(int argc, char** argv) {
         set_threads(t);
         cv::setNumThreads(t);
         const double ours = median_ms(c.ours), theirs = median_ms(c.theirs);
-        char gbs[32] = "";
-        if (c.bytes > 0) std::snprintf(gbs, sizeof gbs, "%9.1f", c.bytes / (ours * 1e6));
-        std::printf("%-34s %-10s %3d %10.3f %10.3f %7.2f %9s\n", c.name.c_str(), sz.name, t, ours,
-                    theirs, ours / theirs, gbs);
+        char gbs[32] = "", pct[16] = "";
+        if (c.bytes > 0) {
+          const double g = c.bytes / (ours * 1e6);
+          std::snprintf(gbs, sizeof gbs, "%9.1f", g);
+          std::snprintf(pct, sizeof pct, "%5.0f%%", 100 * g / copy_gbs);
+        }
+        std::printf("%-34s %-10s %3d %10.3f %10.3f %7.2f %9s %6s\n", c.name.c_str(), sz.name, t,
+                    ours, theirs, ours / theirs, gbs, pct);
         std::fflush(stdout);
       }
     }

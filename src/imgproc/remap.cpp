@@ -1,4 +1,5 @@
-// Remap with f32 maps: positions rounded to 1/32 pixel as cv::remap, then the shared sampler.
+// Remap with f32 maps: positions rounded to 1/32 pixel as cv::remap, then the shared sampler
+// (bilinear u8: the SIMD kernel of warp_hwy.cpp first).
 #include "vc/imgproc/remap.hpp"
 
 #include <climits>
@@ -9,21 +10,15 @@
 #include "sampler.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
+#include "warp_kernels.hpp"
 
 namespace vc::imgproc {
 namespace {
-// cvRound of a float with saturation; NaN -> 0.
-inline int round_int(float v) {
-  if (!(v == v)) return INT_MIN;  // x86's cvtss2si answer for NaN, which OpenCV inherits
-  if (v >= 2147483520.f) return INT_MAX;
-  if (v <= -2147483648.f) return INT_MIN;
-  return int(std::nearbyint(v));
-}
-}  // namespace
 
+// simd = false: the reference (positions by the scalar formula, every pixel by the sampler).
 template <class T>
-void remap(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
-           ImageView<const f32> map_y, const RemapOptions& o) {
+void remap_as(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
+              ImageView<const f32> map_y, const RemapOptions& o, bool simd) {
   constexpr std::string_view op = "remap";
   detail::check_not_empty(op, src);
   detail::check_channels(op, src, 1, 4);
@@ -38,19 +33,44 @@ void remap(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
   const detail::SampleParams p{o.interp, o.border, o.border_value};
   const Index w = dst.width();
   const bool nearest = o.interp == Interpolation::Nearest;
+  // The SIMD bilinear u8 kernel (warp_hwy.cpp): its gathers take 32-bit offsets.
+  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
+  const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
+                    span < double(INT_MAX) && w <= INT_MAX / 2;
+  u8 border[4];
+  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
+    std::vector<Index> runs(fast ? std::size_t(w + 2) : 0);
     for (Index y = y0; y < y1; ++y) {
       const f32* mx = map_x.row(y);
       const f32* my = map_y.row(y);
+      if constexpr (std::is_same_v<T, u8>) {
+        if (fast) {
+          // The SIMD kernel, then the pixels near the edges by the sampler.
+          const int ch = src.channels();
+          u8* d = dst.row(y);
+          const detail::LinearU8Source s{
+              src.row(0),  src.stride_bytes(),
+              src.width(), src.height(),
+              ch,          o.border == Border::Constant ? border : nullptr};
+          const Index nruns =
+              detail::remap_linear_u8_row(s, mx, my, w, {d, xy.data(), alpha.data(), runs.data()});
+          for (Index r = 0; r < nruns; ++r) {
+            const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
+            detail::sample_row(src, d + x * ch, xy.data() + 2 * x, alpha.data() + x, e - x, p);
+          }
+          continue;
+        }
+      }
       for (Index x = 0; x < w; ++x) {
         // NaN positions land far outside (at -32768), as in OpenCV on x86.
         if (nearest) {
-          xy[std::size_t(2 * x)] = saturate<s16>(double(round_int(mx[x])));
-          xy[std::size_t(2 * x + 1)] = saturate<s16>(double(round_int(my[x])));
+          xy[std::size_t(2 * x)] = saturate<s16>(double(detail::remap_round(mx[x])));
+          xy[std::size_t(2 * x + 1)] = saturate<s16>(double(detail::remap_round(my[x])));
         } else {
-          const int X = round_int(mx[x] * float(kInterTabSize));
-          const int Y = round_int(my[x] * float(kInterTabSize));
+          const int X = detail::remap_round(mx[x] * float(kInterTabSize));
+          const int Y = detail::remap_round(my[x] * float(kInterTabSize));
           xy[std::size_t(2 * x)] = saturate<s16>(X >> kInterBits);
           xy[std::size_t(2 * x + 1)] = saturate<s16>(Y >> kInterBits);
           alpha[std::size_t(x)] =
@@ -62,6 +82,22 @@ void remap(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
   });
 }
 
+}  // namespace
+
+template <class T>
+void remap(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
+           ImageView<const f32> map_y, const RemapOptions& o) {
+  remap_as<T>(src, dst, map_x, map_y, o, true);
+}
+
+namespace detail {
+template <class T>
+void remap_reference(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
+                     ImageView<const f32> map_y, const RemapOptions& o) {
+  remap_as<T>(src, dst, map_x, map_y, o, false);
+}
+}  // namespace detail
+
 template <class T>
 Image<T> remap(ImageView<const T> src, ImageView<const f32> map_x, ImageView<const f32> map_y,
                const RemapOptions& o) {
@@ -70,11 +106,13 @@ Image<T> remap(ImageView<const T> src, ImageView<const f32> map_x, ImageView<con
   return out;
 }
 
-#define VC_INSTANTIATE_REMAP(T)                                                              \
-  template void remap<T>(ImageView<const T>, ImageView<T>, ImageView<const f32>,             \
-                         ImageView<const f32>, const RemapOptions&);                         \
-  template Image<T> remap<T>(ImageView<const T>, ImageView<const f32>, ImageView<const f32>, \
-                             const RemapOptions&);
+#define VC_INSTANTIATE_REMAP(T)                                                                    \
+  template void remap<T>(ImageView<const T>, ImageView<T>, ImageView<const f32>,                   \
+                         ImageView<const f32>, const RemapOptions&);                               \
+  template Image<T> remap<T>(ImageView<const T>, ImageView<const f32>, ImageView<const f32>,       \
+                             const RemapOptions&);                                                 \
+  template void detail::remap_reference<T>(ImageView<const T>, ImageView<T>, ImageView<const f32>, \
+                                           ImageView<const f32>, const RemapOptions&);
 VC_INSTANTIATE_REMAP(u8)
 VC_INSTANTIATE_REMAP(u16)
 VC_INSTANTIATE_REMAP(f32)

@@ -20,10 +20,7 @@ constexpr int kAbBits = 10;  // fixed-point bits of the affine row accumulation
 constexpr int kAbScale = 1 << kAbBits;
 
 inline int round_int(double v) {
-  if (!(v == v)) return 0;
-  if (v >= double(INT_MAX)) return INT_MAX;
-  if (v <= double(INT_MIN)) return INT_MIN;
-  return int(std::nearbyint(v));
+  return detail::round_to_int(v);
 }
 inline int clamp_short(int v) {
   return std::clamp(v, -32768, 32767);
@@ -50,6 +47,19 @@ void check_warp(std::string_view op, ImageView<const T> src, ImageView<T> dst,
 
 detail::SampleParams params(const WarpOptions& o) {
   return {o.interp, o.border, o.border_value};
+}
+
+// Whether the SIMD bilinear u8 kernels (warp_hwy.cpp) can take src: their gathers take
+// 32-bit offsets.
+template <class T>
+bool gathers_fit(ImageView<const T> src, Index w) {
+  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
+  return span < double(INT_MAX) && w <= INT_MAX / 2;
+}
+detail::LinearU8Source linear_source(ImageView<const u8> src, const WarpOptions& o,
+                                     const u8* border) {
+  return {src.row(0),   src.stride_bytes(), src.width(),
+          src.height(), src.channels(),     o.border == Border::Constant ? border : nullptr};
 }
 
 // simd = false: the reference (positions by the scalar loop, every pixel by the sampler).
@@ -84,10 +94,9 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
     bdelta[std::size_t(x)] = round_int(a[3] * double(x) * kAbScale);
   }
   const auto p = params(o);
-  // The SIMD row kernel (warp_hwy.cpp) for bilinear u8: its gathers take 32-bit offsets.
-  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
-  const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
-                    span < double(INT_MAX) && w <= INT_MAX / 2;
+  // The SIMD row kernel (warp_hwy.cpp) for bilinear u8.
+  const bool fast =
+      std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear && gathers_fit(src, w);
   u8 border[4];
   for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
@@ -101,9 +110,8 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
           T* d = dst.row(y);
           const int ch = src.channels();
           const Index nruns = detail::warp_affine_linear_u8_row(
-              src.row(0), src.stride_bytes(), src.width(), src.height(), ch, X0, Y0, shift,
-              adelta.data(), bdelta.data(), w, o.border == Border::Constant ? border : nullptr, d,
-              xy.data(), alpha.data(), runs.data());
+              linear_source(src, o, border), X0, Y0, shift, adelta.data(), bdelta.data(), w,
+              {d, xy.data(), alpha.data(), runs.data()});
           // The pixels near the edges, by the sampler.
           for (Index r = 0; r < nruns; ++r) {
             const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
@@ -147,9 +155,12 @@ void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math:
 }
 }  // namespace detail
 
+namespace {
+
+// simd = false: the reference (every pixel's position by the scalar formula and sampler).
 template <class T>
-void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
-                      const WarpOptions& o) {
+void warp_perspective_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                         const WarpOptions& o, bool simd) {
   check_warp("warp_perspective", src, dst, o);
   check_arg(finite(m), "warp_perspective", "m", "must be finite");
   check_arg(!math::is_singular(m), "warp_perspective", "m", "matrix is singular");
@@ -160,47 +171,76 @@ void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3
   const Index w = dst.width(), h = dst.height();
   // OpenCV's blocks: positions are computed from each block's first column.
   constexpr Index kBlock = 32;
-  Index bh0 = std::min(kBlock / 2, h);
+  const Index bh0 = std::min(kBlock / 2, h);
   const Index bw0 = std::min(kBlock * kBlock / bh0, w);
   const bool nearest = o.interp == Interpolation::Nearest;
   const auto p = params(o);
+  const bool fast =
+      std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear && gathers_fit(src, w);
+  u8 border[4];
+  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
   parallel_rows(h, w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
+    std::vector<Index> runs(fast ? std::size_t(bw0 + 2) : 0);
     for (Index y = y0; y < y1; ++y) {
       for (Index xb = 0; xb < w; xb += bw0) {
         const Index bw = std::min(bw0, w - xb);
-        const double X0 = M[0] * double(xb) + M[1] * double(y) + M[2];
-        const double Y0 = M[3] * double(xb) + M[4] * double(y) + M[5];
-        const double W0 = M[6] * double(xb) + M[7] * double(y) + M[8];
+        const detail::PerspectiveBlock b{M[0] * double(xb) + M[1] * double(y) + M[2],
+                                         M[3] * double(xb) + M[4] * double(y) + M[5],
+                                         M[6] * double(xb) + M[7] * double(y) + M[8],
+                                         M[0],
+                                         M[3],
+                                         M[6]};
+        if constexpr (std::is_same_v<T, u8>) {
+          if (fast) {
+            // The block by the SIMD kernel, the pixels near the edges by the sampler.
+            const int ch = src.channels();
+            u8* d = dst.row(y) + xb * ch;
+            int* bxy = xy.data() + 2 * xb;
+            int* balpha = alpha.data() + xb;
+            const Index nruns = detail::warp_perspective_linear_u8_row(
+                linear_source(src, o, border), b, bw, {d, bxy, balpha, runs.data()});
+            for (Index r = 0; r < nruns; ++r) {
+              const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
+              detail::sample_row(src, d + x * ch, bxy + 2 * x, balpha + x, e - x, p);
+            }
+            continue;
+          }
+        }
         for (Index x1 = 0; x1 < bw; ++x1) {
           const std::size_t x = std::size_t(xb + x1);
-          double W = W0 + M[6] * double(x1);
+          int X, Y;
+          detail::perspective_position(b, x1, nearest ? 1.0 : double(kInterTabSize), X, Y);
           if (nearest) {
-            W = W != 0 ? 1. / W : 0;
-            const double fx =
-                std::clamp((X0 + M[0] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
-            const double fy =
-                std::clamp((Y0 + M[3] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
-            xy[2 * x] = clamp_short(round_int(fx));
-            xy[2 * x + 1] = clamp_short(round_int(fy));
+            xy[2 * x] = clamp_short(X);
+            xy[2 * x + 1] = clamp_short(Y);
           } else {
-            W = W != 0 ? kInterTabSize / W : 0;
-            const double fx =
-                std::clamp((X0 + M[0] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
-            const double fy =
-                std::clamp((Y0 + M[3] * double(x1)) * W, double(INT_MIN), double(INT_MAX));
-            const int X = round_int(fx), Y = round_int(fy);
             xy[2 * x] = clamp_short(X >> kInterBits);
             xy[2 * x + 1] = clamp_short(Y >> kInterBits);
             alpha[x] = (Y & (kInterTabSize - 1)) * kInterTabSize + (X & (kInterTabSize - 1));
           }
         }
       }
-      detail::sample_row(src, dst.row(y), xy.data(), alpha.data(), w, p);
+      if (!fast) detail::sample_row(src, dst.row(y), xy.data(), alpha.data(), w, p);
     }
   });
-  (void)bh0;
 }
+
+}  // namespace
+
+template <class T>
+void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                      const WarpOptions& o) {
+  warp_perspective_as<T>(src, dst, m, o, true);
+}
+
+namespace detail {
+template <class T>
+void warp_perspective_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                                const WarpOptions& o) {
+  warp_perspective_as<T>(src, dst, m, o, false);
+}
+}  // namespace detail
 
 template <class T>
 Image<T> warp_affine(ImageView<const T> src, const math::Mat3d& m, const WarpOptions& o) {
@@ -228,7 +268,9 @@ Image<T> warp_perspective(ImageView<const T> src, const math::Mat3d& m, const Wa
   template Image<T> warp_perspective<T>(ImageView<const T>, const math::Mat3d&,                 \
                                         const WarpOptions&);                                    \
   template void detail::warp_affine_reference<T>(ImageView<const T>, ImageView<T>,              \
-                                                 const math::Mat3d&, const WarpOptions&);
+                                                 const math::Mat3d&, const WarpOptions&);       \
+  template void detail::warp_perspective_reference<T>(ImageView<const T>, ImageView<T>,         \
+                                                      const math::Mat3d&, const WarpOptions&);
 VC_INSTANTIATE_WARP(u8)
 VC_INSTANTIATE_WARP(u16)
 VC_INSTANTIATE_WARP(f32)

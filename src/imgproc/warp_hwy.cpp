@@ -1,12 +1,15 @@
-// SIMD row kernel of the bilinear u8 affine warp (warp_kernels.hpp), compiled for every
-// Highway target and chosen at run time. Same results as the sampler (sampler.cpp), bit for
-// bit; the scalar tail and the pixels near the edges are left to it.
+// SIMD row kernels of the bilinear u8 affine and perspective warps and remap
+// (warp_kernels.hpp), compiled for every Highway target and chosen at run time. They differ
+// only in how a vector of source positions is computed; the gathers and the blend are
+// shared. Same results as the sampler (sampler.cpp), bit for bit; the scalar tail and the
+// pixels near the edges are left to it.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "warp_hwy.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 
 #include "warp_kernels.hpp"
@@ -27,129 +30,217 @@ inline void add_run(Index* runs, Index& nruns, Index x0, Index x1) {
     runs[2 * nruns] = x0, runs[2 * nruns + 1] = x1, ++nruns;
 }
 
-template <int CH>
-Index WarpLinearRow(const u8* src, Index stride, Index w, Index h, int X0, int Y0, int shift,
-                    const int* adelta, const int* bdelta, Index n, const u8* border, u8* dst,
-                    int* xy, int* alpha, Index* runs) {
-  Index x = 0, nruns = 0;
 #if HWY_TARGET != HWY_SCALAR
-  const hn::ScalableTag<int32_t> di;
-  const hn::Rebind<uint8_t, decltype(di)> d8;
+// One vector of pixels whose source positions in 1/32 pixel are X, Y (int32 lanes), at
+// destination pixel x: writes xy and alpha, and dst when the vector can be done here (its
+// neighbourhoods all inside, or all outside under a Constant border); returns false when
+// the vector is left to the sampler.
+template <int CH, class DI, class VI = hn::Vec<DI>>
+HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x,
+                             const LinearU8Out& o) {
+  const hn::Rebind<uint8_t, DI> d8;
   const Index lanes = Index(hn::Lanes(di));
-  const auto vx0 = hn::Set(di, X0), vy0 = hn::Set(di, Y0);
   const auto m31 = hn::Set(di, 31), m255 = hn::Set(di, 255), v32 = hn::Set(di, 32);
   const auto lo16 = hn::Set(di, -32768), hi16 = hn::Set(di, 32767);
   // 32-bit gathers read 4 bytes from sx·CH: the columns whose reads stay in the row.
   constexpr int kSpan = CH == 1 ? 4 : CH == 3 ? 3 : 2;
-  const auto xmax = hn::Set(di, int32_t(w - kSpan)), ymax = hn::Set(di, int32_t(h - 2));
   const auto zero = hn::Zero(di);
-  const auto vstride = hn::Set(di, int32_t(stride));
-  const auto* base = reinterpret_cast<const int32_t*>(src);
-  alignas(64) int32_t packed[64];
-  for (; x + lanes <= n; x += lanes) {
-    const auto X = hn::ShiftRightSame(hn::Add(vx0, hn::LoadU(di, adelta + x)), shift);
-    const auto Y = hn::ShiftRightSame(hn::Add(vy0, hn::LoadU(di, bdelta + x)), shift);
-    // The sampler sees the positions clamped to int16: so do the tests and the gathers.
-    const auto sx = hn::Min(hn::Max(hn::ShiftRight<5>(X), lo16), hi16);
-    const auto sy = hn::Min(hn::Max(hn::ShiftRight<5>(Y), lo16), hi16);
-    const auto fx = hn::And(X, m31), fy = hn::And(Y, m31);
-    const auto a = hn::Add(hn::ShiftLeft<5>(fy), fx);
-    hn::StoreInterleaved2(sx, sy, di, xy + 2 * x);
-    hn::StoreU(a, di, alpha + x);
-    const auto out = hn::Or(hn::Or(hn::Lt(sx, zero), hn::Lt(sy, zero)),
-                            hn::Or(hn::Gt(sx, xmax), hn::Gt(sy, ymax)));
-    if (!hn::AllFalse(di, out)) {
-      // Constant border: a vector whose every 2 × 2 neighbourhood misses the image is the
-      // border value (the sampler's first test); anything else goes to the sampler.
-      if (border) {
-        const auto gone =
-            hn::Or(hn::Or(hn::Gt(sx, hn::Set(di, int32_t(w - 1))), hn::Lt(sx, hn::Set(di, -1))),
-                   hn::Or(hn::Gt(sy, hn::Set(di, int32_t(h - 1))), hn::Lt(sy, hn::Set(di, -1))));
-        if (hn::AllTrue(di, gone)) {
-          u8* d = dst + CH * x;
-          for (Index i = 0; i < lanes; ++i) std::memcpy(d + CH * i, border, CH);
-          continue;
-        }
-      }
-      add_run(runs, nruns, x, x + lanes);
-      continue;
-    }
-    const auto off0 = hn::Add(hn::Mul(sy, vstride), hn::Mul(sx, hn::Set(di, CH)));
-    const auto off1 = hn::Add(off0, vstride);
-    const auto wx0 = hn::Sub(v32, fx), wy0 = hn::Sub(v32, fy);
-    auto blend = [&](auto p00, auto p01, auto p10, auto p11) {
-      const auto top = hn::Add(hn::Mul(p00, wx0), hn::Mul(p01, fx));
-      const auto bottom = hn::Add(hn::Mul(p10, wx0), hn::Mul(p11, fx));
-      return hn::ShiftRight<10>(
-          hn::Add(hn::Add(hn::Mul(top, wy0), hn::Mul(bottom, fy)), hn::Set(di, 512)));
-    };
-    const auto g0 = hn::GatherOffset(di, base, off0);
-    const auto g1 = hn::GatherOffset(di, base, off1);
-    if constexpr (CH == 1) {
-      const auto r = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<8>(g0), m255),
-                           hn::And(g1, m255), hn::And(hn::ShiftRight<8>(g1), m255));
-      hn::StoreU(hn::DemoteTo(d8, r), d8, dst + x);
-    } else if constexpr (CH == 2) {
-      const auto r0 = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<16>(g0), m255),
-                            hn::And(g1, m255), hn::And(hn::ShiftRight<16>(g1), m255));
-      // (ShiftRight of int32 is arithmetic: every byte is masked.)
-      const auto r1 =
-          blend(hn::And(hn::ShiftRight<8>(g0), m255), hn::And(hn::ShiftRight<24>(g0), m255),
-                hn::And(hn::ShiftRight<8>(g1), m255), hn::And(hn::ShiftRight<24>(g1), m255));
-      const auto v = hn::Or(r0, hn::ShiftLeft<8>(r1));
-      hn::StoreU(hn::DemoteTo(hn::Rebind<uint16_t, decltype(di)>(), v),
-                 hn::Rebind<uint16_t, decltype(di)>(), reinterpret_cast<uint16_t*>(packed));
-      std::memcpy(dst + 2 * x, packed, std::size_t(2 * lanes));
+  // The sampler sees the positions clamped to int16: so do the tests and the gathers.
+  const auto sx = hn::Min(hn::Max(hn::ShiftRight<5>(X), lo16), hi16);
+  const auto sy = hn::Min(hn::Max(hn::ShiftRight<5>(Y), lo16), hi16);
+  const auto fx = hn::And(X, m31), fy = hn::And(Y, m31);
+  hn::StoreInterleaved2(sx, sy, di, o.xy + 2 * x);
+  hn::StoreU(hn::Add(hn::ShiftLeft<5>(fy), fx), di, o.alpha + x);
+  const auto out = hn::Or(hn::Or(hn::Lt(sx, zero), hn::Lt(sy, zero)),
+                          hn::Or(hn::Gt(sx, hn::Set(di, int32_t(s.w - kSpan))),
+                                 hn::Gt(sy, hn::Set(di, int32_t(s.h - 2)))));
+  if (!hn::AllFalse(di, out)) {
+    // Constant border: a vector whose every 2 × 2 neighbourhood misses the image is the
+    // border value (the sampler's first test); anything else goes to the sampler.
+    if (!s.border) return false;
+    const auto gone =
+        hn::Or(hn::Or(hn::Gt(sx, hn::Set(di, int32_t(s.w - 1))), hn::Lt(sx, hn::Set(di, -1))),
+               hn::Or(hn::Gt(sy, hn::Set(di, int32_t(s.h - 1))), hn::Lt(sy, hn::Set(di, -1))));
+    if (!hn::AllTrue(di, gone)) return false;
+    u8* d = o.dst + CH * x;
+    for (Index i = 0; i < lanes; ++i) std::memcpy(d + CH * i, s.border, CH);
+    return true;
+  }
+  const auto* base = reinterpret_cast<const int32_t*>(s.data);
+  const auto vstride = hn::Set(di, int32_t(s.stride));
+  const auto off0 = hn::Add(hn::Mul(sy, vstride), hn::Mul(sx, hn::Set(di, CH)));
+  const auto off1 = hn::Add(off0, vstride);
+  const auto wx0 = hn::Sub(v32, fx), wy0 = hn::Sub(v32, fy);
+  auto blend = [&](auto p00, auto p01, auto p10, auto p11) {
+    const auto top = hn::Add(hn::Mul(p00, wx0), hn::Mul(p01, fx));
+    const auto bottom = hn::Add(hn::Mul(p10, wx0), hn::Mul(p11, fx));
+    return hn::ShiftRight<10>(
+        hn::Add(hn::Add(hn::Mul(top, wy0), hn::Mul(bottom, fy)), hn::Set(di, 512)));
+  };
+  const auto g0 = hn::GatherOffset(di, base, off0);
+  const auto g1 = hn::GatherOffset(di, base, off1);
+  alignas(64) int32_t packed[64];  // CH > 1: whole pixels, then copied out
+  if constexpr (CH == 1) {
+    const auto r = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<8>(g0), m255), hn::And(g1, m255),
+                         hn::And(hn::ShiftRight<8>(g1), m255));
+    hn::StoreU(hn::DemoteTo(d8, r), d8, o.dst + x);
+  } else if constexpr (CH == 2) {
+    const auto r0 = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<16>(g0), m255),
+                          hn::And(g1, m255), hn::And(hn::ShiftRight<16>(g1), m255));
+    // (ShiftRight of int32 is arithmetic: every byte is masked.)
+    const auto r1 =
+        blend(hn::And(hn::ShiftRight<8>(g0), m255), hn::And(hn::ShiftRight<24>(g0), m255),
+              hn::And(hn::ShiftRight<8>(g1), m255), hn::And(hn::ShiftRight<24>(g1), m255));
+    const auto v = hn::Or(r0, hn::ShiftLeft<8>(r1));
+    const hn::Rebind<uint16_t, DI> d16;
+    hn::StoreU(hn::DemoteTo(d16, v), d16, reinterpret_cast<uint16_t*>(packed));
+    std::memcpy(o.dst + 2 * x, packed, std::size_t(2 * lanes));
+  } else {
+    // Pixel sx from the gather at sx·CH, pixel sx + 1 from one more at sx·CH + CH.
+    const auto h0 = hn::GatherOffset(di, base, hn::Add(off0, hn::Set(di, CH)));
+    const auto h1 = hn::GatherOffset(di, base, hn::Add(off1, hn::Set(di, CH)));
+    auto byte = [&](auto v, int c) { return hn::And(hn::ShiftRightSame(v, 8 * c), m255); };
+    auto v = blend(byte(g0, 0), byte(h0, 0), byte(g1, 0), byte(h1, 0));
+    for (int c = 1; c < CH; ++c)
+      v = hn::Or(
+          v, hn::ShiftLeftSame(blend(byte(g0, c), byte(h0, c), byte(g1, c), byte(h1, c)), 8 * c));
+    hn::Store(v, di, packed);
+    if constexpr (CH == 4) {
+      std::memcpy(o.dst + 4 * x, packed, std::size_t(4 * lanes));
     } else {
-      // Pixel sx from the gather at sx·CH, pixel sx + 1 from one more at sx·CH + CH.
-      const auto h0 = hn::GatherOffset(di, base, hn::Add(off0, hn::Set(di, CH)));
-      const auto h1 = hn::GatherOffset(di, base, hn::Add(off1, hn::Set(di, CH)));
-      auto byte = [&](auto v, int c) { return hn::And(hn::ShiftRightSame(v, 8 * c), m255); };
-      auto v = blend(byte(g0, 0), byte(h0, 0), byte(g1, 0), byte(h1, 0));
-      for (int c = 1; c < CH; ++c)
-        v = hn::Or(
-            v, hn::ShiftLeftSame(blend(byte(g0, c), byte(h0, c), byte(g1, c), byte(h1, c)), 8 * c));
-      hn::Store(v, di, packed);
-      if constexpr (CH == 4) {
-        std::memcpy(dst + 4 * x, packed, std::size_t(4 * lanes));
-      } else {
-        u8* d = dst + 3 * x;
-        for (Index i = 0; i < lanes; ++i) std::memcpy(d + 3 * i, &packed[i], 3);
-      }
+      u8* d = o.dst + 3 * x;
+      for (Index i = 0; i < lanes; ++i) std::memcpy(d + 3 * i, &packed[i], 3);
     }
   }
+  return true;
+}
+#endif
+
+// The row loop shared by the three kernels: vpos(di, x, X, Y) gives a vector's positions,
+// spos(x, X, Y) one pixel's (the scalar formula, for the tail).
+template <int CH, class VPos, class SPos>
+Index LinearRow(const LinearU8Source& s, Index n, const LinearU8Out& o, const VPos& vpos,
+                const SPos& spos) {
+  Index x = 0, nruns = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<int32_t> di;
+  const Index lanes = Index(hn::Lanes(di));
+  for (; x + lanes <= n; x += lanes) {
+    hn::Vec<decltype(di)> X, Y;
+    vpos(di, x, X, Y);
+    if (!LinearVector<CH>(di, s, X, Y, x, o)) add_run(o.runs, nruns, x, x + lanes);
+  }
 #else
-  (void)src, (void)stride, (void)w, (void)h, (void)dst, (void)border;
+  (void)s, (void)vpos;
 #endif
   // The tail: positions only; the caller samples these pixels.
-  if (x < n) add_run(runs, nruns, x, n);
+  if (x < n) add_run(o.runs, nruns, x, n);
   for (; x < n; ++x) {
-    const int X = int(unsigned(X0) + unsigned(adelta[x])) >> shift;
-    const int Y = int(unsigned(Y0) + unsigned(bdelta[x])) >> shift;
-    xy[2 * x] = clamp_s16(X >> 5);
-    xy[2 * x + 1] = clamp_s16(Y >> 5);
-    alpha[x] = (Y & 31) * 32 + (X & 31);
+    int X, Y;
+    spos(x, X, Y);
+    o.xy[2 * x] = clamp_s16(X >> 5);
+    o.xy[2 * x + 1] = clamp_s16(Y >> 5);
+    o.alpha[x] = (Y & 31) * 32 + (X & 31);
   }
   return nruns;
 }
 
-Index WarpAffineLinearU8(const u8* src, Index stride, Index w, Index h, int ch, int X0, int Y0,
-                         int shift, const int* adelta, const int* bdelta, Index n, const u8* border,
-                         u8* dst, int* xy, int* alpha, Index* runs) {
-  switch (ch) {
+template <class VPos, class SPos>
+Index LinearRowAnyChannels(const LinearU8Source& s, Index n, const LinearU8Out& o, const VPos& vpos,
+                           const SPos& spos) {
+  switch (s.ch) {
     case 1:
-      return WarpLinearRow<1>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
-                              alpha, runs);
+      return LinearRow<1>(s, n, o, vpos, spos);
     case 2:
-      return WarpLinearRow<2>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
-                              alpha, runs);
+      return LinearRow<2>(s, n, o, vpos, spos);
     case 3:
-      return WarpLinearRow<3>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
-                              alpha, runs);
+      return LinearRow<3>(s, n, o, vpos, spos);
     default:
-      return WarpLinearRow<4>(src, stride, w, h, X0, Y0, shift, adelta, bdelta, n, border, dst, xy,
-                              alpha, runs);
+      return LinearRow<4>(s, n, o, vpos, spos);
   }
+}
+
+Index WarpAffineLinearU8(const LinearU8Source& s, int X0, int Y0, int shift, const int* adelta,
+                         const int* bdelta, Index n, const LinearU8Out& o) {
+#if HWY_TARGET != HWY_SCALAR
+  auto vpos = [&](auto di, Index x, auto& X, auto& Y) {
+    X = hn::ShiftRightSame(hn::Add(hn::Set(di, X0), hn::LoadU(di, adelta + x)), shift);
+    Y = hn::ShiftRightSame(hn::Add(hn::Set(di, Y0), hn::LoadU(di, bdelta + x)), shift);
+  };
+#else
+  const auto vpos = nullptr;  // the scalar target has no vector path
+#endif
+  auto spos = [&](Index x, int& X, int& Y) {
+    X = int(unsigned(X0) + unsigned(adelta[x])) >> shift;
+    Y = int(unsigned(Y0) + unsigned(bdelta[x])) >> shift;
+  };
+  return LinearRowAnyChannels(s, n, o, vpos, spos);
+}
+
+// perspective_position in double lanes, two double vectors per int32 vector: the same
+// operations in the same order (no fused multiply-add), so the same doubles; W = 0 gives
+// the factor 0 and a NaN product the position 0, as round_to_int; clamping before or after
+// rounding agrees (the bounds are integers).
+Index WarpPerspectiveLinearU8(const LinearU8Source& s, const PerspectiveBlock& b, Index n,
+                              const LinearU8Out& o) {
+#if HWY_TARGET != HWY_SCALAR
+  auto vpos = [&](auto di, Index x, auto& X, auto& Y) {
+    const hn::Repartition<double, decltype(di)> dd;
+    const hn::Rebind<int32_t, decltype(dd)> dh;
+    const Index half = Index(hn::Lanes(dd));
+    auto position = [&](Index x1, auto& xh, auto& yh) {
+      const auto t = hn::Iota(dd, double(x1));
+      const auto w = hn::Add(hn::Set(dd, b.W0), hn::Mul(hn::Set(dd, b.m6), t));
+      const auto zero = hn::Zero(dd);
+      const auto f = hn::IfThenElse(hn::Eq(w, zero), zero, hn::Div(hn::Set(dd, 32.0), w));
+      auto to_int = [&](auto v) {
+        v = hn::IfThenElseZero(hn::Eq(v, v), v);
+        v = hn::Min(hn::Max(hn::Round(v), hn::Set(dd, double(INT_MIN))),
+                    hn::Set(dd, double(INT_MAX)));
+        return hn::DemoteTo(dh, v);
+      };
+      xh = to_int(hn::Mul(hn::Add(hn::Set(dd, b.X0), hn::Mul(hn::Set(dd, b.m0), t)), f));
+      yh = to_int(hn::Mul(hn::Add(hn::Set(dd, b.Y0), hn::Mul(hn::Set(dd, b.m3), t)), f));
+    };
+    hn::Vec<decltype(dh)> x0, y0, x1, y1;
+    position(x, x0, y0);
+    position(x + half, x1, y1);
+    X = hn::Combine(di, x1, x0);
+    Y = hn::Combine(di, y1, y0);
+  };
+#else
+  const auto vpos = nullptr;  // the scalar target has no vector path
+#endif
+  auto spos = [&](Index x, int& X, int& Y) { perspective_position(b, x, 32.0, X, Y); };
+  return LinearRowAnyChannels(s, n, o, vpos, spos);
+}
+
+// remap_round(m · 32) in float lanes: the product is exact scaling; NaN gives INT_MIN,
+// values from 2147483520 up INT_MAX, and the rest round to nearest even in range.
+Index RemapLinearU8(const LinearU8Source& s, const f32* map_x, const f32* map_y, Index n,
+                    const LinearU8Out& o) {
+#if HWY_TARGET != HWY_SCALAR
+  auto vpos = [&](auto di, Index x, auto& X, auto& Y) {
+    const hn::Repartition<float, decltype(di)> df;
+    auto to_int = [&](const f32* m) {
+      const auto v = hn::Mul(hn::LoadU(df, m + x), hn::Set(df, 32.f));
+      const auto top = hn::RebindMask(di, hn::Ge(v, hn::Set(df, 2147483520.f)));
+      const auto nan = hn::RebindMask(di, hn::Ne(v, v));
+      const auto c = hn::Min(hn::Max(v, hn::Set(df, -2147483648.f)), hn::Set(df, 2147483520.f));
+      const auto r = hn::IfThenElse(top, hn::Set(di, INT_MAX), hn::NearestInt(c));
+      return hn::IfThenElse(nan, hn::Set(di, INT_MIN), r);
+    };
+    X = to_int(map_x);
+    Y = to_int(map_y);
+  };
+#else
+  const auto vpos = nullptr;  // the scalar target has no vector path
+#endif
+  auto spos = [&](Index x, int& X, int& Y) {
+    X = remap_round(map_x[x] * 32.f);
+    Y = remap_round(map_y[x] * 32.f);
+  };
+  return LinearRowAnyChannels(s, n, o, vpos, spos);
 }
 
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
@@ -158,11 +249,20 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace vc::imgproc::detail {
 HWY_EXPORT(WarpAffineLinearU8);
-Index warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
-                                int Y0, int shift, const int* adelta, const int* bdelta, Index n,
-                                const u8* border, u8* dst, int* xy, int* alpha, Index* runs) {
-  return HWY_DYNAMIC_DISPATCH(WarpAffineLinearU8)(src, stride, w, h, ch, X0, Y0, shift, adelta,
-                                                  bdelta, n, border, dst, xy, alpha, runs);
+HWY_EXPORT(WarpPerspectiveLinearU8);
+HWY_EXPORT(RemapLinearU8);
+Index warp_affine_linear_u8_row(const LinearU8Source& src, int X0, int Y0, int shift,
+                                const int* adelta, const int* bdelta, Index n,
+                                const LinearU8Out& out) {
+  return HWY_DYNAMIC_DISPATCH(WarpAffineLinearU8)(src, X0, Y0, shift, adelta, bdelta, n, out);
+}
+Index warp_perspective_linear_u8_row(const LinearU8Source& src, const PerspectiveBlock& block,
+                                     Index n, const LinearU8Out& out) {
+  return HWY_DYNAMIC_DISPATCH(WarpPerspectiveLinearU8)(src, block, n, out);
+}
+Index remap_linear_u8_row(const LinearU8Source& src, const f32* map_x, const f32* map_y, Index n,
+                          const LinearU8Out& out) {
+  return HWY_DYNAMIC_DISPATCH(RemapLinearU8)(src, map_x, map_y, n, out);
 }
 }  // namespace vc::imgproc::detail
 #endif

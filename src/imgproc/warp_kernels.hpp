@@ -1,27 +1,90 @@
 #pragma once
-// Row kernel of the bilinear u8 affine warp with a SIMD path (warp_hwy.cpp). Private to
-// vc::imgproc.
+// Row kernels of the bilinear u8 warps and remap with a SIMD path (warp_hwy.cpp), and the
+// scalar position formulas they share with warp.cpp and remap.cpp. Private to vc::imgproc.
+//
+// Each kernel computes, for n destination pixels, the source position in 1/32 pixel (X, Y)
+// and writes the sampler's inputs xy[2x] = clamp_s16(X >> 5), xy[2x + 1] = clamp_s16(Y >> 5),
+// alpha[x] = (Y & 31)·32 + (X & 31). Where a vector of pixels has its 2 × 2 neighbourhoods
+// well inside the image it also writes dst, the sampler's exact integer result: with
+// fx = X & 31, fy = Y & 31,
+//   top = p00 (32 - fx) + p01 fx, bottom = p10 (32 - fx) + p11 fx,
+//   d = (top (32 - fy) + bottom fy + 512) >> 10
+// (the 15-bit weights w_ij (32 - f)·f·32 are exact and sum to 2^15). With a Constant border
+// a vector whose neighbourhoods all miss the image is the border value. The other pixels
+// are left to the caller's sampler: returned as the number of runs, runs[2 r] ..
+// runs[2 r + 1] (at most n / 2 + 1 runs).
+#include <algorithm>
+#include <climits>
+#include <cmath>
 #include <cstdint>
 
 #include "vc/core/pixel.hpp"
 
 namespace vc::imgproc::detail {
 
-// One destination row of warp_affine's bilinear u8 case, n pixels of ch channels (1..4).
-// Source position of pixel x in 1/32 pixel: X = (X0 + adelta[x]) >> shift, likewise Y
-// (int32 wrapping addition, arithmetic shift, as warp.cpp). For every x it writes
-// xy[2x] = clamp_s16(X >> 5), xy[2x + 1] = clamp_s16(Y >> 5) and alpha[x] = (Y & 31)·32 + (X & 31),
-// the sampler's inputs. Where the 2 × 2 neighbourhood lies well inside the image it also
-// writes dst, the sampler's exact integer result: with fx = X & 31, fy = Y & 31,
-//   top = p00 (32 - fx) + p01 fx, bottom = p10 (32 - fx) + p11 fx,
-//   d = (top (32 - fy) + bottom fy + 512) >> 10
-// (the 15-bit weights w_ij (32 - f)·f·32 are exact and sum to 2^15). With border (the
-// Constant border's ch bytes, else nullptr) a vector of pixels whose neighbourhoods all miss
-// the image is that value. The other pixels are left to the caller's sampler: returned as
-// the number of runs, runs[2 r] .. runs[2 r + 1] (at most n / 2 + 1 runs). src points at row
-// 0; |stride| and h·|stride| below 2^31.
-Index warp_affine_linear_u8_row(const u8* src, Index stride, Index w, Index h, int ch, int X0,
-                                int Y0, int shift, const int* adelta, const int* bdelta, Index n,
-                                const u8* border, u8* dst, int* xy, int* alpha, Index* runs);
+// The source as the kernels read it: data points at row 0; |stride| and h·|stride| below
+// 2^31 (the gathers take 32-bit offsets). border: the Constant border's ch bytes, or
+// nullptr for the other borders.
+struct LinearU8Source {
+  const u8* data;
+  Index stride, w, h;
+  int ch;  // 1..4
+  const u8* border;
+};
+
+// Where a kernel writes n pixels: dst (n × ch bytes), xy (2n), alpha (n), runs.
+struct LinearU8Out {
+  u8* dst;
+  int* xy;
+  int* alpha;
+  Index* runs;
+};
+
+// warp_affine: X = (X0 + adelta[x]) >> shift, likewise Y (int32 wrapping addition,
+// arithmetic shift, as warp.cpp).
+Index warp_affine_linear_u8_row(const LinearU8Source& src, int X0, int Y0, int shift,
+                                const int* adelta, const int* bdelta, Index n,
+                                const LinearU8Out& out);
+
+// One block of warp_perspective's columns (OpenCV computes positions from each block's
+// first column): that column's homogeneous source position and the inverse matrix's first
+// column (m0, m3, m6), the step per destination column.
+struct PerspectiveBlock {
+  double X0, Y0, W0, m0, m3, m6;
+};
+
+// cvRound of a double with saturation to int; NaN gives 0.
+inline int round_to_int(double v) {
+  if (!(v == v)) return 0;
+  if (v >= double(INT_MAX)) return INT_MAX;
+  if (v <= double(INT_MIN)) return INT_MIN;
+  return int(std::nearbyint(v));
+}
+
+// The source position of column x1 of a perspective block, times `scale` (1 for nearest,
+// 32 for the 1/32-pixel positions), in double and rounded as OpenCV's warpPerspective.
+inline void perspective_position(const PerspectiveBlock& b, Index x1, double scale, int& X,
+                                 int& Y) {
+  double W = b.W0 + b.m6 * double(x1);
+  W = W != 0 ? scale / W : 0;
+  X = round_to_int(std::clamp((b.X0 + b.m0 * double(x1)) * W, double(INT_MIN), double(INT_MAX)));
+  Y = round_to_int(std::clamp((b.Y0 + b.m3 * double(x1)) * W, double(INT_MIN), double(INT_MAX)));
+}
+
+// warp_perspective: n columns of one block, positions by perspective_position (scale 32).
+Index warp_perspective_linear_u8_row(const LinearU8Source& src, const PerspectiveBlock& block,
+                                     Index n, const LinearU8Out& out);
+
+// cvRound of a float with saturation, as cv::remap rounds map * 32.
+inline int remap_round(float v) {
+  if (!(v == v)) return INT_MIN;  // x86's cvtss2si answer for NaN, which OpenCV inherits
+  if (v >= 2147483520.f) return INT_MAX;
+  if (v <= -2147483648.f) return INT_MIN;
+  return int(std::nearbyint(v));
+}
+
+// remap: X = remap_round(map_x[x] · 32), likewise Y.
+Index remap_linear_u8_row(const LinearU8Source& src, const f32* map_x, const f32* map_y, Index n,
+                          const LinearU8Out& out);
 
 }  // namespace vc::imgproc::detail

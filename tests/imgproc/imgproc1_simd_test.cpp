@@ -1,16 +1,20 @@
 // The SIMD and restructured fast paths of flip, 2 × 2 halving (resize area / linear at half
-// size), u8 RGB -> grey / YCrCb and the u8 histogram, held to their scalar references (or
-// to the definition written out here) bit for bit: on every Highway target, at 1 and 2
-// threads, on odd widths, 1–4 channels, and sub-views with strided rows.
+// size), u8 RGB -> grey / YCrCb, the u8 histogram and the bilinear u8 warps and remap, held
+// to their scalar references (or to the definition written out here) bit for bit: on every
+// Highway target, at 1 and 2 threads, on odd widths, 1–4 channels, and sub-views with
+// strided rows.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "imgproc1_util.hpp"
 #include "vc/imgproc/clahe.hpp"
 #include "vc/imgproc/colour.hpp"
 #include "vc/imgproc/geometry.hpp"
 #include "vc/imgproc/histogram.hpp"
+#include "vc/imgproc/remap.hpp"
 #include "vc/imgproc/resize.hpp"
 #include "vc/imgproc/warp.hpp"
 
@@ -261,6 +265,104 @@ TEST(WarpSimd, BilinearU8EqualsReferenceOnEveryTarget) {
               ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
                   << "ch " << ch << " w " << v.width() << " border " << int(border);
             }
+      });
+    });
+  }
+}
+
+TEST(WarpSimd, PerspectiveBilinearU8EqualsReferenceOnEveryTarget) {
+  // The SIMD bilinear u8 perspective row (positions in double lanes, the shared gathers and
+  // blend) against detail::warp_perspective_reference (the scalar position formula and the
+  // sampler), bit for bit: 1–4 channels, strided and bottom-up sub-views, every border, an
+  // output 7 rows high (OpenCV's column blocks are then 146 wide: vectors end mid-block) and
+  // one with blocks of 64, a keystone, a rotation in perspective, and inverse maps whose
+  // w = 0 on a whole row and goes negative below it (the 1/w factor 0, mirrored positions).
+  math::Mat3d keystone = math::Mat3d::identity(), tilt = math::Mat3d::identity();
+  keystone(2, 1) = -0.2 / 60, keystone(2, 2) = 1.1;
+  tilt = rotation_matrix(40.0, 30.0, 23.0);
+  tilt(2, 0) = 0.0013, tilt(2, 1) = -0.0021;
+  math::Mat3d horizon = math::Mat3d::identity();  // destination -> source: w = y - 20
+  horizon(0, 0) = 30, horizon(0, 2) = 7, horizon(1, 1) = 25, horizon(2, 1) = 1, horizon(2, 2) = -20;
+  struct Map {
+    math::Mat3d m;
+    bool inverse;
+  };
+  const Map maps[] = {{keystone, false}, {tilt, false}, {horizon, true}};
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = random_image<u8>(83, 67, ch, unsigned(17 + ch));
+    const auto sub = img.cview().sub({2, 1, 77, 63});
+    const ImageView<const u8> views[] = {img.cview(), sub, sub.flipped_vertically()};
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto v : views)
+          for (const auto& map : maps)
+            for (Size2 size : {Size2{91, 7}, Size2{203, 41}})
+              for (auto border : {Border::Constant, Border::Replicate, Border::Reflect101,
+                                  Border::Wrap, Border::Reflect}) {
+                WarpOptions o;
+                o.border = border;
+                o.border_value = {9, 99, 199, 250};
+                o.size = size;
+                o.inverse_map = map.inverse;
+                Image<u8> a(size.width, size.height, ch), b(size.width, size.height, ch);
+                warp_perspective<u8>(v, a.view(), map.m, o);
+                vc::imgproc::detail::warp_perspective_reference<u8>(v, b.view(), map.m, o);
+                ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
+                    << "ch " << ch << " w " << v.width() << " out " << size.width << " border "
+                    << int(border);
+              }
+      });
+    });
+  }
+}
+
+TEST(RemapSimd, BilinearU8EqualsReferenceOnEveryTarget) {
+  // The SIMD bilinear u8 remap row (map × 32 rounded in float lanes, the shared gathers and
+  // blend) against detail::remap_reference, bit for bit: 1–4 channels, strided and
+  // bottom-up source views, strided map views, every border; the maps reach outside the
+  // source and hold the values whose rounding is special: NaN (INT_MIN), ±inf, ±1e10
+  // (saturated), 67108860 (× 32 = 2147483520, the first float rounded to INT_MAX), ties at
+  // 1/64 (× 32 = k + 0.5, to even) and negative ties.
+  const Index mw = 95, mh = 37;
+  Image<f32> mx(mw + 3, mh + 2, 1), my(mw + 3, mh + 2, 1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> jitter(-0.7f, 0.7f);
+  for (Index y = 0; y < mh + 2; ++y)
+    for (Index x = 0; x < mw + 3; ++x) {
+      // A smooth map over [-5, 85] × [-5, 69] (most vectors wholly inside, the edges not),
+      // jittered so the fractions vary.
+      mx.at(x, y) =
+          -5.f + float(x) * 90.f / float(mw) + 2.f * std::sin(float(y) * 0.3f) + jitter(rng);
+      my.at(x, y) = -5.f + float(y) * 74.f / float(mh) + jitter(rng);
+      if ((x + y) % 5 == 0) {  // ties at 1/64 pixel
+        mx.at(x, y) = std::floor(mx.at(x, y)) + 1.f / 64;
+        my.at(x, y) = std::floor(my.at(x, y)) - 3.f / 64;
+      }
+    }
+  const float special[] = {std::nanf(""), INFINITY,   -INFINITY,   1e10f,
+                           -1e10f,        67108860.f, -67108864.f, -0.5f / 32};
+  for (int i = 0; i < 8; ++i) {
+    mx.at(5 + 7 * i, 3) = special[i];
+    my.at(40 + i, 4 + i) = special[i];
+    mx.at(60 + i, 10) = special[i], my.at(60 + i, 10) = special[(i + 3) % 8];
+  }
+  const auto sx = mx.cview().sub({1, 1, mw, mh}), sy = my.cview().sub({2, 0, mw, mh});
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = random_image<u8>(83, 67, ch, unsigned(27 + ch));
+    const auto sub = img.cview().sub({2, 1, 77, 63});
+    const ImageView<const u8> views[] = {img.cview(), sub, sub.flipped_vertically()};
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto v : views)
+          for (auto border : {Border::Constant, Border::Replicate, Border::Reflect101, Border::Wrap,
+                              Border::Reflect}) {
+            const RemapOptions o{Interpolation::Linear, border, {9, 99, 199, 250}};
+            Image<u8> a(mw, mh, ch), b(mw, mh, ch);
+            remap<u8>(v, a.view(), sx, sy, o);
+            vc::imgproc::detail::remap_reference<u8>(v, b.view(), sx, sy, o);
+            ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
+                << "ch " << ch << " w " << v.width() << " border " << int(border);
+          }
       });
     });
   }

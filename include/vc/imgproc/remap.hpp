@@ -25,4 +25,12 @@ template <class T>
 Image<T> remap(ImageView<const T> src, ImageView<const f32> map_x, ImageView<const f32> map_y,
                const RemapOptions& options = {});
 
+namespace detail {
+// The scalar reference of remap: positions by the scalar formula and every pixel through
+// the generic sampler; the SIMD bilinear u8 path is tested against it bit for bit.
+template <class T>
+void remap_reference(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map_x,
+                     ImageView<const f32> map_y, const RemapOptions& options = {});
+}  // namespace detail
+
 }  // namespace vc::imgproc

@@ -52,6 +52,12 @@ namespace detail {
 template <class T>
 void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
                            const WarpOptions& options = {});
+// The scalar reference of warp_perspective: every pixel's position by the scalar formula
+// and every pixel through the generic sampler; the SIMD bilinear u8 path is tested against
+// it bit for bit.
+template <class T>
+void warp_perspective_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                                const WarpOptions& options = {});
 }  // namespace detail
 
 }  // namespace vc::imgproc
