@@ -2,6 +2,8 @@
 // each operation on the same grey u8 picture, 1920×1080 and 4096×4096, at 1 and 2 threads
 // (vc::set_threads / cv::setNumThreads), median of several runs, both times and ours/peer.
 // RGB rows (bilateral, matchTemplate) run the 3-channel paths on the same picture in colour.
+// SAD matching (not in OpenCV) is timed against OpenCV's TM_SQDIFF; the Constant-border
+// bilateral against OpenCV's BORDER_CONSTANT (which lets the zero padding take part).
 // A program, not a test. Run alone on a quiet machine:
 //   imgproc2_bench [--quick] [--runs N] [--only SUBSTRING] [--size 1080|4096] [--threads 1|2]
 #include <algorithm>
@@ -164,8 +166,17 @@ int main(int argc, char** argv) {
         {"matchTemplate 24 sqdiff",
          [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::SqDiff); },
          [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_SQDIFF); }, slow},
-        {"bilateralFilter RGB 9,75",
-         [&] { (void)bilateral_filter(rgb.view(), 9, 75, 75); },
+        // Our SAD has no OpenCV counterpart: the peer is TM_SQDIFF (the nearest in cost), and
+        // our own sqdiff is the row above.
+        {"matchTemplate 24 SAD/cvsqd",
+         [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::Sad); },
+         [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_SQDIFF); }, slow},
+        // Constant border: ours drops the outside taps, OpenCV pads with zeros that take part
+        // (different results at the frame; the same work).
+        {"bilateralFilter 9 Constant",
+         [&] { (void)bilateral_filter(src.view(), 9, 75, 75, Border::Constant); },
+         [&] { cv::bilateralFilter(m, cdst, 9, 75, 75, cv::BORDER_CONSTANT); }, slow},
+        {"bilateralFilter RGB 9,75", [&] { (void)bilateral_filter(rgb.view(), 9, 75, 75); },
          [&] { cv::bilateralFilter(mrgb, cdst, 9, 75, 75); }, slow},
         {"matchTemplate RGB ccoeff_n",
          [&] { (void)match_template<u8>(rgb.view(), tpl3.view(), MatchMethod::CCoeffNormed); },

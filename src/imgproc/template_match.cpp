@@ -202,8 +202,11 @@ void finish_band(ImageView<const T> image, Index y0, Index y1, Index tw, Index t
 // the general path. Then it slides per-channel column sums of I and I² down the band and
 // window sums along each row (exact integers, equal to the integral-image differences) and
 // turns each accumulator row into scores.
+// SAD (sad): each channel's rows as plain u8 (the image rows themselves for one channel) and
+// the 16-bit SAD row kernel, the same int32 rows added in the same order as the general path.
 void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8>>& tplanes,
-                     Index tw, Index th, const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
+                     Index tw, Index th, const ScoreParams& p, bool raw_ccorr, bool sad,
+                     Image<f32>& out) {
   const Index w = image.width(), ow = out.width(), oh = out.height(), np = (tw + 1) / 2;
   const int ch = image.channels();
   std::vector<std::vector<std::int32_t>> tpairs(static_cast<std::size_t>(ch));
@@ -220,9 +223,30 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
   const Index grain = std::max<Index>(16, th);
   parallel_for(0, oh, grain, [&](Index y0, Index y1) {
     const Index rows_in = y1 - y0 + th - 1;
-    std::vector<std::int16_t> pairs(static_cast<std::size_t>(2 * w * rows_in));
     std::vector<double> acc(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
     std::vector<std::int32_t> cc(static_cast<std::size_t>(ow));
+    if (sad) {
+      std::vector<u8> band(ch == 1 ? 0 : static_cast<std::size_t>(w * rows_in));
+      std::vector<const u8*> rows(static_cast<std::size_t>(th));
+      for (int c = 0; c < ch; ++c) {
+        if (ch > 1)
+          for (Index r = 0; r < rows_in; ++r) {
+            const u8* src = image.row(y0 + r);
+            u8* q = band.data() + w * r;
+            for (Index x = 0; x < w; ++x) q[x] = src[x * ch + c];
+          }
+        for (Index y = y0; y < y1; ++y) {
+          for (Index j = 0; j < th; ++j)
+            rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
+          detail::sad_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
+          double* a = acc.data() + (y - y0) * ow;
+          for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
+        }
+      }
+      finish_band<u8, std::int64_t>(image, y0, y1, tw, th, p, true, acc, out);
+      return;
+    }
+    std::vector<std::int16_t> pairs(static_cast<std::size_t>(2 * w * rows_in));
     std::vector<const std::int16_t*> rows(static_cast<std::size_t>(th));
     for (int c = 0; c < ch; ++c) {
       for (Index r = 0; r < rows_in; ++r) {
@@ -249,8 +273,10 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
 // I² are slid in double down the band and along each row instead of read from integral
 // tables, so they can differ from the general path's by double rounding (about 1e-12 of the
 // sums), far below the f32 rounding of the score.
+// SAD (sad): the f32 SAD row kernel in place of Σ T·I, the scores the sums themselves.
 void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<f32>>& tplanes,
-                      Index tw, Index th, const ScoreParams& p, bool raw_ccorr, Image<f32>& out) {
+                      Index tw, Index th, const ScoreParams& p, bool raw_ccorr, bool sad,
+                      Image<f32>& out) {
   const Index w = image.width(), ow = out.width(), oh = out.height();
   const int ch = image.channels();
   const Index grain = std::max<Index>(16, th);
@@ -270,12 +296,16 @@ void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<
       for (Index y = y0; y < y1; ++y) {
         for (Index j = 0; j < th; ++j)
           rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
-        detail::ccorr_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
+        if (sad)
+          detail::sad_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
+        else
+          detail::ccorr_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow,
+                                  cc.data());
         double* a = acc.data() + (y - y0) * ow;
         for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
       }
     }
-    finish_band<f32, double>(image, y0, y1, tw, th, p, raw_ccorr, acc, out);
+    finish_band<f32, double>(image, y0, y1, tw, th, p, raw_ccorr || sad, acc, out);
   });
 }
 
@@ -333,13 +363,13 @@ Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> temp
     return out;
   }
   if constexpr (std::is_same_v<T, u8>) {
-    if (!use_fft && !sad && !planes) {
-      match_u8_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
+    if (!use_fft && !planes) {
+      match_u8_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, sad, out);
       return out;
     }
   } else {
-    if (!use_fft && !sad && !planes) {
-      match_f32_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
+    if (!use_fft && !planes) {
+      match_f32_direct(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, sad, out);
       return out;
     }
   }

@@ -5,15 +5,16 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
+
 #include "template_match_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <bool kSad>
-void RowsU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
-            std::int32_t* HWY_RESTRICT out) {
+void CcorrU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
+             std::int32_t* HWY_RESTRICT out) {
   const hn::ScalableTag<int32_t> di;
   const hn::Rebind<uint8_t, decltype(di)> d8;
   const Index L = Index(hn::Lanes(di));
@@ -26,13 +27,8 @@ void RowsU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
         const u8* r = rows[j] + i + x;
         const auto v0 = hn::PromoteTo(di, hn::LoadU(d8, r));
         const auto v1 = hn::PromoteTo(di, hn::LoadU(d8, r + L));
-        if constexpr (kSad) {
-          a0 = hn::Add(a0, hn::Abs(hn::Sub(v0, w)));
-          a1 = hn::Add(a1, hn::Abs(hn::Sub(v1, w)));
-        } else {
-          a0 = hn::Add(a0, hn::Mul(w, v0));
-          a1 = hn::Add(a1, hn::Mul(w, v1));
-        }
+        a0 = hn::Add(a0, hn::Mul(w, v0));
+        a1 = hn::Add(a1, hn::Mul(w, v1));
       }
     hn::StoreU(a0, di, out + x);
     hn::StoreU(a1, di, out + x + L);
@@ -40,10 +36,7 @@ void RowsU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
   if (x < n) {
     const u8* tail[4096];
     for (Index j = 0; j < th; ++j) tail[j] = rows[j] + x;
-    if constexpr (kSad)
-      sad_rows_reference(tail, t, tw, th, n - x, out + x);
-    else
-      ccorr_rows_reference(tail, t, tw, th, n - x, out + x);
+    ccorr_rows_reference(tail, t, tw, th, n - x, out + x);
   }
 }
 
@@ -129,12 +122,68 @@ void CcorrPairs(const std::int16_t* const* prows, const std::int32_t* tpairs, In
   }
 }
 
-void CcorrU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n, int32_t* out) {
-  RowsU8<false>(rows, t, tw, th, n, out);
+// SAD in 16-bit lanes, twice the positions per instruction of 32-bit lanes: each template
+// row's |I − t| (≤ 255) summed in int16 over chunks of at most 128 columns (≤ 32640), each
+// chunk's sum widened into the int32 totals. Two vectors of positions share each broadcast
+// template value. Exact integers, so the reference's value.
+void SadU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n,
+           std::int32_t* HWY_RESTRICT out) {
+  Index x = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<int16_t> d16;
+  const hn::Rebind<uint8_t, decltype(d16)> d8;
+  const hn::Half<decltype(d16)> dh;
+  const hn::Rebind<int32_t, decltype(dh)> d32;
+  const Index L = Index(hn::Lanes(d16)), H = Index(hn::Lanes(d32));
+  using V16 = hn::Vec<decltype(d16)>;
+  using V32 = hn::Vec<decltype(d32)>;
+  const auto widen_into = [&](V16 acc, V32& lo, V32& hi) {
+    lo = hn::Add(lo, hn::PromoteTo(d32, hn::LowerHalf(dh, acc)));
+    hi = hn::Add(hi, hn::PromoteTo(d32, hn::UpperHalf(dh, acc)));
+  };
+  const auto absdiff = [&](const u8* p, V16 w) {
+    return hn::Abs(hn::Sub(hn::PromoteTo(d16, hn::LoadU(d8, p)), w));
+  };
+  for (; x + 2 * L <= n; x += 2 * L) {
+    V32 lo0 = hn::Zero(d32), hi0 = lo0, lo1 = lo0, hi1 = lo0;
+    for (Index j = 0; j < th; ++j)
+      for (Index i0 = 0; i0 < tw; i0 += 128) {
+        const u8* HWY_RESTRICT r = rows[j] + x;
+        const u8* HWY_RESTRICT tj = t + j * tw;
+        V16 acc0 = hn::Zero(d16), acc1 = acc0;
+        for (Index i = i0; i < std::min(tw, i0 + 128); ++i) {
+          const auto w = hn::Set(d16, int16_t(tj[i]));
+          acc0 = hn::Add(acc0, absdiff(r + i, w));
+          acc1 = hn::Add(acc1, absdiff(r + i + L, w));
+        }
+        widen_into(acc0, lo0, hi0);
+        widen_into(acc1, lo1, hi1);
+      }
+    hn::StoreU(lo0, d32, out + x);
+    hn::StoreU(hi0, d32, out + x + H);
+    hn::StoreU(lo1, d32, out + x + L);
+    hn::StoreU(hi1, d32, out + x + L + H);
+  }
+  for (; x + L <= n; x += L) {
+    V32 lo = hn::Zero(d32), hi = lo;
+    for (Index j = 0; j < th; ++j)
+      for (Index i0 = 0; i0 < tw; i0 += 128) {
+        V16 acc = hn::Zero(d16);
+        for (Index i = i0; i < std::min(tw, i0 + 128); ++i)
+          acc = hn::Add(acc, absdiff(rows[j] + x + i, hn::Set(d16, int16_t(t[j * tw + i]))));
+        widen_into(acc, lo, hi);
+      }
+    hn::StoreU(lo, d32, out + x);
+    hn::StoreU(hi, d32, out + x + H);
+  }
+#endif
+  if (x < n) {
+    const u8* tail[4096];
+    for (Index j = 0; j < th; ++j) tail[j] = rows[j] + x;
+    sad_rows_reference(tail, t, tw, th, n - x, out + x);
+  }
 }
-void SadU8(const u8* const* rows, const u8* t, Index tw, Index th, Index n, int32_t* out) {
-  RowsU8<true>(rows, t, tw, th, n, out);
-}
+
 void CcorrF32(const f32* const* rows, const f32* t, Index tw, Index th, Index n, f32* out) {
   RowsF32<false>(rows, t, tw, th, n, out);
 }

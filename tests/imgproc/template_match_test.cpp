@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../support/hwy_targets.hpp"
 #include "filter_test_util.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/integral.hpp"
@@ -232,21 +233,62 @@ TEST(MatchTemplate, F32RowKernelsEqualOrderedSum) {
   }
 }
 
-TEST(MatchTemplate, SadDefinition) {
-  Image<u8> img = random_image<u8>(30, 20, 1, 26);
-  Image<u8> tpl = cut(img, 3, 4, 5, 6);
-  Image<f32> s = match_template<u8>(img.view(), tpl.view(), MatchMethod::Sad);
-  for (Index y = 0; y < s.height(); ++y)
-    for (Index x = 0; x < s.width(); ++x) {
-      int sum = 0;
-      for (Index j = 0; j < 6; ++j)
-        for (Index i = 0; i < 5; ++i)
-          sum += std::abs(int(img.at(x + i, y + j)) - int(tpl.at(i, j)));
-      EXPECT_EQ(s.at(x, y), float(sum));
+// SAD per band of output rows (u8: 16-bit lanes, column chunks of at most 128; f32: the f32
+// row kernel) against the general path (planes, image-sized accumulator): the same sums in
+// the same order, so the same scores bit for bit, u8 and f32, 1-4 channels, odd widths, a
+// sub-view with an inner stride, a template wider than one 128-column chunk, every Highway
+// target, 1 and 2 threads.
+TEST(MatchTemplate, SadBandedEqualsReference) {
+  vc::test::for_each_target([] {
+    for (int ch : {1, 2, 3, 4}) {
+      Image<u8> big = random_image<u8>(181, 61, ch, 70u + unsigned(ch));
+      ImageView<const u8> img = big.view().sub({3, 2, 173, 55});
+      Image<f32> bigf = random_image<f32>(101, 47, ch, 80u + unsigned(ch), 0.0, 1.0);
+      ImageView<const f32> imgf = bigf.view().sub({2, 1, 97, 43});
+      for (auto [tw, th] : {std::pair{9, 7}, {133, 4}}) {
+        const Image<u8> tpl = cut(img, 5, 20, tw, th);
+        const Image<f32> r8 = match_template_reference<u8>(img, tpl.view(), MatchMethod::Sad);
+        const Image<f32> tplf = cut(imgf, 3, 9, std::min<Index>(tw, 40), th);
+        const Image<f32> rf = match_template_reference<f32>(imgf, tplf.view(), MatchMethod::Sad);
+        for (int t : {1, 2}) {
+          set_threads(t);
+          const Image<f32> f8 = match_template<u8>(img, tpl.view(), MatchMethod::Sad);
+          EXPECT_TRUE(vc::test::same_pixels<f32>(r8.view(), f8.view()))
+              << "u8 ch " << ch << " tw " << tw << " t " << t;
+          const Image<f32> ff = match_template<f32>(imgf, tplf.view(), MatchMethod::Sad);
+          EXPECT_TRUE(vc::test::same_pixels<f32>(rf.view(), ff.view()))
+              << "f32 ch " << ch << " tw " << tw << " t " << t;
+        }
+      }
     }
-  EXPECT_EQ(min_max_loc(s.view()).min.score, 0.f);
-  EXPECT_EQ(min_max_loc(s.view()).min.x, 3);
-  EXPECT_EQ(min_max_loc(s.view()).min.y, 4);
+  });
+  set_threads(0);
+}
+
+// SAD is Σ |I − T| over the window and the channels, exactly (integers): on every Highway
+// target, at widths reaching the SIMD loop and its tail, and with a template wider than one
+// 128-column chunk of the 16-bit kernel; the template's own place scores 0.
+TEST(MatchTemplate, SadDefinition) {
+  vc::test::for_each_target([] {
+    for (int ch : {1, 3})
+      for (auto [tw, th] : {std::pair{5, 6}, {140, 3}}) {
+        Image<u8> img = random_image<u8>(230, 20, ch, 26);
+        Image<u8> tpl = cut(img, 3, 4, tw, th);
+        Image<f32> s = match_template<u8>(img.view(), tpl.view(), MatchMethod::Sad);
+        for (Index y = 0; y < s.height(); ++y)
+          for (Index x = 0; x < s.width(); ++x) {
+            int sum = 0;
+            for (Index j = 0; j < th; ++j)
+              for (Index i = 0; i < tw; ++i)
+                for (int c = 0; c < ch; ++c)
+                  sum += std::abs(int(img.at(x + i, y + j, c)) - int(tpl.at(i, j, c)));
+            ASSERT_EQ(s.at(x, y), float(sum)) << x << " " << y << " ch " << ch << " tw " << tw;
+          }
+        EXPECT_EQ(min_max_loc(s.view()).min.score, 0.f);
+        EXPECT_EQ(min_max_loc(s.view()).min.x, 3);
+        EXPECT_EQ(min_max_loc(s.view()).min.y, 4);
+      }
+  });
 }
 
 TEST(MatchTemplate, BestMatchesSuppressesNeighbours) {
