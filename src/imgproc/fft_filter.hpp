@@ -21,6 +21,12 @@ struct FftCorrelator {
   FftCorrelator(const float* weights, Index kw, Index kh, Index ax, Index ay);
   template <class Sample, class Sink>
   void run(Index out_w, Index out_h, int channels, const Sample& sample, const Sink& sink) const;
+  // One tile of run(), on the calling thread: the outputs [x0, x0 + tile − kw + 1) ×
+  // [y0, y0 + tile − kh + 1) (clipped to out_w × out_h) of channel c; buf is scratch. run()
+  // places tiles at multiples of those sizes, so a caller doing the same gets the same values.
+  template <class Sample, class Sink>
+  void run_tile(Index x0, Index y0, Index out_w, Index out_h, int c, std::vector<Complex>& buf,
+                const Sample& sample, const Sink& sink) const;
 };
 
 template <PixelType S, PixelType D>

@@ -23,31 +23,39 @@ inline FftCorrelator::FftCorrelator(const float* weights, Index kw_, Index kh_, 
 }
 
 template <class Sample, class Sink>
+void FftCorrelator::run_tile(Index x0, Index y0, Index out_w, Index out_h, int c,
+                             std::vector<Complex>& buf, const Sample& sample,
+                             const Sink& sink) const {
+  const Index bx = tile - kw + 1, by = tile - kh + 1;  // valid outputs per tile
+  buf.resize(static_cast<std::size_t>(tile * tile));
+  // Tile sample (u, v) is source (x0 + u - ax, y0 + v - ay); beyond the needed part, 0.
+  const Index need_w = std::min(tile, out_w - x0 + kw - 1);
+  const Index need_h = std::min(tile, out_h - y0 + kh - 1);
+  std::fill(buf.begin(), buf.end(), Complex(0));
+  for (Index v = 0; v < need_h; ++v)
+    for (Index u = 0; u < need_w; ++u)
+      buf[std::size_t(v * tile + u)] = sample(c, x0 + u - ax, y0 + v - ay);
+  fft_2d(buf, tile, tile, false);
+  for (std::size_t i = 0; i < buf.size(); ++i) buf[i] *= spectrum[i];
+  fft_2d(buf, tile, tile, true);
+  const double inv = 1.0 / double(tile * tile);
+  const Index w = std::min(bx, out_w - x0), h = std::min(by, out_h - y0);
+  for (Index v = 0; v < h; ++v)
+    for (Index u = 0; u < w; ++u)
+      sink(c, x0 + u, y0 + v, buf[std::size_t(v * tile + u)].real() * inv);
+}
+
+template <class Sample, class Sink>
 void FftCorrelator::run(Index out_w, Index out_h, int channels, const Sample& sample,
                         const Sink& sink) const {
   const Index bx = tile - kw + 1, by = tile - kh + 1;  // valid outputs per tile
   const Index tiles_x = (out_w + bx - 1) / bx, tiles_y = (out_h + by - 1) / by;
-  const double inv = 1.0 / double(tile * tile);
   parallel_for(0, tiles_x * tiles_y * channels, 1, [&](Index t0, Index t1) {
-    std::vector<Complex> buf(static_cast<std::size_t>(tile * tile));
+    std::vector<Complex> buf;
     for (Index t = t0; t < t1; ++t) {
       const int c = int(t % channels);
       const Index tx = (t / channels) % tiles_x, ty = (t / channels) / tiles_x;
-      const Index x0 = tx * bx, y0 = ty * by;
-      // Tile sample (u, v) is source (x0 + u - ax, y0 + v - ay); beyond the needed part, 0.
-      const Index need_w = std::min(tile, out_w - x0 + kw - 1);
-      const Index need_h = std::min(tile, out_h - y0 + kh - 1);
-      std::fill(buf.begin(), buf.end(), Complex(0));
-      for (Index v = 0; v < need_h; ++v)
-        for (Index u = 0; u < need_w; ++u)
-          buf[std::size_t(v * tile + u)] = sample(c, x0 + u - ax, y0 + v - ay);
-      fft_2d(buf, tile, tile, false);
-      for (std::size_t i = 0; i < buf.size(); ++i) buf[i] *= spectrum[i];
-      fft_2d(buf, tile, tile, true);
-      const Index w = std::min(bx, out_w - x0), h = std::min(by, out_h - y0);
-      for (Index v = 0; v < h; ++v)
-        for (Index u = 0; u < w; ++u)
-          sink(c, x0 + u, y0 + v, buf[std::size_t(v * tile + u)].real() * inv);
+      run_tile(tx * bx, ty * by, out_w, out_h, c, buf, sample, sink);
     }
   });
 }

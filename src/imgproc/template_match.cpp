@@ -309,6 +309,40 @@ void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<
   });
 }
 
+// The FFT path per band of output rows, one tile row high, any channel count: for each
+// channel in turn the band's tiles (placed as FftCorrelator::run places them, so the same
+// values as the general path's) add Σ T·I into a band accumulator, read straight from the
+// image; then finish_band turns it into scores (u8: exact window sums, so the general path's
+// scores bit for bit; f32: window sums slid in double, as match_f32_direct).
+template <PixelType T, class Sum>
+void match_fft_banded(ImageView<const T> image, const std::vector<std::vector<T>>& tplanes,
+                      Index tw, Index th, const ScoreParams& p, bool raw, Image<f32>& out) {
+  const Index ow = out.width(), oh = out.height();
+  const int ch = image.channels();
+  std::vector<detail::FftCorrelator> fc;
+  for (int c = 0; c < ch; ++c) {
+    const std::vector<float> weights(tplanes[std::size_t(c)].begin(),
+                                     tplanes[std::size_t(c)].end());
+    fc.emplace_back(weights.data(), tw, th, 0, 0);
+  }
+  const Index bx = fc[0].tile - tw + 1, by = fc[0].tile - th + 1;
+  parallel_for(0, (oh + by - 1) / by, 1, [&](Index b0, Index b1) {
+    std::vector<Complex> buf;
+    std::vector<double> acc;
+    for (Index b = b0; b < b1; ++b) {
+      const Index y0 = b * by, y1 = std::min(oh, y0 + by);
+      acc.assign(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
+      for (int c = 0; c < ch; ++c)
+        for (Index x0 = 0; x0 < ow; x0 += bx)
+          fc[std::size_t(c)].run_tile(
+              x0, y0, ow, oh, c, buf,
+              [&](int cc, Index x, Index y) -> double { return double(image.at(x, y, cc)); },
+              [&](int, Index x, Index y, double v) { acc[std::size_t((y - y0) * ow + x)] += v; });
+      finish_band<T, Sum>(image, y0, y1, tw, th, p, raw, acc, out);
+    }
+  });
+}
+
 // planes: always the general path (whole planes, an image-sized accumulator, integral tables).
 template <PixelType T>
 Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> templ, MatchMethod m,
@@ -360,6 +394,11 @@ Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> temp
   Image<f32> out(ow, oh, 1);
   if (m == MatchMethod::CCoeffNormed && tvar < DBL_EPSILON) {
     fill(out.view(), 1.0);
+    return out;
+  }
+  if (use_fft && !planes) {
+    using Sum = std::conditional_t<std::is_same_v<T, u8>, std::int64_t, double>;
+    match_fft_banded<T, Sum>(image, tplanes, tw, th, sp, m == MatchMethod::CCorr, out);
     return out;
   }
   if constexpr (std::is_same_v<T, u8>) {

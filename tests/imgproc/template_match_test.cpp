@@ -6,6 +6,7 @@
 
 #include "../support/hwy_targets.hpp"
 #include "filter_test_util.hpp"
+#include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/integral.hpp"
 
@@ -231,6 +232,46 @@ TEST(MatchTemplate, F32RowKernelsEqualOrderedSum) {
         }
     }
   }
+}
+
+// The FFT path per band of output rows (one tile row each, read straight from the image)
+// against the general path (planes, an image-sized accumulator, integral tables): the same
+// tiles give the same Σ T·I, so u8 scores are equal bit for bit (exact window sums); f32
+// window sums are slid in double, within 1e-6 as F32BandedMatchesReference says. Several
+// bands and tiles across, 1-3 channels, a sub-view, every method, 1 and 2 threads.
+TEST(MatchTemplate, FftBandedEqualsReference) {
+  for (int ch : {1, 3}) {
+    Image<u8> big = random_image<u8>(211, 181, ch, 90u + unsigned(ch));
+    ImageView<const u8> img = big.view().sub({3, 2, 203, 175});
+    const Image<u8> tpl = cut(img, 40, 30, 33, 31);  // tile 128: bands of 98 rows
+    Image<f32> bigf(211, 181, ch);
+    convert<u8, f32>(big.view(), bigf.view(), 1.f / 255);
+    ImageView<const f32> imgf = bigf.view().sub({3, 2, 203, 175});
+    const Image<f32> tplf = cut(imgf, 40, 30, 33, 31);
+    for (MatchMethod m : kOpenCvMethods) {
+      const Image<f32> ref = match_template_reference<u8>(img, tpl.view(), m, MatchPath::Fft);
+      const Image<f32> reff = match_template_reference<f32>(imgf, tplf.view(), m, MatchPath::Fft);
+      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+                          m == MatchMethod::CCoeffNormed;
+      double maxabs = 0;
+      for (Index y = 0; y < reff.height(); ++y)
+        for (Index x = 0; x < reff.width(); ++x)
+          maxabs = std::max(maxabs, std::abs(double(reff.at(x, y))));
+      for (int t : {1, 2}) {
+        set_threads(t);
+        const Image<f32> fast = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
+        EXPECT_TRUE(vc::test::same_pixels<f32>(ref.view(), fast.view()))
+            << "ch " << ch << " method " << int(m) << " t " << t;
+        const Image<f32> fastf = match_template<f32>(imgf, tplf.view(), m, MatchPath::Fft);
+        double worst = 0;
+        for (Index y = 0; y < reff.height(); ++y)
+          for (Index x = 0; x < reff.width(); ++x)
+            worst = std::max(worst, std::abs(double(fastf.at(x, y)) - double(reff.at(x, y))));
+        EXPECT_LE(worst, normed ? 1e-6 : 1e-6 * maxabs) << "f32 ch " << ch << " method " << int(m);
+      }
+    }
+  }
+  set_threads(0);
 }
 
 // SAD per band of output rows (u8: 16-bit lanes, column chunks of at most 128; f32: the f32
