@@ -196,6 +196,34 @@ void finish_band(ImageView<const T> image, Index y0, Index y1, Index tw, Index t
   }
 }
 
+// Adds one row kernel's output for output rows [y0, y1) into the band accumulator, channel
+// by channel in order: kernel(rows, c, out) gets the th rows of channel c's plane (the image
+// rows themselves for one channel, band-local copies for several) and writes ow sums of A.
+template <PixelType T, class A, class RowKernel>
+void accumulate_band_planes(ImageView<const T> image, Index y0, Index y1, Index th, Index ow,
+                            const RowKernel& kernel, std::vector<double>& acc) {
+  const Index w = image.width(), rows_in = y1 - y0 + th - 1;
+  const int ch = image.channels();
+  std::vector<T> band(ch == 1 ? 0 : static_cast<std::size_t>(w * rows_in));
+  std::vector<A> cc(static_cast<std::size_t>(ow));
+  std::vector<const T*> rows(static_cast<std::size_t>(th));
+  for (int c = 0; c < ch; ++c) {
+    if (ch > 1)
+      for (Index r = 0; r < rows_in; ++r) {
+        const T* src = image.row(y0 + r);
+        T* q = band.data() + w * r;
+        for (Index x = 0; x < w; ++x) q[x] = src[x * ch + c];
+      }
+    for (Index y = y0; y < y1; ++y) {
+      for (Index j = 0; j < th; ++j)
+        rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
+      kernel(rows.data(), c, cc.data());
+      double* a = acc.data() + (y - y0) * ow;
+      for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
+    }
+  }
+}
+
 // u8, direct, any channel count: everything per band of output rows, nothing image-sized but
 // the output. For each channel in turn the band builds the 16-bit pixel pairs of its rows and
 // adds each row of Σ T·I (exact int32) into a band accumulator in double, in channel order as
@@ -226,23 +254,12 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
     std::vector<double> acc(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
     std::vector<std::int32_t> cc(static_cast<std::size_t>(ow));
     if (sad) {
-      std::vector<u8> band(ch == 1 ? 0 : static_cast<std::size_t>(w * rows_in));
-      std::vector<const u8*> rows(static_cast<std::size_t>(th));
-      for (int c = 0; c < ch; ++c) {
-        if (ch > 1)
-          for (Index r = 0; r < rows_in; ++r) {
-            const u8* src = image.row(y0 + r);
-            u8* q = band.data() + w * r;
-            for (Index x = 0; x < w; ++x) q[x] = src[x * ch + c];
-          }
-        for (Index y = y0; y < y1; ++y) {
-          for (Index j = 0; j < th; ++j)
-            rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
-          detail::sad_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
-          double* a = acc.data() + (y - y0) * ow;
-          for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
-        }
-      }
+      accumulate_band_planes<u8, std::int32_t>(
+          image, y0, y1, th, ow,
+          [&](const u8* const* rows, int c, std::int32_t* sums) {
+            detail::sad_rows_simd(rows, tplanes[std::size_t(c)].data(), tw, th, ow, sums);
+          },
+          acc);
       finish_band<u8, std::int64_t>(image, y0, y1, tw, th, p, true, acc, out);
       return;
     }
@@ -277,34 +294,19 @@ void match_u8_direct(ImageView<const u8> image, const std::vector<std::vector<u8
 void match_f32_direct(ImageView<const f32> image, const std::vector<std::vector<f32>>& tplanes,
                       Index tw, Index th, const ScoreParams& p, bool raw_ccorr, bool sad,
                       Image<f32>& out) {
-  const Index w = image.width(), ow = out.width(), oh = out.height();
-  const int ch = image.channels();
+  const Index ow = out.width(), oh = out.height();
   const Index grain = std::max<Index>(16, th);
   parallel_for(0, oh, grain, [&](Index y0, Index y1) {
-    const Index rows_in = y1 - y0 + th - 1;
-    std::vector<f32> band(ch == 1 ? 0 : static_cast<std::size_t>(w * rows_in));
     std::vector<double> acc(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
-    std::vector<f32> cc(static_cast<std::size_t>(ow));
-    std::vector<const f32*> rows(static_cast<std::size_t>(th));
-    for (int c = 0; c < ch; ++c) {
-      if (ch > 1)
-        for (Index r = 0; r < rows_in; ++r) {
-          const f32* src = image.row(y0 + r);
-          f32* q = band.data() + w * r;
-          for (Index x = 0; x < w; ++x) q[x] = src[x * ch + c];
-        }
-      for (Index y = y0; y < y1; ++y) {
-        for (Index j = 0; j < th; ++j)
-          rows[std::size_t(j)] = ch == 1 ? image.row(y + j) : band.data() + w * (y - y0 + j);
-        if (sad)
-          detail::sad_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow, cc.data());
-        else
-          detail::ccorr_rows_simd(rows.data(), tplanes[std::size_t(c)].data(), tw, th, ow,
-                                  cc.data());
-        double* a = acc.data() + (y - y0) * ow;
-        for (Index x = 0; x < ow; ++x) a[x] += double(cc[std::size_t(x)]);
-      }
-    }
+    accumulate_band_planes<f32, f32>(
+        image, y0, y1, th, ow,
+        [&](const f32* const* rows, int c, f32* sums) {
+          if (sad)
+            detail::sad_rows_simd(rows, tplanes[std::size_t(c)].data(), tw, th, ow, sums);
+          else
+            detail::ccorr_rows_simd(rows, tplanes[std::size_t(c)].data(), tw, th, ow, sums);
+        },
+        acc);
     finish_band<f32, double>(image, y0, y1, tw, th, p, raw_ccorr || sad, acc, out);
   });
 }
