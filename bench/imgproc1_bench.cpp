@@ -4,7 +4,7 @@
 // the ratio ours/OpenCV (< 1: we are faster); for point operations also our GB/s (bytes
 // read + written) and that as % of the STREAM copy. The 4096² image (16 MiB in, 16 MiB out)
 // partly stays in the last-level cache between runs, so those can pass 100 %; the
-// "copy (memcpy)" row of each size is the same bytes through memcpy, for comparison.
+// "copy" row of each size is the same bytes copied row by row, for comparison.
 //   imgproc1_bench [--runs N] [--filter SUBSTRING]
 #include <algorithm>
 #include <chrono>
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/clahe.hpp"
 #include "vc/imgproc/colour.hpp"
@@ -144,11 +145,7 @@ int main(int argc, char** argv) {
       cv::LUT(s, cv::Mat(1, 256, CV_8U, t), d);
     };
     std::vector<Case> cases = {
-        {"copy (memcpy)",
-         [&] {
-           for (Index y = 0; y < sz.h; ++y)
-             std::memcpy(dst.row(y), src.cview().row(y), std::size_t(sz.w * sz.ch));
-         },
+        {"copy (vc::copy; cv: copyTo)", [&] { copy<u8>(src.cview(), dst.view()); },
          [&] { s.copyTo(d); }, px_bytes},
         {"lut (table look-up)",
          [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); },

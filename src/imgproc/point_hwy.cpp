@@ -152,6 +152,70 @@ void AdaptiveCompareU8(const u8* s, const u8* m, u8* d, Index n, int delta, bool
   for (; i < n; ++i) d[i] = adaptive_compare_u8_value(s[i], m[i], delta, binary, on);
 }
 
+// Blocks of three vectors (3 × lanes elements, a multiple of 1..4 since lanes is a multiple
+// of 4 on every SIMD target): element k of a block is channel k mod ch, as in the row. The
+// vector minima and maxima run over all rows and are folded into channels once.
+template <class T>
+void MinMaxRows(const T* s, Index stride_bytes, Index rows, Index n, int ch, T* lo, T* hi) {
+  auto row = [&](Index y) {
+    return reinterpret_cast<const T*>(reinterpret_cast<const char*>(s) + y * stride_bytes);
+  };
+  Index vectors_end = 0;  // where each row's whole vectors end
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<T> dt;
+  const Index lanes = Index(hn::Lanes(dt));
+  const Index blocks_end = n / (3 * lanes) * (3 * lanes);
+  vectors_end = n / lanes * lanes;
+  if (vectors_end > 0) {
+    auto l0 = hn::Set(dt, hwy::LimitsMax<T>()), l1 = l0, l2 = l0;
+    auto h0 = hn::Zero(dt), h1 = h0, h2 = h0;
+    for (Index y = 0; y < rows; ++y) {
+      const T* r = row(y);
+      for (Index i = 0; i < blocks_end; i += 3 * lanes) {
+        const auto a = hn::LoadU(dt, r + i), b = hn::LoadU(dt, r + i + lanes),
+                   c = hn::LoadU(dt, r + i + 2 * lanes);
+        l0 = hn::Min(l0, a), l1 = hn::Min(l1, b), l2 = hn::Min(l2, c);
+        h0 = hn::Max(h0, a), h1 = hn::Max(h1, b), h2 = hn::Max(h2, c);
+      }
+      // Up to two more vectors: the first and second of a block.
+      if (blocks_end < vectors_end) {
+        const auto a = hn::LoadU(dt, r + blocks_end);
+        l0 = hn::Min(l0, a), h0 = hn::Max(h0, a);
+      }
+      if (blocks_end + lanes < vectors_end) {
+        const auto b = hn::LoadU(dt, r + blocks_end + lanes);
+        l1 = hn::Min(l1, b), h1 = hn::Max(h1, b);
+      }
+    }
+    HWY_ALIGN T l[3 * HWY_MAX_BYTES / sizeof(T)], h[3 * HWY_MAX_BYTES / sizeof(T)];
+    hn::Store(l0, dt, l), hn::Store(l1, dt, l + lanes), hn::Store(l2, dt, l + 2 * lanes);
+    hn::Store(h0, dt, h), hn::Store(h1, dt, h + lanes), hn::Store(h2, dt, h + 2 * lanes);
+    for (Index k = 0; k < 3 * lanes; ++k) {
+      const Index c = k % ch;
+      lo[c] = std::min(lo[c], l[k]);
+      hi[c] = std::max(hi[c], h[k]);
+    }
+  }
+#endif
+  // The rest of each row.
+  const int c0 = int(vectors_end % ch);
+  for (Index y = 0; y < rows; ++y) {
+    const T* r = row(y);
+    int c = c0;
+    for (Index i = vectors_end; i < n; ++i) {
+      lo[c] = std::min(lo[c], r[i]);
+      hi[c] = std::max(hi[c], r[i]);
+      if (++c == ch) c = 0;
+    }
+  }
+}
+void MinMaxU8(const u8* s, Index stride_bytes, Index rows, Index n, int ch, u8* lo, u8* hi) {
+  MinMaxRows<u8>(s, stride_bytes, rows, n, ch, lo, hi);
+}
+void MinMaxU16(const u16* s, Index stride_bytes, Index rows, Index n, int ch, u16* lo, u16* hi) {
+  MinMaxRows<u16>(s, stride_bytes, rows, n, ch, lo, hi);
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -164,6 +228,8 @@ HWY_EXPORT(ThresholdU8);
 HWY_EXPORT(ThresholdU16);
 HWY_EXPORT(ThresholdF32);
 HWY_EXPORT(AdaptiveCompareU8);
+HWY_EXPORT(MinMaxU8);
+HWY_EXPORT(MinMaxU16);
 
 u8 scale_add_u8_value(u8 v, float gain, float bias) {
   float t = float(v) * gain;
@@ -189,6 +255,12 @@ void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
 }
 void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
   HWY_DYNAMIC_DISPATCH(ThresholdF32)(s, d, n, t, mx, mode);
+}
+void min_max_rows(const u8* s, Index stride_bytes, Index rows, Index n, int ch, u8* lo, u8* hi) {
+  HWY_DYNAMIC_DISPATCH(MinMaxU8)(s, stride_bytes, rows, n, ch, lo, hi);
+}
+void min_max_rows(const u16* s, Index stride_bytes, Index rows, Index n, int ch, u16* lo, u16* hi) {
+  HWY_DYNAMIC_DISPATCH(MinMaxU16)(s, stride_bytes, rows, n, ch, lo, hi);
 }
 void adaptive_compare_u8_row(const u8* s, const u8* m, u8* d, Index n, int delta, bool binary,
                              u8 on) {

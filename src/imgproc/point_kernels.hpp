@@ -26,6 +26,12 @@ void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 max_value, int 
 // f32: v > t as a float compare (NaN is never above); truncate writes max(t, 0).
 void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 max_value, int mode);
 
+// Per channel minimum and maximum of `rows` rows of n elements (row y at s + y ·
+// stride_bytes, any sign), ch channels (1..4, each row starts at channel 0):
+// lo[c] = min(lo[c], every element of channel c), hi[c] likewise.
+void min_max_rows(const u8* s, Index stride_bytes, Index rows, Index n, int ch, u8* lo, u8* hi);
+void min_max_rows(const u16* s, Index stride_bytes, Index rows, Index n, int ch, u16* lo, u16* hi);
+
 // The compare of adaptive_threshold against its local mean m: above = s - m > -delta;
 // d = above ? on : 0 (binary) or above ? 0 : on (inverse). Any int delta. d may be m.
 void adaptive_compare_u8_row(const u8* s, const u8* m, u8* d, Index n, int delta, bool binary,

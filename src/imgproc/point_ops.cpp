@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <mutex>
 #include <vector>
 
 #include "checks.hpp"
@@ -71,6 +73,28 @@ double channel_percentile(ImageView<const f32> src, int c, double q, bool from_t
   std::size_t k = std::min(v.size() - 1, std::size_t(std::floor(need)));
   return from_top ? v[v.size() - 1 - k] : v[k];
 }
+// The smallest and largest value of each channel (integer types): for a min–max stretch one
+// pass of SIMD compares (point_hwy.cpp) instead of a histogram. Rows are split over threads
+// and the per-chunk results merged (min and max do not depend on the order).
+template <class T>
+void channel_min_max(ImageView<const T> src, double* lo, double* hi) {
+  const int ch = src.channels();
+  const Index n = src.row_elements();
+  T glo[4], ghi[4];
+  std::fill_n(glo, 4, std::numeric_limits<T>::max());
+  std::fill_n(ghi, 4, T(0));
+  std::mutex merge;
+  parallel_rows(src.height(), n, [&](Index y0, Index y1) {
+    T l[4], h[4];
+    std::fill_n(l, 4, std::numeric_limits<T>::max());
+    std::fill_n(h, 4, T(0));
+    detail::min_max_rows(src.row(y0), src.stride_bytes(), y1 - y0, n, ch, l, h);
+    const std::lock_guard<std::mutex> lock(merge);
+    for (int c = 0; c < ch; ++c) glo[c] = std::min(glo[c], l[c]), ghi[c] = std::max(ghi[c], h[c]);
+  });
+  for (int c = 0; c < ch; ++c) lo[c] = double(glo[c]), hi[c] = double(ghi[c]);
+}
+
 double histogram_percentile(const std::vector<std::uint64_t>& counts, double total, double q,
                             bool from_top) {
   const double need = q * total;
@@ -190,6 +214,9 @@ void stretch(ImageView<const T> src, ImageView<T> dst, double percentile) {
       lo[c] = channel_percentile(src, c, percentile / 100, false);
       hi[c] = channel_percentile(src, c, percentile / 100, true);
     }
+  } else if (percentile == 0) {
+    // The 0 % limits are the minimum and the maximum.
+    channel_min_max(src, lo, hi);
   } else {
     // One bin per value: the exact counts, from the threaded SIMD histogram.
     const Histogram h = histogram<T>(src, int(kMax<T>) + 1);

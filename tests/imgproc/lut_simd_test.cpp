@@ -164,19 +164,28 @@ Image<T> stretch_by_definition(ImageView<const T> src, double percentile) {
 TEST(LutSimd, StretchEqualsDefinitionOnEveryTarget) {
   std::vector<Image<u8>> u8s;
   std::vector<Image<u16>> u16s;
-  for (int ch = 1; ch <= 4; ++ch) {
-    // Values in a band, so the limits are inside the range and the stretch does something.
-    auto a = random_image<u8>(131, 17, ch, unsigned(40 + ch));
-    for (Index y = 0; y < a.height(); ++y)
-      for (Index i = 0; i < a.row_elements(); ++i) a.row(y)[i] = u8(60 + a.row(y)[i] / 3);
-    u8s.push_back(std::move(a));
-    u16s.push_back(random_image<u16>(67, 11, ch, unsigned(50 + ch)));
-  }
+  for (int ch = 1; ch <= 4; ++ch)
+    for (Index w : {29, 110, 131})
+      for (int k = 0; k < 4; ++k) {
+        // Values in a band, so the limits are inside the range and the stretch does
+        // something; each channel's minimum and maximum once, at places that move between
+        // the SIMD blocks, the single vectors after them and the scalar end of a row.
+        auto a = random_image<u8>(w, 17, ch, unsigned(40 + ch + 7 * k + w));
+        for (Index y = 0; y < a.height(); ++y)
+          for (Index i = 0; i < a.row_elements(); ++i) a.row(y)[i] = u8(60 + a.row(y)[i] / 3);
+        const Index at[] = {0, w / 2, w * 2 / 3 + 1, w - 1};
+        for (int c = 0; c < ch; ++c) {
+          a.at(at[(k + c) % 4], (3 * k + c) % 17, c) = u8(20 + c);
+          a.at(at[(k + c + 1) % 4], (5 * k + c + 1) % 17, c) = u8(200 - c);
+        }
+        u8s.push_back(std::move(a));
+      }
+  for (int ch = 1; ch <= 4; ++ch) u16s.push_back(random_image<u16>(67, 11, ch, unsigned(50 + ch)));
   for_each_target([&] {
     for_each_thread_count([&] {
-      for (double p : {0.0, 1.0, 5.0, 25.7}) {
+      for (double p : {0.0, 5.0, 25.7}) {
         for (const auto& img : u8s) {
-          for (auto v : {img.cview(), img.cview().sub({3, 1, 101, 15})}) {
+          for (auto v : {img.cview(), img.cview().sub({3, 1, img.width() - 5, 15})}) {
             EXPECT_TRUE(
                 same_pixels<u8>(stretch<u8>(v, p).cview(), stretch_by_definition<u8>(v, p).cview()))
                 << v.channels() << " channels, " << p << " %";
