@@ -227,6 +227,12 @@ struct TexProgram {
     c = sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
     return true;
   }
+  // The same for a whole quad: its four texels filtered at once.
+  unsigned fragment_quad(QuadContext<Varyings>& ctx, const Uniforms& u, Vec4 (&c)[4]) const {
+    const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
+    sample_quad(*u.texture, u.sampler, st, c);
+    return 0xf;
+  }
 };
 
 double median(std::vector<double> v) {

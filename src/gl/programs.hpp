@@ -106,6 +106,13 @@ struct LitVaryings<true, true> {
   Vec2 st;
 };
 
+// The texture of a quad's four fragments (their `st` varyings) in one sample_quad.
+template <class V>
+inline void sample_quad_st(const pipeline::QuadContext<V>& ctx, const Uniforms& u, Vec4 (&t)[4]) {
+  const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
+  pipeline::sample_quad(*u.texture_image, u.sampler, st, t);
+}
+
 template <bool kFlat, bool kTwoSided, TexMode kTex>
 struct VertexLit {
   using Uniforms = detail::Uniforms;
@@ -130,10 +137,14 @@ struct VertexLit {
     return u.mvp * in.position;
   }
 
+  static Vec4 primary(const Varyings& in, bool front_facing) {
+    if constexpr (kTwoSided) return front_facing ? in.front : in.back;
+    return in.front;
+  }
+
   bool fragment(const Varyings& in, pipeline::FragmentContext<Varyings>& ctx, const Uniforms& u,
                 Vec4& colour) const {
-    Vec4 c = in.front;
-    if constexpr (kTwoSided) c = ctx.front_facing ? in.front : in.back;
+    Vec4 c = primary(in, ctx.front_facing);
     if constexpr (kTex != TexMode::None) {
       const Vec4 t = pipeline::sample(*u.texture_image, u.sampler, in.st, ctx.dx(&Varyings::st),
                                       ctx.dy(&Varyings::st));
@@ -141,6 +152,18 @@ struct VertexLit {
     }
     colour = c;
     return true;
+  }
+
+  // Textured: the quad's four texels at once (the same values as fragment() per lane).
+  unsigned fragment_quad(pipeline::QuadContext<Varyings>& ctx, const Uniforms& u,
+                         Vec4 (&colour)[4]) const
+    requires(kTex != TexMode::None)
+  {
+    Vec4 t[4];
+    sample_quad_st(ctx, u, t);
+    for (int k = 0; k < 4; ++k)
+      colour[k] = tex_env<kTex>(primary(ctx.quad[k], ctx.front_facing), t[k]);
+    return 0xfu;
   }
 };
 
@@ -171,15 +194,19 @@ struct PixelLit {
     return u.mvp * in.position;
   }
 
-  bool fragment(const Varyings& in, pipeline::FragmentContext<Varyings>& ctx, const Uniforms& u,
-                Vec4& colour) const {
+  static Vec4 lit(const Varyings& in, bool front_facing, const Uniforms& u) {
     // Interpolated normals lose their length: per-pixel lighting always renormalises.
     const float len = math::length(in.n);
     const Vec3 n = len > 0.f ? in.n / len : in.n;
     // Two-sided lighting lights back faces with the back material and the reversed normal.
-    const bool back = u.two_side && !ctx.front_facing;
-    Vec4 c = light_colour<kSpecular>(u.light_model, material_for(u, back ? 1 : 0, in.colour), in.p,
-                                     back ? -n : n);
+    const bool back = u.two_side && !front_facing;
+    return light_colour<kSpecular>(u.light_model, material_for(u, back ? 1 : 0, in.colour), in.p,
+                                   back ? -n : n);
+  }
+
+  bool fragment(const Varyings& in, pipeline::FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    Vec4 c = lit(in, ctx.front_facing, u);
     if constexpr (kTex != TexMode::None) {
       const Vec4 t = pipeline::sample(*u.texture_image, u.sampler, in.st, ctx.dx(&Varyings::st),
                                       ctx.dy(&Varyings::st));
@@ -187,6 +214,18 @@ struct PixelLit {
     }
     colour = c;
     return true;
+  }
+
+  // Textured: the quad's four texels at once (the same values as fragment() per lane).
+  unsigned fragment_quad(pipeline::QuadContext<Varyings>& ctx, const Uniforms& u,
+                         Vec4 (&colour)[4]) const
+    requires(kTex != TexMode::None)
+  {
+    Vec4 t[4];
+    sample_quad_st(ctx, u, t);
+    for (int k = 0; k < 4; ++k)
+      colour[k] = tex_env<kTex>(lit(ctx.quad[k], ctx.front_facing, u), t[k]);
+    return 0xfu;
   }
 };
 

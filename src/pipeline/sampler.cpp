@@ -2,22 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+
+#include "vc/pipeline/detail/texture_filter.hpp"
 
 namespace vc::pipeline {
 
+using detail::repeat_index;
 using math::Vec2;
 using math::Vec4;
-
-namespace {
-// i mod n in [0, n): a mask when n is a power of two (two's complement makes that right for
-// negative i too), else the remainder made non-negative.
-int repeat_index(int i, int n) {
-  if ((n & (n - 1)) == 0) return i & (n - 1);
-  const int r = i % n;
-  return r < 0 ? r + n : r;
-}
-}  // namespace
 
 int wrap_index(int i, int n, Wrap mode) {
   switch (mode) {
@@ -112,8 +106,17 @@ Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filt
 
 }  // namespace
 
-Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
-  if (t.empty()) return {0.f, 0.f, 0.f, 1.f};
+namespace {
+
+// Which level(s) and filter a λ selects (GL §8.14.2–8.14.3): level0 alone, or a blend of
+// level0 and level1 by frac for the linear mipmap modes.
+struct LevelChoice {
+  int level0 = 0, level1 = -1;
+  float frac = 0.f;
+  Filter filter = Filter::Nearest;
+};
+
+LevelChoice choose_levels(const Texture2D& t, const Sampler& s, float lod) {
   float lambda = lod + s.lod_bias;
   if (!(lambda == lambda)) lambda = 0.f;
   lambda = std::clamp(lambda, s.min_lod, s.max_lod);
@@ -121,21 +124,68 @@ Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
                                       s.min_filter == Filter::Nearest &&
                                       s.mipmap != MipmapMode::None;
   const float c = linear_mag_nearest_mip ? 0.5f : 0.f;
-  if (lambda <= c) return filter_level(t, s, 0, st, s.mag_filter);
-  if (s.mipmap == MipmapMode::None) return filter_level(t, s, 0, st, s.min_filter);
+  if (lambda <= c) return {0, -1, 0.f, s.mag_filter};
+  if (s.mipmap == MipmapMode::None) return {0, -1, 0.f, s.min_filter};
   const int q = t.levels() - 1;  // the last level (level_base = 0, level_max = levels - 1)
   if (s.mipmap == MipmapMode::Nearest) {
     // GL: d = ceil(λ + 1/2) - 1 for λ > 1/2, else 0; clamped to q.
     int d = lambda > 0.5f ? int(std::ceil(lambda + 0.5f)) - 1 : 0;
     d = std::min(d, q);
-    return filter_level(t, s, d, st, s.min_filter);
+    return {d, -1, 0.f, s.min_filter};
   }
-  if (lambda >= float(q)) return filter_level(t, s, q, st, s.min_filter);
+  if (lambda >= float(q)) return {q, -1, 0.f, s.min_filter};
   const int d1 = int(std::floor(lambda));
-  const float frac = lambda - float(d1);
-  const Vec4 a = filter_level(t, s, d1, st, s.min_filter);
-  const Vec4 b = filter_level(t, s, d1 + 1, st, s.min_filter);
-  return a * (1.f - frac) + b * frac;
+  return {d1, d1 + 1, lambda - float(d1), s.min_filter};
+}
+
+// The chosen level(s) filtered for the four fragments of a quad: all four at once in SIMD
+// where the kernel takes them, else one by one (the same values).
+void filter_quad(const Texture2D& t, const Sampler& s, const LevelChoice& l, const Vec2 (&st)[4],
+                 Vec4 (&out)[4]) {
+  if (l.filter == Filter::Linear && t.format() == TextureFormat::RGBA8) {
+    const detail::Rgba8Level levels[2] = {
+        {t.texels8(l.level0), int(t.width(l.level0)), int(t.height(l.level0))},
+        l.level1 < 0 ? detail::Rgba8Level{}
+                     : detail::Rgba8Level{t.texels8(l.level1), int(t.width(l.level1)),
+                                          int(t.height(l.level1))}};
+    static_assert(sizeof(st) == 8 * sizeof(float) && sizeof(out) == 16 * sizeof(float));
+    float xy[8], r[16];
+    std::memcpy(xy, st, sizeof(xy));
+    if (detail::bilinear_quad_rgba8(levels, l.level1 < 0 ? 1 : 2, l.frac, s.wrap_s == Wrap::Repeat,
+                                    s.wrap_t == Wrap::Repeat, xy, r)) {
+      std::memcpy(static_cast<void*>(out), r, sizeof(r));
+      return;
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    out[k] = filter_level(t, s, l.level0, st[k], l.filter);
+    if (l.level1 >= 0)
+      out[k] = out[k] * (1.f - l.frac) + filter_level(t, s, l.level1, st[k], l.filter) * l.frac;
+  }
+}
+
+}  // namespace
+
+Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
+  if (t.empty()) return {0.f, 0.f, 0.f, 1.f};
+  const LevelChoice l = choose_levels(t, s, lod);
+  const Vec4 a = filter_level(t, s, l.level0, st, l.filter);
+  if (l.level1 < 0) return a;
+  const Vec4 b = filter_level(t, s, l.level1, st, l.filter);
+  return a * (1.f - l.frac) + b * l.frac;
+}
+
+void sample_quad(const Texture2D& t, const Sampler& s, const Vec2 (&st)[4], Vec4 (&out)[4]) {
+  if (t.empty()) {
+    for (Vec4& o : out) o = {0.f, 0.f, 0.f, 1.f};
+    return;
+  }
+  // Without mipmaps and with one filter for both, λ selects nothing: skip computing it.
+  const bool lod_free = s.mipmap == MipmapMode::None && s.min_filter == s.mag_filter;
+  const LevelChoice l = lod_free
+                            ? LevelChoice{0, -1, 0.f, s.min_filter}
+                            : choose_levels(t, s, texture_lod(t, st[1] - st[0], st[2] - st[0]));
+  filter_quad(t, s, l, st, out);
 }
 
 }  // namespace vc::pipeline

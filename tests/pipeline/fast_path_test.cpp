@@ -11,6 +11,7 @@
 
 #include <cstring>
 #include <random>
+#include <string>
 
 #include "../support/hwy_targets.hpp"
 #include "programs.hpp"
@@ -33,6 +34,28 @@ struct TexUniforms {
 
 // Modulates colour by a trilinear texture lookup; discards texels whose red is below 0.1 when
 // kDiscard (late depth test).
+template <bool kDiscard>
+struct TexProgram;
+
+// The same program shading whole quads (fragment_quad, sample_quad): the fast rasteriser
+// calls it, the reference calls fragment() per lane.
+template <bool kDiscard>
+struct TexQuadProgram : TexProgram<kDiscard> {
+  using Varyings = typename TexProgram<kDiscard>::Varyings;
+  using Uniforms = TexUniforms;
+  unsigned fragment_quad(QuadContext<Varyings>& ctx, const Uniforms& u, Vec4 (&colour)[4]) const {
+    const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
+    Vec4 t[4];
+    sample_quad(*u.texture, u.sampler, st, t);
+    unsigned kept = 0;
+    for (int k = 0; k < 4; ++k) {
+      colour[k] = ctx.quad[k].colour * t[k];
+      if (!kDiscard || t[k].x >= 0.1f) kept |= 1u << k;
+    }
+    return kept;
+  }
+};
+
 template <bool kDiscard>
 struct TexProgram {
   using Uniforms = TexUniforms;
@@ -214,6 +237,35 @@ TEST(FastPath, DiscardingProgramSameBytesAsReference) {
     vc::test::for_each_target([&] {
       const Bytes fast =
           render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
+      EXPECT_TRUE(ref == fast);
+    });
+  }
+}
+
+TEST(FastPath, QuadProgramSameBytesAsReference) {
+  static_assert(detail::has_fragment_quad<TexQuadProgram<false>>());
+  static_assert(!detail::has_fragment_quad<TexProgram<false>>());
+  unsigned seed = 21;
+  for (const Case& k : cases()) {
+    SCOPED_TRACE(k.name);
+    const Bytes ref =
+        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
+    vc::test::for_each_target([&] {
+      const Bytes fast =
+          render<TexQuadProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 2);
+      EXPECT_TRUE(ref == fast);
+    });
+    ++seed;
+  }
+  const std::vector<Case> all = cases();
+  ASSERT_EQ(std::string(all[14].name), "stencil");
+  for (const Case& k : {all[1], all[14]}) {
+    ASSERT_TRUE(k.state.depth_func == CompareFunc::Less);
+    SCOPED_TRACE(std::string("discarding, ") + k.name);
+    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
+    vc::test::for_each_target([&] {
+      const Bytes fast =
+          render<TexQuadProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 1);
       EXPECT_TRUE(ref == fast);
     });
   }

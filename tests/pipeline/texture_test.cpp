@@ -4,10 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
+#include "../support/hwy_targets.hpp"
 #include "programs.hpp"
+#include "vc/pipeline/detail/texture_filter.hpp"
 #include "vc/pipeline/sampler.hpp"
 #include "vc/pipeline/texture.hpp"
 
@@ -147,6 +152,98 @@ TEST(Texture, SamplingMatchesReferenceForEveryMode) {
             }
   }
   EXPECT_EQ(checks, 5 * 16 * 4 * 3 * 40);
+}
+
+// sample_quad (one λ per quad; RGBA8 bilinear footprints four at a time in SIMD) gives each
+// fragment the bits sample() gives it with the quad's coarse derivatives, on every Highway
+// target: every format, wrap, filter and mipmap mode, with quads spanning from magnified to
+// heavily minified (so footprints fall inside levels, across their edges and beyond the
+// texture), a power-of-two and an odd size, and NaN and huge coordinates.
+TEST(Texture, SampleQuadSameBitsAsPerFragment) {
+  const Wrap wraps[4] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat,
+                         Wrap::ClampToBorder};
+  const Filter filters[2] = {Filter::Nearest, Filter::Linear};
+  const MipmapMode mips[3] = {MipmapMode::None, MipmapMode::Nearest, MipmapMode::Linear};
+  const TextureFormat fmts[3] = {TextureFormat::RGBA8, TextureFormat::R8, TextureFormat::RGBA32F};
+  const Index sizes[2][2] = {{64, 32}, {37, 20}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> coord(-1.5f, 2.5f), unit(0.f, 1.f);
+  int checks = 0, quads = 0;
+  for (TextureFormat fmt : fmts)
+    for (const auto& size : sizes) {
+      const Texture2D tex = random_texture(fmt, size[0], size[1], 7 + int(fmt));
+      for (Wrap ws : wraps)
+        for (Wrap wt : wraps)
+          for (Filter min : filters)
+            for (MipmapMode mip : mips) {
+              Sampler s;
+              s.wrap_s = ws;
+              s.wrap_t = wt;
+              s.mag_filter = Filter::Linear;
+              s.min_filter = min;
+              s.mipmap = mip;
+              s.border_colour = Vec4(0.25f, 0.5f, 0.75f, 1.f);
+              for (int i = 0; i < 12; ++i) {
+                // Derivatives from 1/64 texel to 8 texels per pixel.
+                const float scale = std::exp2(9.f * unit(rng) - 6.f);
+                const Vec2 dx(scale * (unit(rng) - 0.3f) / float(size[0]),
+                              scale * (unit(rng) - 0.3f) / float(size[1]));
+                const Vec2 dy(scale * (unit(rng) - 0.3f) / float(size[0]),
+                              scale * (unit(rng) - 0.3f) / float(size[1]));
+                Vec2 st[4];
+                st[0] = Vec2(coord(rng), coord(rng));
+                if (i == 10) st[0].x = std::numeric_limits<float>::quiet_NaN();
+                if (i == 11) st[0].y = 3.0e9f;
+                st[1] = st[0] + dx;
+                st[2] = st[0] + dy;
+                st[3] = st[0] + dx + dy;
+                Vec4 want[4];
+                for (int k = 0; k < 4; ++k)
+                  want[k] = sample(tex, s, st[k], st[1] - st[0], st[2] - st[0]);
+                vc::test::for_each_target([&] {
+                  Vec4 got[4];
+                  sample_quad(tex, s, st, got);
+                  for (int k = 0; k < 4; ++k)
+                    for (int c = 0; c < 4; ++c)
+                      // Bits, not values: NaN coordinates must give the same channel too.
+                      ASSERT_EQ(std::memcmp(&got[k][c], &want[k][c], sizeof(float)), 0)
+                          << "fmt " << int(fmt) << " " << size[0] << "x" << size[1] << " wrap "
+                          << int(ws) << "," << int(wt) << " min " << int(min) << " mip " << int(mip)
+                          << " fragment " << k << " at " << st[k].x << "," << st[k].y << " channel "
+                          << c << ": " << got[k][c] << " vs " << want[k][c];
+                  ++checks;
+                });
+                ++quads;
+              }
+            }
+    }
+  EXPECT_EQ(quads, 3 * 2 * 16 * 2 * 3 * 12);
+  EXPECT_GE(checks, quads);  // at least one target each
+}
+
+// The SIMD kernel really filters interior footprints (on every target with 4-lane vectors),
+// to the scalar filter's bits, and declines a quad with a footprint across the level's edge.
+TEST(Texture, QuadKernelFiltersInteriorFootprints) {
+  const Texture2D tex = random_texture(TextureFormat::RGBA8, 64, 32, 3);
+  const detail::Rgba8Level level{tex.texels8(0), 64, 32};
+  Sampler s;
+  s.min_filter = s.mag_filter = Filter::Linear;
+  s.mipmap = MipmapMode::None;
+  const float inside[8] = {0.3f, 0.4f, 0.31f, 0.4f, 0.3f, 0.43f, 0.31f, 0.43f};
+  float edge[8];
+  std::copy(inside, inside + 8, edge);
+  edge[6] = 0.001f;  // fragment 3's footprint starts at texel -1 (ClampToEdge)
+  vc::test::for_each_target([&] {
+    const bool simd = hwy::SupportedTargets() != HWY_SCALAR;
+    float out[16];
+    ASSERT_EQ(detail::bilinear_quad_rgba8(&level, 1, 0.f, true, true, inside, out), simd);
+    if (simd)
+      for (int k = 0; k < 4; ++k) {
+        const Vec4 want = sample_lod(tex, s, Vec2(inside[2 * k], inside[2 * k + 1]), 0.f);
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(out[4 * k + c], want[c]) << k << " " << c;
+      }
+    EXPECT_FALSE(detail::bilinear_quad_rgba8(&level, 1, 0.f, false, false, edge, out));
+  });
 }
 
 TEST(Texture, LevelOfDetailFromDerivatives) {

@@ -16,7 +16,18 @@
 // The pipeline is a template over P (draw<P>), so both shaders are inlined into the vertex
 // loop and the rasteriser's inner loop. Fragments are shaded in 2×2 quads; ctx.dx/ctx.dy give
 // the quad's (coarse) derivatives of any varying, as GLSL dFdx/dFdy, for texture LOD.
+//
+// A program may also shade a whole quad in one call, which lets it sample a texture for the
+// four fragments at once (sample_quad, one λ per quad):
+//
+//     unsigned fragment_quad(QuadContext<Varyings>& ctx, const Uniforms& u,
+//                            Vec4 (&colour)[4]) const;  // returns the lanes kept
+//
+// It must compute for each lane what fragment() computes: the fast rasteriser calls it for
+// the quads of triangles, the reference rasteriser (and lines and points) call fragment(),
+// and tests hold the two to the same bytes.
 
+#include <concepts>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -49,7 +60,40 @@ struct FragmentContext {
   }
 };
 
+// The four fragments of a 2×2 quad, lanes as FragmentContext::quad. Lanes outside `covered`
+// are helpers (outside the primitive, varyings extrapolated): their colour is ignored.
+template <class V>
+struct QuadContext {
+  const V* quad = nullptr;
+  unsigned covered = 0;  // bit k: lane k is a fragment of the primitive
+  int x = 0, y = 0;      // window position of lane 0; lane k is at (x + (k & 1), y + (k >> 1))
+  float z[4] = {};       // gl_FragCoord.z per lane, in [0, 1]
+  float iw[4] = {};      // gl_FragCoord.w (1 / w_clip) per lane
+  bool front_facing = true;
+  float frag_depth[4] = {};  // initialised to z; written by writes_depth programs
+
+  math::Vec4 frag_coord(int lane) const {
+    return {float(x + (lane & 1)) + 0.5f, float(y + (lane >> 1)) + 0.5f, z[lane], iw[lane]};
+  }
+  template <class T>
+  T dx(T V::*m) const {
+    return quad[1].*m - quad[0].*m;
+  }
+  template <class T>
+  T dy(T V::*m) const {
+    return quad[2].*m - quad[0].*m;
+  }
+};
+
 namespace detail {
+template <class P>
+constexpr bool has_fragment_quad() {
+  using V = typename P::Varyings;
+  return requires(const P& p, QuadContext<V>& c, const typename P::Uniforms& u,
+                  math::Vec4(&colour)[4]) {
+    { p.fragment_quad(c, u, colour) } -> std::convertible_to<unsigned>;
+  };
+}
 template <class P>
 constexpr std::uint64_t flat_mask_of() {
   if constexpr (requires { P::flat_mask; })

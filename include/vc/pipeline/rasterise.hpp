@@ -96,6 +96,7 @@ class TileRasteriser {
   using V = typename P::Varyings;
   static constexpr int N = varying_floats<P>();
   static constexpr bool kEarlyZ = !P::may_discard && !P::writes_depth;
+  static constexpr bool kQuadProgram = has_fragment_quad<P>();
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -392,10 +393,42 @@ class TileRasteriser {
     return true;
   }
 
-  void shade_fast(const V* quad, int lane, int x, int y, float z, float iw, bool front) const {
-    math::Vec4 colour;
-    if (run_fragment(quad, lane, x, y, z, iw, front, colour))
-      write_colour_fast(Index(y) * t_.width + x, colour);
+  // The covered lanes of the quad at (x, y) through the program — fragment_quad() once when
+  // it has one, else fragment() per lane — and the late depth and stencil tests; returns the
+  // lanes that survive, with their colours.
+  unsigned run_quad(const V* quad, unsigned covered, int x, int y, const float* z, const float* iw,
+                    bool front, math::Vec4 (&colour)[4]) const {
+    if constexpr (kQuadProgram) {
+      QuadContext<V> ctx;
+      ctx.quad = quad;
+      ctx.covered = covered;
+      ctx.x = x;
+      ctx.y = y;
+      ctx.front_facing = front;
+      for (int k = 0; k < 4; ++k) {
+        ctx.z[k] = ctx.frag_depth[k] = z[k];
+        ctx.iw[k] = iw[k];
+        colour[k] = {0.f, 0.f, 0.f, 1.f};
+      }
+      const unsigned kept = j_.program.fragment_quad(ctx, j_.uniforms, colour);
+      unsigned alive = P::may_discard ? kept & covered : covered;
+      if constexpr (!kEarlyZ) {
+        for (int k = 0; k < 4; ++k) {
+          if (!(alive & (1u << k))) continue;
+          float zf = z[k];
+          if constexpr (P::writes_depth) zf = std::clamp(ctx.frag_depth[k], j_.z_lo, j_.z_hi);
+          if (!depth_stencil(Index(y + (k >> 1)) * t_.width + x + (k & 1), zf)) alive &= ~(1u << k);
+        }
+      }
+      return alive;
+    } else {
+      unsigned alive = 0;
+      for (int k = 0; k < 4; ++k)
+        if ((covered & (1u << k)) &&
+            run_fragment(quad, k, x + (k & 1), y + (k >> 1), z[k], iw[k], front, colour[k]))
+          alive |= 1u << k;
+      return alive;
+    }
   }
 
   // Edge values in 32 bits. The loops evaluate E_i only at pixel centres within one pixel of
@@ -562,17 +595,21 @@ class TileRasteriser {
           }
           std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
         }
+        float z[4], iw[4];
         for (int k = 0; k < 4; ++k) {
-          if (!(qm & (1u << k))) continue;
+          z[k] = f.z[lane_of[k]];
+          iw[k] = f.iw[lane_of[k]];
+        }
+        math::Vec4 colour[4];
+        const unsigned alive = run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
+        for (int k = 0; k < 4; ++k) {
+          if (!(alive & (1u << k))) continue;
           const int lane = lane_of[k];
-          const int x = bx + (lane & 7), y = by + (lane >> 3);
-          math::Vec4 colour;
-          if (!run_fragment(quad, k, x, y, f.z[lane], f.iw[lane], t.front, colour)) continue;
           if (batch_colour) {
-            std::memcpy(colours + 4 * lane, &colour, sizeof(float) * 4);
+            std::memcpy(colours + 4 * lane, &colour[k], sizeof(float) * 4);
             written |= std::uint64_t(1) << lane;
           } else {
-            write_colour(origin + (lane >> 3) * t_.width + (lane & 7), colour);
+            write_colour(origin + (lane >> 3) * t_.width + (lane & 7), colour[k]);
           }
         }
       }
@@ -621,8 +658,10 @@ class TileRasteriser {
         for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
       std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
     }
+    math::Vec4 colour[4];
+    const unsigned alive = run_quad(quad, mask, qx, qy, z, iw, t.front, colour);
     for (int k = 0; k < 4; ++k)
-      if (mask & (1u << k)) shade_fast(quad, k, qx + (k & 1), qy + (k >> 1), z[k], iw[k], t.front);
+      if (alive & (1u << k)) write_colour_fast(pix_of(k), colour[k]);
   }
 
   void line(const LineSetup& l, const PixelRect& tile, const float* vary) const {

@@ -46,4 +46,13 @@ inline math::Vec4 sample(const Texture2D& texture, const Sampler& sampler, math:
   return sample_lod(texture, sampler, st, texture_lod(texture, d_dx, d_dy));
 }
 
+// The four fragments of a 2×2 quad at once (lanes as FragmentContext::quad: 0 = (x, y),
+// 1 = (x+1, y), 2 = (x, y+1), 3 = (x+1, y+1)), with one λ for the quad from its coarse
+// derivatives st[1] - st[0] and st[2] - st[0], as texture() in a GLSL fragment shader whose
+// derivatives are dFdxCoarse/dFdyCoarse. out[k] is exactly sample(texture, sampler, st[k],
+// st[1] - st[0], st[2] - st[0]); RGBA8 bilinear footprints inside their level are filtered
+// four at a time in SIMD.
+void sample_quad(const Texture2D& texture, const Sampler& sampler, const math::Vec2 (&st)[4],
+                 math::Vec4 (&out)[4]);
+
 }  // namespace vc::pipeline
