@@ -33,12 +33,10 @@ void remap_as(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map
   const detail::SampleParams p{o.interp, o.border, o.border_value};
   const Index w = dst.width();
   const bool nearest = o.interp == Interpolation::Nearest;
-  // The SIMD bilinear u8 kernel (warp_hwy.cpp): its gathers take 32-bit offsets.
-  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
+  // The SIMD bilinear u8 kernel (warp_hwy.cpp).
   const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
-                    span < double(INT_MAX) && w <= INT_MAX / 2;
-  u8 border[4];
-  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
+                    detail::gathers_fit(src.stride_bytes(), src.height(), w);
+  const auto border = detail::border_bytes(o.border_value);
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
     std::vector<Index> runs(fast ? std::size_t(w + 2) : 0);
@@ -50,12 +48,9 @@ void remap_as(ImageView<const T> src, ImageView<T> dst, ImageView<const f32> map
           // The SIMD kernel, then the pixels near the edges by the sampler.
           const int ch = src.channels();
           u8* d = dst.row(y);
-          const detail::LinearU8Source s{
-              src.row(0),  src.stride_bytes(),
-              src.width(), src.height(),
-              ch,          o.border == Border::Constant ? border : nullptr};
           const Index nruns =
-              detail::remap_linear_u8_row(s, mx, my, w, {d, xy.data(), alpha.data(), runs.data()});
+              detail::remap_linear_u8_row(detail::linear_source(src, o.border, border.data()), mx,
+                                          my, w, {d, xy.data(), alpha.data(), runs.data()});
           for (Index r = 0; r < nruns; ++r) {
             const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
             detail::sample_row(src, d + x * ch, xy.data() + 2 * x, alpha.data() + x, e - x, p);

@@ -49,19 +49,6 @@ detail::SampleParams params(const WarpOptions& o) {
   return {o.interp, o.border, o.border_value};
 }
 
-// Whether the SIMD bilinear u8 kernels (warp_hwy.cpp) can take src: their gathers take
-// 32-bit offsets.
-template <class T>
-bool gathers_fit(ImageView<const T> src, Index w) {
-  const double span = double(std::abs(src.stride_bytes())) * double(src.height() + 1);
-  return span < double(INT_MAX) && w <= INT_MAX / 2;
-}
-detail::LinearU8Source linear_source(ImageView<const u8> src, const WarpOptions& o,
-                                     const u8* border) {
-  return {src.row(0),   src.stride_bytes(), src.width(),
-          src.height(), src.channels(),     o.border == Border::Constant ? border : nullptr};
-}
-
 // simd = false: the reference (positions by the scalar loop, every pixel by the sampler).
 template <class T>
 void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
@@ -95,10 +82,9 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
   }
   const auto p = params(o);
   // The SIMD row kernel (warp_hwy.cpp) for bilinear u8.
-  const bool fast =
-      std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear && gathers_fit(src, w);
-  u8 border[4];
-  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
+  const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
+                    detail::gathers_fit(src.stride_bytes(), src.height(), w);
+  const auto border = detail::border_bytes(o.border_value);
   parallel_rows(dst.height(), w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
     std::vector<Index> runs(fast ? std::size_t(w + 2) : 0);
@@ -110,8 +96,8 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
           T* d = dst.row(y);
           const int ch = src.channels();
           const Index nruns = detail::warp_affine_linear_u8_row(
-              linear_source(src, o, border), X0, Y0, shift, adelta.data(), bdelta.data(), w,
-              {d, xy.data(), alpha.data(), runs.data()});
+              detail::linear_source(src, o.border, border.data()), X0, Y0, shift, adelta.data(),
+              bdelta.data(), w, {d, xy.data(), alpha.data(), runs.data()});
           // The pixels near the edges, by the sampler.
           for (Index r = 0; r < nruns; ++r) {
             const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
@@ -139,24 +125,6 @@ void warp_affine_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d&
   });
 }
 
-}  // namespace
-
-template <class T>
-void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
-                 const WarpOptions& o) {
-  warp_affine_as<T>(src, dst, m, o, true);
-}
-
-namespace detail {
-template <class T>
-void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
-                           const WarpOptions& o) {
-  warp_affine_as<T>(src, dst, m, o, false);
-}
-}  // namespace detail
-
-namespace {
-
 // simd = false: the reference (every pixel's position by the scalar formula and sampler).
 template <class T>
 void warp_perspective_as(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
@@ -175,10 +143,9 @@ void warp_perspective_as(ImageView<const T> src, ImageView<T> dst, const math::M
   const Index bw0 = std::min(kBlock * kBlock / bh0, w);
   const bool nearest = o.interp == Interpolation::Nearest;
   const auto p = params(o);
-  const bool fast =
-      std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear && gathers_fit(src, w);
-  u8 border[4];
-  for (int c = 0; c < 4; ++c) border[c] = saturate<u8>(o.border_value[std::size_t(c)]);
+  const bool fast = std::is_same_v<T, u8> && simd && o.interp == Interpolation::Linear &&
+                    detail::gathers_fit(src.stride_bytes(), src.height(), w);
+  const auto border = detail::border_bytes(o.border_value);
   parallel_rows(h, w * 4, [&](Index y0, Index y1) {
     std::vector<int> xy(std::size_t(2 * w)), alpha(static_cast<std::size_t>(w));
     std::vector<Index> runs(fast ? std::size_t(bw0 + 2) : 0);
@@ -199,7 +166,8 @@ void warp_perspective_as(ImageView<const T> src, ImageView<T> dst, const math::M
             int* bxy = xy.data() + 2 * xb;
             int* balpha = alpha.data() + xb;
             const Index nruns = detail::warp_perspective_linear_u8_row(
-                linear_source(src, o, border), b, bw, {d, bxy, balpha, runs.data()});
+                detail::linear_source(src, o.border, border.data()), b, bw,
+                {d, bxy, balpha, runs.data()});
             for (Index r = 0; r < nruns; ++r) {
               const Index x = runs[std::size_t(2 * r)], e = runs[std::size_t(2 * r + 1)];
               detail::sample_row(src, d + x * ch, bxy + 2 * x, balpha + x, e - x, p);
@@ -229,12 +197,22 @@ void warp_perspective_as(ImageView<const T> src, ImageView<T> dst, const math::M
 }  // namespace
 
 template <class T>
+void warp_affine(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                 const WarpOptions& o) {
+  warp_affine_as<T>(src, dst, m, o, true);
+}
+template <class T>
 void warp_perspective(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
                       const WarpOptions& o) {
   warp_perspective_as<T>(src, dst, m, o, true);
 }
 
 namespace detail {
+template <class T>
+void warp_affine_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
+                           const WarpOptions& o) {
+  warp_affine_as<T>(src, dst, m, o, false);
+}
 template <class T>
 void warp_perspective_reference(ImageView<const T> src, ImageView<T> dst, const math::Mat3d& m,
                                 const WarpOptions& o) {

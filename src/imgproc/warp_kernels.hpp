@@ -14,11 +14,15 @@
 // are left to the caller's sampler: returned as the number of runs, runs[2 r] ..
 // runs[2 r + 1] (at most n / 2 + 1 runs).
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 
+#include "vc/core/border.hpp"
+#include "vc/core/image.hpp"
 #include "vc/core/pixel.hpp"
+#include "vc/core/saturate.hpp"
 
 namespace vc::imgproc::detail {
 
@@ -31,6 +35,22 @@ struct LinearU8Source {
   int ch;  // 1..4
   const u8* border;
 };
+
+// The kernels' view of src, with the Constant border's bytes (nullptr for other borders);
+// whether their 32-bit gather offsets reach every byte of src (and n columns fit an int).
+inline LinearU8Source linear_source(ImageView<const u8> src, Border border, const u8* value) {
+  return {src.row(0),   src.stride_bytes(), src.width(),
+          src.height(), src.channels(),     border == Border::Constant ? value : nullptr};
+}
+inline bool gathers_fit(Index stride_bytes, Index h, Index n) {
+  const double span = double(stride_bytes < 0 ? -stride_bytes : stride_bytes) * double(h + 1);
+  return span < double(INT_MAX) && n <= INT_MAX / 2;
+}
+// The Constant border's value per channel as bytes.
+inline std::array<u8, 4> border_bytes(const std::array<double, 4>& value) {
+  return {saturate<u8>(value[0]), saturate<u8>(value[1]), saturate<u8>(value[2]),
+          saturate<u8>(value[3])};
+}
 
 // Where a kernel writes n pixels: dst (n × ch bytes), xy (2n), alpha (n), runs.
 struct LinearU8Out {
