@@ -96,9 +96,10 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
     x1s[std::size_t(x)] = std::max(t1, 0);
     x2s[std::size_t(x)] = std::min(t1 + 1, tx - 1);
   }
-  if (simd && ch == 1) {
+  if (simd) {
     // The SIMD blend (clahe_hwy.cpp) takes both columns' values from one table entry: the
-    // tables as pairs (left, right) per pair index p = t1 + 1 in 0..tx.
+    // tables as pairs (left, right) per pair index p = t1 + 1 in 0..tx. It reads and writes
+    // one-channel rows: channel c of a multi-channel row is copied out and back.
     std::vector<uint32_t> pairs(std::size_t(ty) * (tx + 1) * kBins);
     for (int r = 0; r < ty; ++r)
       for (int q = 0; q <= tx; ++q) {
@@ -115,15 +116,27 @@ void clahe_channel(ImageView<const u8> src, int c, ImageView<u8> dst, const Clah
       pidx[std::size_t(x)] = (t1 + 1) * kBins;
     }
     parallel_rows(h, w, [&](Index y0, Index y1) {
+      std::vector<u8> in(ch > 1 ? std::size_t(w) : 0), out(in.size());
       for (Index y = y0; y < y1; ++y) {
         const float tyf = float(y) * inv_th - 0.5f;
         int r1 = int(std::floor(tyf));
         const float ya = tyf - float(r1);
         const int r2 = std::min(r1 + 1, ty - 1);
         r1 = std::max(r1, 0);
-        detail::clahe_blend_u8_row(src.row(y), pairs.data() + std::size_t(r1) * (tx + 1) * kBins,
+        const u8* s = src.row(y);
+        u8* d = dst.row(y);
+        if (ch > 1) {
+          for (Index x = 0; x < w; ++x) in[std::size_t(x)] = s[x * ch + c];
+          s = in.data();
+          d = out.data();
+        }
+        detail::clahe_blend_u8_row(s, pairs.data() + std::size_t(r1) * (tx + 1) * kBins,
                                    pairs.data() + std::size_t(r2) * (tx + 1) * kBins, pidx.data(),
-                                   xas.data(), ya, w, dst.row(y));
+                                   xas.data(), ya, w, d);
+        if (ch > 1) {
+          u8* row = dst.row(y);
+          for (Index x = 0; x < w; ++x) row[x * ch + c] = out[std::size_t(x)];
+        }
       }
     });
     return;

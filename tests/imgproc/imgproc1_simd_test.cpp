@@ -369,26 +369,28 @@ TEST(RemapSimd, BilinearU8EqualsReferenceOnEveryTarget) {
 }
 
 TEST(ClaheSimd, BlendEqualsReferenceOnEveryTarget) {
-  // The one-channel blend by gathers of table pairs and float lanes, against
-  // detail::clahe_reference (the scalar blend) bit for bit: sizes that are and are not
-  // multiples of the tile counts, odd widths, a strided sub-view, several clip limits and
-  // tile grids, every target, 1 and 2 threads.
-  auto img = vc::test1::smooth_image(211, 97, 1, 5, 20.0);
-  const ImageView<const u8> views[] = {img.cview(), img.cview().sub({3, 1, 160, 96}),
-                                       img.cview().sub({0, 0, 37, 19})};
-  const ClaheOptions opts[] = {{2.0, 8, 8}, {40.0, 3, 5}, {0.5, 1, 1}, {4.0, 16, 2}};
-  for_each_target([&] {
-    for_each_thread_count([&] {
-      for (auto v : views)
-        for (const auto& o : opts) {
-          if (o.tiles_x > v.width() || o.tiles_y > v.height()) continue;
-          Image<u8> a(v.width(), v.height(), 1), b(v.width(), v.height(), 1);
-          clahe(v, a.view(), o);
-          vc::imgproc::detail::clahe_reference(v, b.view(), o);
-          EXPECT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
-              << v.width() << "x" << v.height() << " clip " << o.clip_limit << " tiles "
-              << o.tiles_x << "x" << o.tiles_y;
-        }
+  // The blend by gathers of table pairs and float lanes (channel by channel), against
+  // detail::clahe_reference (the scalar blend) bit for bit: 1–4 channels, sizes that are
+  // and are not multiples of the tile counts, odd widths, a strided sub-view, several clip
+  // limits and tile grids, every target, 1 and 2 threads.
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = vc::test1::smooth_image(211, 97, ch, 5, 20.0);
+    const ImageView<const u8> views[] = {img.cview(), img.cview().sub({3, 1, 160, 96}),
+                                         img.cview().sub({0, 0, 37, 19})};
+    const ClaheOptions opts[] = {{2.0, 8, 8}, {40.0, 3, 5}, {0.5, 1, 1}, {4.0, 16, 2}};
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto v : views)
+          for (const auto& o : opts) {
+            if (o.tiles_x > v.width() || o.tiles_y > v.height()) continue;
+            Image<u8> a(v.width(), v.height(), ch), b(v.width(), v.height(), ch);
+            clahe(v, a.view(), o);
+            vc::imgproc::detail::clahe_reference(v, b.view(), o);
+            EXPECT_TRUE(same_pixels<u8>(a.cview(), b.cview()))
+                << v.width() << "x" << v.height() << "x" << ch << " clip " << o.clip_limit
+                << " tiles " << o.tiles_x << "x" << o.tiles_y;
+          }
+      });
     });
-  });
+  }
 }
