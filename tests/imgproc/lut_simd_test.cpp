@@ -67,7 +67,9 @@ void expect_lut_equals_reference(ImageView<const u8> v, const std::vector<u8>& t
 TEST(LutSimd, VectorLookUpExactlyOnTheVbmiTarget) {
   // The dispatch reaches the VBMI kernel when (and only when) the AVX3_DL target is chosen,
   // so the tests below do exercise it on a CPU that has it.
+#if HWY_ARCH_X86
   static_assert((HWY_TARGETS & HWY_AVX3_DL) != 0, "HWY_WANT_AVX3_DL did not take effect");
+#endif
   bool saw_vector = false;
   for_each_target([&] {
     const bool dl = hwy::SupportedTargets() == HWY_AVX3_DL;
