@@ -1,6 +1,7 @@
 #pragma once
 // Template parts of fft_filter.hpp.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "vc/core/border.hpp"
@@ -13,8 +14,18 @@ namespace vc::imgproc::detail {
 inline FftCorrelator::FftCorrelator(const float* weights, Index kw_, Index kh_, Index ax_,
                                     Index ay_)
     : kw(kw_), kh(kh_), ax(ax_), ay(ay_) {
-  // Tiles at least twice the kernel, so at least half of each tile is valid output.
-  tile = std::max<Index>(64, next_pow2(2 * std::max(kw, kh)));
+  // Tiles at least twice the kernel, so at least half of each tile is valid output; larger
+  // ones (up to 256, or the smallest allowed) when they cost less per valid output, about
+  // T² log T / (T − k + 1)² (a 64 × 64 kernel: 27 at T = 128, 14 at 256; 512 would be 12,
+  // but its 4 MiB of complex doubles leave L2 and cost more than they save).
+  const Index k = std::max(kw, kh);
+  tile = std::max<Index>(64, next_pow2(2 * k));
+  const auto cost = [k](Index t) {
+    const double valid = double(t - k + 1);
+    return double(t) * double(t) * std::log2(double(t)) / (valid * valid);
+  };
+  for (Index t = 2 * tile; t <= 256; t *= 2)
+    if (cost(t) < cost(tile)) tile = t;
   spectrum.assign(static_cast<std::size_t>(tile * tile), Complex(0));
   for (Index j = 0; j < kh; ++j)
     for (Index i = 0; i < kw; ++i) spectrum[std::size_t(j * tile + i)] = weights[j * kw + i];
