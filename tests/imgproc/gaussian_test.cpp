@@ -101,35 +101,11 @@ TEST(Gaussian, SimdEqualsReferenceAndThreadCountDoesNotMatter) {
   EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast2.view()));
 }
 
-// The binomial 3 × 3 and 5 × 5 (sigma 0) run the column pass in 16-bit lanes on weights
-// scaled down by their common power of two: byte-equal to the 32-bit reference, 1-4 channels,
-// odd widths in a sub-view with an inner stride, every border, 1 and 2 threads; and a kernel
-// whose weights share too small a power of two (sigma 1.2) keeps the 32-bit path, also equal.
-TEST(Gaussian, SixteenBitColumnPassEqualsReference) {
-  for (int ch : {1, 2, 3, 4}) {
-    Image<u8> big = random_image<u8>(83, 41, ch, 20u + unsigned(ch));
-    ImageView<const u8> src = big.view().sub({3, 2, 77, 37});
-    for (Border b :
-         {Border::Reflect101, Border::Replicate, Border::Reflect, Border::Wrap, Border::Constant})
-      for (auto [ksize, sigma] : {std::pair{3, 0.0}, {5, 0.0}, {5, 1.2}}) {
-        const GaussianParams p{sigma, ksize, 0, 0, b};
-        Image<u8> ref(77, 37, ch);
-        gaussian_blur_u8_reference(src, ref.view(), p);
-        for (int t : {1, 2}) {
-          set_threads(t);
-          Image<u8> fast(77, 37, ch);
-          gaussian_blur<u8>(src, fast.view(), p);
-          EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view()))
-              << "ch " << ch << " k " << ksize << " " << to_string(b) << " t " << t;
-        }
-      }
-  }
-  set_threads(0);
-}
-
 // Every SIMD path of the u8 blur (the u8-reading row pass, the two-rows-per-multiply-add
-// column pass, the 16-bit column pass, their scalar tails) on every Highway target, against
-// the reference byte for byte: kernels of 3 to 19 taps (sigma 3 gives 19), unequal x and y,
+// column pass, their scalar tails, and the 16-bit column pass, which the binomial 3 × 3 and
+// 5 × 5 take on weights scaled down by their common power of two while sigma 1.2's 5 × 5
+// shares too small a power and keeps 32 bits) on every Highway target, against the 32-bit
+// reference byte for byte: kernels of 3 to 19 taps (sigma 3 gives 19), unequal x and y,
 // 1-4 channels, an odd-width sub-view with an inner stride, wide enough for whole vectors of
 // every target, every border, 1 and 2 threads.
 TEST(Gaussian, SimdPathsEqualReferenceOnEveryTarget) {
