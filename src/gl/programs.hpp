@@ -106,11 +106,16 @@ struct LitVaryings<true, true> {
   Vec2 st;
 };
 
-// The texture of a quad's four fragments (their `st` varyings) in one sample_quad.
-template <class V>
-inline void sample_quad_st(const pipeline::QuadContext<V>& ctx, const Uniforms& u, Vec4 (&t)[4]) {
+// A textured program's fragment_quad: the texture of the quad's four fragments (their `st`
+// varyings) in one sample_quad, combined with each fragment's own colour, base(varyings).
+template <TexMode kTex, class V, class Base>
+inline unsigned textured_quad(const pipeline::QuadContext<V>& ctx, const Uniforms& u,
+                              Vec4 (&colour)[4], Base&& base) {
   const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
+  Vec4 t[4];
   pipeline::sample_quad(*u.texture_image, u.sampler, st, t);
+  for (int k = 0; k < 4; ++k) colour[k] = tex_env<kTex>(base(ctx.quad[k]), t[k]);
+  return 0xfu;
 }
 
 template <bool kFlat, bool kTwoSided, TexMode kTex>
@@ -156,14 +161,9 @@ struct VertexLit {
 
   // Textured: the quad's four texels at once (the same values as fragment() per lane).
   unsigned fragment_quad(pipeline::QuadContext<Varyings>& ctx, const Uniforms& u,
-                         Vec4 (&colour)[4]) const
-    requires(kTex != TexMode::None)
-  {
-    Vec4 t[4];
-    sample_quad_st(ctx, u, t);
-    for (int k = 0; k < 4; ++k)
-      colour[k] = tex_env<kTex>(primary(ctx.quad[k], ctx.front_facing), t[k]);
-    return 0xfu;
+                         Vec4 (&colour)[4]) const requires(kTex != TexMode::None) {
+    return textured_quad<kTex>(ctx, u, colour,
+                               [&](const Varyings& in) { return primary(in, ctx.front_facing); });
   }
 };
 
@@ -218,14 +218,9 @@ struct PixelLit {
 
   // Textured: the quad's four texels at once (the same values as fragment() per lane).
   unsigned fragment_quad(pipeline::QuadContext<Varyings>& ctx, const Uniforms& u,
-                         Vec4 (&colour)[4]) const
-    requires(kTex != TexMode::None)
-  {
-    Vec4 t[4];
-    sample_quad_st(ctx, u, t);
-    for (int k = 0; k < 4; ++k)
-      colour[k] = tex_env<kTex>(lit(ctx.quad[k], ctx.front_facing, u), t[k]);
-    return 0xfu;
+                         Vec4 (&colour)[4]) const requires(kTex != TexMode::None) {
+    return textured_quad<kTex>(ctx, u, colour,
+                               [&](const Varyings& in) { return lit(in, ctx.front_facing, u); });
   }
 };
 

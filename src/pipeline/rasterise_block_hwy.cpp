@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "vc/pipeline/detail/rasterise_block.hpp"
+#include "vc/pipeline/framebuffer.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace vc::pipeline::detail::HWY_NAMESPACE {
@@ -137,11 +138,6 @@ HWY_INLINE auto unorm8(D d, V c) {
 // One pixel at a time, as rasterise.hpp's write_colour_fast.
 inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8* dst,
                                      Index row_bytes, bool blend_src_alpha) {
-  const auto unorm = [](float c) {
-    const float x = c > 0.f ? c : 0.f;
-    const float y = x < 1.f ? x : 1.f;
-    return u8(int(y * 255.f + 0.5f));
-  };
   for (int k = 0; k < 64; ++k) {
     if (!(mask >> k & 1u)) continue;
     u8* d = dst + (k / kBlockSize) * row_bytes + (k % kBlockSize) * 4;
@@ -156,7 +152,7 @@ inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8
       const float fs = src[3], fd = 1.f - src[3];
       for (int i = 0; i < 4; ++i) o[i] = src[i] * fs + float(d[i]) / 255.f * fd;
     }
-    for (int i = 0; i < 4; ++i) d[i] = unorm(o[i]);
+    for (int i = 0; i < 4; ++i) d[i] = unorm8_branchless(o[i]);
   }
 }
 

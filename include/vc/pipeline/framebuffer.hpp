@@ -107,4 +107,12 @@ inline u8 unorm8_from_float(float c) {
   return u8(c * 255.f + 0.5f);
 }
 
+// The same bytes without branches (for the fast paths): max/min instead of the early
+// returns, NaN -> 0 as there.
+inline u8 unorm8_branchless(float c) {
+  const float x = c > 0.f ? c : 0.f;
+  const float y = x < 1.f ? x : 1.f;
+  return u8(int(y * 255.f + 0.5f));
+}
+
 }  // namespace vc::pipeline

@@ -39,15 +39,11 @@ namespace vc::pipeline {
 // The most floats a Varyings struct may hold (as GL_MAX_VARYING_COMPONENTS = 64).
 inline constexpr int kMaxVaryingFloats = 64;
 
+// The varyings of a 2×2 quad's four fragments: 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1),
+// 3 = (x+1, y+1); some may be helpers outside the primitive (their varyings extrapolated).
 template <class V>
-struct FragmentContext {
-  // The four fragments of this 2×2 quad: 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1),
-  // 3 = (x+1, y+1); some may be helpers outside the primitive (their varyings extrapolated).
+struct QuadVaryings {
   const V* quad = nullptr;
-  int lane = 0;
-  math::Vec4 frag_coord{};  // window x + 0.5, y + 0.5, z in [0, 1], 1/w_clip (gl_FragCoord)
-  bool front_facing = true;
-  float frag_depth = 0.f;  // initialised to frag_coord.z; written by writes_depth programs
 
   // ∂m/∂x and ∂m/∂y over the quad (GLSL dFdxCoarse/dFdyCoarse).
   template <class T>
@@ -60,11 +56,18 @@ struct FragmentContext {
   }
 };
 
+template <class V>
+struct FragmentContext : QuadVaryings<V> {
+  int lane = 0;
+  math::Vec4 frag_coord{};  // window x + 0.5, y + 0.5, z in [0, 1], 1/w_clip (gl_FragCoord)
+  bool front_facing = true;
+  float frag_depth = 0.f;  // initialised to frag_coord.z; written by writes_depth programs
+};
+
 // The four fragments of a 2×2 quad, lanes as FragmentContext::quad. Lanes outside `covered`
 // are helpers (outside the primitive, varyings extrapolated): their colour is ignored.
 template <class V>
-struct QuadContext {
-  const V* quad = nullptr;
+struct QuadContext : QuadVaryings<V> {
   unsigned covered = 0;  // bit k: lane k is a fragment of the primitive
   int x = 0, y = 0;      // window position of lane 0; lane k is at (x + (k & 1), y + (k >> 1))
   float z[4] = {};       // gl_FragCoord.z per lane, in [0, 1]
@@ -74,14 +77,6 @@ struct QuadContext {
 
   math::Vec4 frag_coord(int lane) const {
     return {float(x + (lane & 1)) + 0.5f, float(y + (lane >> 1)) + 0.5f, z[lane], iw[lane]};
-  }
-  template <class T>
-  T dx(T V::*m) const {
-    return quad[1].*m - quad[0].*m;
-  }
-  template <class T>
-  T dy(T V::*m) const {
-    return quad[2].*m - quad[0].*m;
   }
 };
 

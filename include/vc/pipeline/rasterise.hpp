@@ -97,6 +97,8 @@ class TileRasteriser {
   static constexpr int N = varying_floats<P>();
   static constexpr bool kEarlyZ = !P::may_discard && !P::writes_depth;
   static constexpr bool kQuadProgram = has_fragment_quad<P>();
+  // Early depth and no discard: every fragment that reaches the shader is written.
+  static constexpr bool kAllSurvive = kEarlyZ && !P::may_discard;
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -329,13 +331,6 @@ class TileRasteriser {
   // ---- The fast paths. Each computes the same values as the reference code above (the same
   // float operations in the same order; integer edge values are exact in either width), so
   // the bytes are the same; tests/pipeline/fast_path_test.cpp holds them to it.
-
-  // unorm8_from_float without branches: max/min instead of the early returns (NaN -> 0).
-  static u8 unorm8_branchless(float c) {
-    const float x = c > 0.f ? c : 0.f;
-    const float y = x < 1.f ? x : 1.f;
-    return u8(int(y * 255.f + 0.5f));
-  }
 
   void write_colour_fast(Index pix, const math::Vec4& c) const {
     if (j_.colour_path == ColourPath::Generic) return write_colour(pix, c);
@@ -600,8 +595,15 @@ class TileRasteriser {
           z[k] = f.z[lane_of[k]];
           iw[k] = f.iw[lane_of[k]];
         }
-        math::Vec4 colour[4];
+        math::Vec4 colour[4] = {};
         const unsigned alive = run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
+        if (kAllSurvive && batch_colour) {
+          // Every covered lane survives: both rows of the quad go in whole, and the block's
+          // coverage mask is what gets written.
+          std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
+          std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
+          continue;
+        }
         for (int k = 0; k < 4; ++k) {
           if (!(alive & (1u << k))) continue;
           const int lane = lane_of[k];
@@ -613,6 +615,7 @@ class TileRasteriser {
           }
         }
       }
+    if (kAllSurvive && batch_colour) written = mask;
     if (written)
       write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
                         j_.colour_path == ColourPath::Rgba8SrcAlpha);
