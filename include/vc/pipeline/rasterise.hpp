@@ -388,42 +388,33 @@ class TileRasteriser {
     return true;
   }
 
-  // The covered lanes of the quad at (x, y) through the program — fragment_quad() once when
-  // it has one, else fragment() per lane — and the late depth and stencil tests; returns the
-  // lanes that survive, with their colours.
+  // The covered lanes of the quad at (x, y) through a quad program's fragment_quad() and the
+  // late depth and stencil tests; returns the lanes that survive, with their colours.
   unsigned run_quad(const V* quad, unsigned covered, int x, int y, const float* z, const float* iw,
                     bool front, math::Vec4 (&colour)[4]) const {
-    if constexpr (kQuadProgram) {
-      QuadContext<V> ctx;
-      ctx.quad = quad;
-      ctx.covered = covered;
-      ctx.x = x;
-      ctx.y = y;
-      ctx.front_facing = front;
-      for (int k = 0; k < 4; ++k) {
-        ctx.z[k] = ctx.frag_depth[k] = z[k];
-        ctx.iw[k] = iw[k];
-        colour[k] = {0.f, 0.f, 0.f, 1.f};
-      }
-      const unsigned kept = j_.program.fragment_quad(ctx, j_.uniforms, colour);
-      unsigned alive = P::may_discard ? kept & covered : covered;
-      if constexpr (!kEarlyZ) {
-        for (int k = 0; k < 4; ++k) {
-          if (!(alive & (1u << k))) continue;
-          float zf = z[k];
-          if constexpr (P::writes_depth) zf = std::clamp(ctx.frag_depth[k], j_.z_lo, j_.z_hi);
-          if (!depth_stencil(Index(y + (k >> 1)) * t_.width + x + (k & 1), zf)) alive &= ~(1u << k);
-        }
-      }
-      return alive;
-    } else {
-      unsigned alive = 0;
-      for (int k = 0; k < 4; ++k)
-        if ((covered & (1u << k)) &&
-            run_fragment(quad, k, x + (k & 1), y + (k >> 1), z[k], iw[k], front, colour[k]))
-          alive |= 1u << k;
-      return alive;
+    static_assert(kQuadProgram);
+    QuadContext<V> ctx;
+    ctx.quad = quad;
+    ctx.covered = covered;
+    ctx.x = x;
+    ctx.y = y;
+    ctx.front_facing = front;
+    for (int k = 0; k < 4; ++k) {
+      ctx.z[k] = ctx.frag_depth[k] = z[k];
+      ctx.iw[k] = iw[k];
+      colour[k] = {0.f, 0.f, 0.f, 1.f};
     }
+    const unsigned kept = j_.program.fragment_quad(ctx, j_.uniforms, colour);
+    unsigned alive = P::may_discard ? kept & covered : covered;
+    if constexpr (!kEarlyZ) {
+      for (int k = 0; k < 4; ++k) {
+        if (!(alive & (1u << k))) continue;
+        float zf = z[k];
+        if constexpr (P::writes_depth) zf = std::clamp(ctx.frag_depth[k], j_.z_lo, j_.z_hi);
+        if (!depth_stencil(Index(y + (k >> 1)) * t_.width + x + (k & 1), zf)) alive &= ~(1u << k);
+      }
+    }
+    return alive;
   }
 
   // Edge values in 32 bits. The loops evaluate E_i only at pixel centres within one pixel of
@@ -529,6 +520,18 @@ class TileRasteriser {
       }
   }
 
+  // A surviving fragment of a SIMD block: its colour into the block's array for the batched
+  // RGBA8 write, or written now on the generic path.
+  void keep_colour(int lane, const math::Vec4& colour, Index origin, float* colours,
+                   std::uint64_t& written) const {
+    if (j_.colour_path != ColourPath::Generic) {
+      std::memcpy(colours + 4 * lane, &colour, sizeof(float) * 4);
+      written |= std::uint64_t(1) << lane;
+    } else {
+      write_colour(origin + (lane >> 3) * t_.width + (lane & 7), colour);
+    }
+  }
+
   // One 8×8 block at (bx, by) through the SIMD kernels of rasterise_block.hpp; `live` is the
   // part of the block inside the triangle's box and the tile.
   void simd_block(const TriangleSetup& t, const float* vv, int bx, int by,
@@ -590,32 +593,38 @@ class TileRasteriser {
           }
           std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
         }
-        float z[4], iw[4];
-        for (int k = 0; k < 4; ++k) {
-          z[k] = f.z[lane_of[k]];
-          iw[k] = f.iw[lane_of[k]];
-        }
-        math::Vec4 colour[4] = {};
-        const unsigned alive = run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
-        if (kAllSurvive && batch_colour) {
-          // Every covered lane survives: both rows of the quad go in whole, and the block's
-          // coverage mask is what gets written.
-          std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
-          std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
-          continue;
-        }
-        for (int k = 0; k < 4; ++k) {
-          if (!(alive & (1u << k))) continue;
-          const int lane = lane_of[k];
-          if (batch_colour) {
-            std::memcpy(colours + 4 * lane, &colour[k], sizeof(float) * 4);
-            written |= std::uint64_t(1) << lane;
-          } else {
-            write_colour(origin + (lane >> 3) * t_.width + (lane & 7), colour[k]);
+        if constexpr (kQuadProgram) {
+          float z[4], iw[4];
+          for (int k = 0; k < 4; ++k) {
+            z[k] = f.z[lane_of[k]];
+            iw[k] = f.iw[lane_of[k]];
+          }
+          math::Vec4 colour[4] = {};
+          const unsigned alive =
+              run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
+          if (kAllSurvive && batch_colour) {
+            // Every covered lane survives: both rows of the quad go in whole, and the block's
+            // coverage mask is what gets written.
+            std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
+            std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
+            continue;
+          }
+          for (int k = 0; k < 4; ++k)
+            if (alive & (1u << k)) keep_colour(lane_of[k], colour[k], origin, colours, written);
+        } else {
+          // One fragment at a time, straight into the block (measured: a per-lane program
+          // through run_quad's colour array is a few per cent slower on dense meshes).
+          for (int k = 0; k < 4; ++k) {
+            if (!(qm & (1u << k))) continue;
+            const int lane = lane_of[k];
+            const int x = bx + (lane & 7), y = by + (lane >> 3);
+            math::Vec4 colour;
+            if (run_fragment(quad, k, x, y, f.z[lane], f.iw[lane], t.front, colour))
+              keep_colour(lane, colour, origin, colours, written);
           }
         }
       }
-    if (kAllSurvive && batch_colour) written = mask;
+    if (kQuadProgram && kAllSurvive && batch_colour) written = mask;
     if (written)
       write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
                         j_.colour_path == ColourPath::Rgba8SrcAlpha);
@@ -661,10 +670,19 @@ class TileRasteriser {
         for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
       std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
     }
-    math::Vec4 colour[4];
-    const unsigned alive = run_quad(quad, mask, qx, qy, z, iw, t.front, colour);
-    for (int k = 0; k < 4; ++k)
-      if (alive & (1u << k)) write_colour_fast(pix_of(k), colour[k]);
+    if constexpr (kQuadProgram) {
+      math::Vec4 colour[4];
+      const unsigned alive = run_quad(quad, mask, qx, qy, z, iw, t.front, colour);
+      for (int k = 0; k < 4; ++k)
+        if (alive & (1u << k)) write_colour_fast(pix_of(k), colour[k]);
+    } else {
+      for (int k = 0; k < 4; ++k) {
+        math::Vec4 colour;
+        if ((mask & (1u << k)) &&
+            run_fragment(quad, k, qx + (k & 1), qy + (k >> 1), z[k], iw[k], t.front, colour))
+          write_colour_fast(pix_of(k), colour);
+      }
+    }
   }
 
   void line(const LineSetup& l, const PixelRect& tile, const float* vary) const {
