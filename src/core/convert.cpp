@@ -38,9 +38,11 @@ void convert(ImageView<const S> src, ImageView<D> dst, float scale, float offset
   const Index n = src.row_elements();
   parallel_rows(src.height(), n, [&](Index y0, Index y1) {
     if constexpr (std::is_same_v<S, u8> && std::is_same_v<D, f32>) {
-      for (Index y = y0; y < y1; ++y) detail::convert_u8_f32_row(src.row(y), dst.row(y), n, scale, offset);
+      for (Index y = y0; y < y1; ++y)
+        detail::convert_u8_f32_row(src.row(y), dst.row(y), n, scale, offset);
     } else if constexpr (std::is_same_v<S, f32> && std::is_same_v<D, u8>) {
-      for (Index y = y0; y < y1; ++y) detail::convert_f32_u8_row(src.row(y), dst.row(y), n, scale, offset);
+      for (Index y = y0; y < y1; ++y)
+        detail::convert_f32_u8_row(src.row(y), dst.row(y), n, scale, offset);
     } else {
       convert_rows_reference(src, dst, scale, offset, y0, y1);
     }
@@ -70,14 +72,27 @@ void fill(ImageView<T> dst, double value) {
 template <PixelType T>
 void copy(ImageView<const T> src, ImageView<T> dst) {
   check_same_shape("copy", src, dst);
-  const std::size_t bytes = std::size_t(src.row_elements()) * sizeof(T);
-  parallel_rows(src.height(), src.row_elements(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) std::memcpy(dst.row(y), src.row(y), bytes);
-  });
+  const Index bytes = src.row_elements() * Index(sizeof(T));
+  // A copy is memory-bound: chunks of about 1 MiB keep the task overhead negligible.
+  constexpr Index kChunkBytes = Index(1) << 20;
+  if (src.height() > 1 && src.stride_bytes() == bytes && dst.stride_bytes() == bytes) {
+    // Both views are one block of rows (as cv::Mat::copyTo's continuous case): copy it whole.
+    const auto* s = reinterpret_cast<const unsigned char*>(src.row(0));
+    auto* d = reinterpret_cast<unsigned char*>(dst.row(0));
+    parallel_for(0, bytes * src.height(), kChunkBytes,
+                 [&](Index b0, Index b1) { std::memcpy(d + b0, s + b0, std::size_t(b1 - b0)); });
+    return;
+  }
+  parallel_rows(
+      src.height(), src.row_elements(),
+      [&](Index y0, Index y1) {
+        for (Index y = y0; y < y1; ++y) std::memcpy(dst.row(y), src.row(y), std::size_t(bytes));
+      },
+      std::max<Index>(1, kChunkBytes / Index(sizeof(T))));
 }
 
-#define VC_INSTANTIATE_CONVERT(S, D)                                                    \
-  template void convert<S, D>(ImageView<const S>, ImageView<D>, float, float);           \
+#define VC_INSTANTIATE_CONVERT(S, D)                                           \
+  template void convert<S, D>(ImageView<const S>, ImageView<D>, float, float); \
   template void convert_reference<S, D>(ImageView<const S>, ImageView<D>, float, float);
 #define VC_INSTANTIATE_CONVERT_FROM(S) \
   VC_INSTANTIATE_CONVERT(S, u8)        \
@@ -89,9 +104,9 @@ VC_INSTANTIATE_CONVERT_FROM(u16)
 VC_INSTANTIATE_CONVERT_FROM(s16)
 VC_INSTANTIATE_CONVERT_FROM(f32)
 
-#define VC_INSTANTIATE_PLAIN(T)                                 \
-  template void fill<T>(ImageView<T>, const double*);          \
-  template void fill<T>(ImageView<T>, double);                 \
+#define VC_INSTANTIATE_PLAIN(T)                       \
+  template void fill<T>(ImageView<T>, const double*); \
+  template void fill<T>(ImageView<T>, double);        \
   template void copy<T>(ImageView<const T>, ImageView<T>);
 VC_INSTANTIATE_PLAIN(u8)
 VC_INSTANTIATE_PLAIN(u16)
