@@ -75,10 +75,10 @@ void copy(ImageView<const T> src, ImageView<T> dst) {
   const Index bytes = src.row_elements() * Index(sizeof(T));
   // A copy is memory-bound: chunks of about 1 MiB keep the task overhead negligible.
   constexpr Index kChunkBytes = Index(1) << 20;
-  if (src.height() > 1 && src.stride_bytes() == bytes && dst.stride_bytes() == bytes) {
+  if (src.height() > 1 && src.is_contiguous() && dst.is_contiguous()) {
     // Both views are one block of rows (as cv::Mat::copyTo's continuous case): copy it whole.
-    const auto* s = reinterpret_cast<const unsigned char*>(src.row(0));
-    auto* d = reinterpret_cast<unsigned char*>(dst.row(0));
+    const auto* s = reinterpret_cast<const unsigned char*>(src.data());
+    auto* d = reinterpret_cast<unsigned char*>(dst.data());
     parallel_for(0, bytes * src.height(), kChunkBytes,
                  [&](Index b0, Index b1) { std::memcpy(d + b0, s + b0, std::size_t(b1 - b0)); });
     return;
