@@ -1,5 +1,6 @@
-// A lit, textured sphere with vc::pipeline: a C++ program type (vertex + fragment shader),
-// a mip-mapped texture and a trilinear sampler, depth test, back-face culling. Writes
+// A lit, textured sphere with vc::pipeline: a C++ program type (vertex and fragment shader,
+// and the optional whole-quad fragment shader), a mip-mapped texture and a trilinear sampler,
+// depth test, back-face culling. Writes
 // pipeline_sphere.png (or the path given as the first argument).
 #include <cmath>
 #include <cstdio>
@@ -42,13 +43,26 @@ struct TexturedLambert {
     out.st = v.st;
     return u.clip_from_object * Vec4(v.position, 1.f);
   }
+  static Vec4 shade(const Varyings& in, const Vec4& albedo, const Uniforms& u) {
+    const float diffuse = std::max(0.f, dot(normalize(in.normal), u.light));
+    return Vec4(albedo.xyz() * (0.2f + 0.8f * diffuse), 1.f);
+  }
   bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
                 Vec4& colour) const {
     const Vec4 albedo =
         sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
-    const float diffuse = std::max(0.f, dot(normalize(in.normal), u.light));
-    colour = Vec4(albedo.xyz() * (0.2f + 0.8f * diffuse), 1.f);
+    colour = shade(in, albedo, u);
     return true;
+  }
+  // Optional: the same for a whole 2x2 quad, so that its four texels are filtered at once
+  // (sample_quad: one level of detail per quad, as texture() in GLSL). Lines, points and the
+  // reference rasteriser use fragment(); both must give the same colours.
+  unsigned fragment_quad(QuadContext<Varyings>& ctx, const Uniforms& u, Vec4 (&colour)[4]) const {
+    const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
+    Vec4 albedo[4];
+    sample_quad(*u.texture, u.sampler, st, albedo);
+    for (int k = 0; k < 4; ++k) colour[k] = shade(ctx.quad[k], albedo[k], u);
+    return 0xf;  // every lane kept
   }
 };
 
