@@ -30,11 +30,11 @@ using Mag = std::int64_t;
 // band owns it: the caller grows from it later), or, with outside == nullptr, the rows are
 // the whole map. map has a one-pixel frame of kNone, mw elements a row. The grown set does not
 // depend on the seeds' order. seeds is used as the work stack.
-void grow_edges(u8* map, Index mw, std::vector<Index> seeds, Index lo = 0,
-                Index hi = std::numeric_limits<Index>::max() / 4,
+void grow_edges(u8* map, Index mw, std::vector<Index> seeds, Index lo = 0, Index hi = 0,
                 std::vector<Index>* outside = nullptr) {
   const Index nb[8] = {-mw - 1, -mw, -mw + 1, -1, 1, mw - 1, mw, mw + 1};
-  const Index first = lo * mw, end = hi * mw;
+  // The band's element range; lo and hi are not used without `outside`.
+  const Index first = outside ? lo * mw : 0, end = outside ? hi * mw : 0;
   while (!seeds.empty()) {
     const Index i = seeds.back();
     seeds.pop_back();
