@@ -138,6 +138,14 @@ LevelChoice choose_levels(const Texture2D& t, const Sampler& s, float lod) {
   return {d1, d1 + 1, lambda - float(d1), s.min_filter};
 }
 
+// The chosen level(s) filtered at st.
+Vec4 filter_levels(const Texture2D& t, const Sampler& s, const LevelChoice& l, Vec2 st) {
+  const Vec4 a = filter_level(t, s, l.level0, st, l.filter);
+  if (l.level1 < 0) return a;
+  const Vec4 b = filter_level(t, s, l.level1, st, l.filter);
+  return a * (1.f - l.frac) + b * l.frac;
+}
+
 // The chosen level(s) filtered for the four fragments of a quad: all four at once in SIMD
 // where the kernel takes them, else one by one (the same values).
 void filter_quad(const Texture2D& t, const Sampler& s, const LevelChoice& l, const Vec2 (&st)[4],
@@ -157,22 +165,14 @@ void filter_quad(const Texture2D& t, const Sampler& s, const LevelChoice& l, con
       return;
     }
   }
-  for (int k = 0; k < 4; ++k) {
-    out[k] = filter_level(t, s, l.level0, st[k], l.filter);
-    if (l.level1 >= 0)
-      out[k] = out[k] * (1.f - l.frac) + filter_level(t, s, l.level1, st[k], l.filter) * l.frac;
-  }
+  for (int k = 0; k < 4; ++k) out[k] = filter_levels(t, s, l, st[k]);
 }
 
 }  // namespace
 
 Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
   if (t.empty()) return {0.f, 0.f, 0.f, 1.f};
-  const LevelChoice l = choose_levels(t, s, lod);
-  const Vec4 a = filter_level(t, s, l.level0, st, l.filter);
-  if (l.level1 < 0) return a;
-  const Vec4 b = filter_level(t, s, l.level1, st, l.filter);
-  return a * (1.f - l.frac) + b * l.frac;
+  return filter_levels(t, s, choose_levels(t, s, lod), st);
 }
 
 void sample_quad(const Texture2D& t, const Sampler& s, const Vec2 (&st)[4], Vec4 (&out)[4]) {

@@ -97,8 +97,6 @@ class TileRasteriser {
   static constexpr int N = varying_floats<P>();
   static constexpr bool kEarlyZ = !P::may_discard && !P::writes_depth;
   static constexpr bool kQuadProgram = has_fragment_quad<P>();
-  // Early depth and no discard: every fragment that reaches the shader is written.
-  static constexpr bool kAllSurvive = kEarlyZ && !P::may_discard;
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -599,12 +597,12 @@ class TileRasteriser {
             z[k] = f.z[lane_of[k]];
             iw[k] = f.iw[lane_of[k]];
           }
-          math::Vec4 colour[4] = {};
+          math::Vec4 colour[4];  // run_quad sets all four
           const unsigned alive =
               run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
-          if (kAllSurvive && batch_colour) {
-            // Every covered lane survives: both rows of the quad go in whole, and the block's
-            // coverage mask is what gets written.
+          if (kEarlyZ && batch_colour) {
+            // Early depth means no discard and no late test: every covered lane survives, so both
+            // rows of the quad go in whole, and the block's coverage mask is what gets written.
             std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
             std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
             continue;
@@ -624,7 +622,7 @@ class TileRasteriser {
           }
         }
       }
-    if (kQuadProgram && kAllSurvive && batch_colour) written = mask;
+    if (kQuadProgram && kEarlyZ && batch_colour) written = mask;
     if (written)
       write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
                         j_.colour_path == ColourPath::Rgba8SrcAlpha);
