@@ -60,7 +60,7 @@ HWY_INLINE hn::Vec<D> unorm8_lanes(D d, hn::Vec<D16> v, const u8* copy_at_c) {
     return hn::ConvertTo(d, hn::PromoteTo(di, hn::LoadU(hn::Rebind<uint8_t, D>(), copy_at_c)));
 }
 
-// Lanes 0–3 of v spread over the 16 outputs: lane 4k + c takes lane k.
+// The four values at `four` spread over the 16 outputs: lane 4k + c takes value k.
 HWY_INLINE hn::Vec<DF> per_fragment(const float* four, int c) {
   const DF d;
   alignas(64) static constexpr int32_t kFragmentOf[16] = {0, 0, 0, 0, 1, 1, 1, 1,
