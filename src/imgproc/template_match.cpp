@@ -327,19 +327,27 @@ void match_fft_banded(ImageView<const T> image, const std::vector<std::vector<T>
                                      tplanes[std::size_t(c)].end());
     fc.emplace_back(weights.data(), tw, th, 0, 0);
   }
-  const Index bx = fc[0].tile - tw + 1, by = fc[0].tile - th + 1;
+  const Index tile = fc[0].tile, bx = tile - tw + 1, by = tile - th + 1;
+  const double scale = fc[0].output_scale();
   parallel_for(0, (oh + by - 1) / by, 1, [&](Index b0, Index b1) {
-    std::vector<Complex> buf;
+    detail::RealFft2d::Work work = fc[0].fft.make_work();
     std::vector<double> acc;
     for (Index b = b0; b < b1; ++b) {
       const Index y0 = b * by, y1 = std::min(oh, y0 + by);
+      const Index need_h = std::min(tile, y1 - y0 + th - 1);
       acc.assign(static_cast<std::size_t>(ow * (y1 - y0)), 0.0);
       for (int c = 0; c < ch; ++c)
-        for (Index x0 = 0; x0 < ow; x0 += bx)
-          fc[std::size_t(c)].run_tile(
-              x0, y0, ow, oh, c, buf,
-              [&](int cc, Index x, Index y) -> double { return double(image.at(x, y, cc)); },
-              [&](int, Index x, Index y, double v) { acc[std::size_t((y - y0) * ow + x)] += v; });
+        for (Index x0 = 0; x0 < ow; x0 += bx) {
+          // The tile run_tile would sample: image (x0 + u, y0 + v), 0 past the needed part.
+          const Index need_w = std::min(tile, ow - x0 + tw - 1), w = std::min(bx, ow - x0);
+          const detail::RealFft2d& fft = fc[std::size_t(c)].fft;
+          for (Index v = 0; v < need_h; ++v)
+            fft.load_row(work, v, image.row(y0 + v) + x0 * ch + c, ch, need_w);
+          fft.clear_rows(work, need_h, tile);
+          fc[std::size_t(c)].correlate_loaded(work, w);
+          for (Index v = 0; v < y1 - y0; ++v)
+            fft.add_row(work, v, scale, acc.data() + v * ow + x0, w);
+        }
       finish_band<T, Sum>(image, y0, y1, tw, th, p, raw, acc, out);
     }
   });

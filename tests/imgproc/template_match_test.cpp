@@ -274,6 +274,46 @@ TEST(MatchTemplate, FftBandedEqualsReference) {
   set_threads(0);
 }
 
+// The FFT path (real 2D FFT in double) against the direct path (exact integers for u8):
+// every method, 1-4 channels, odd image and template sizes, a sub-view with an inner stride,
+// two tiles across and three bands down, every Highway target and 1 and 2 threads. The FFT's
+// Σ T·I is within ~1e-12 relative of the exact sum, far below the f32 rounding of a score:
+// 1e-6 of the largest |score| (plain) or 1e-6 absolute (normed, scores in [-1, 1]). Its
+// kernels give equal bits on every target and its tiles are fixed, so the FFT scores are
+// also equal bit for bit across targets and thread counts.
+TEST(MatchTemplate, FftEqualsDirectEverywhere) {
+  for (int ch : {1, 2, 3, 4}) {
+    Image<u8> big = random_image<u8>(149, 236, ch, 100u + unsigned(ch));
+    ImageView<const u8> img = big.view().sub({5, 3, 141, 230});  // tile 128: 2 × 3 tiles
+    const Image<u8> tpl = cut(img, 60, 100, 35, 29);
+    for (MatchMethod m : kOpenCvMethods) {
+      const Image<f32> direct = match_template<u8>(img, tpl.view(), m, MatchPath::Direct);
+      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+                          m == MatchMethod::CCoeffNormed;
+      double maxabs = 0;
+      for (Index y = 0; y < direct.height(); ++y)
+        for (Index x = 0; x < direct.width(); ++x)
+          maxabs = std::max(maxabs, std::abs(double(direct.at(x, y))));
+      const double tol = normed ? 1e-6 : 1e-6 * maxabs;
+      const Image<f32> first = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
+      vc::test::for_each_target([&] {
+        for (int t : {1, 2}) {
+          set_threads(t);
+          const Image<f32> fft = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
+          EXPECT_TRUE(vc::test::same_pixels<f32>(first.view(), fft.view()))
+              << "ch " << ch << " method " << int(m) << " t " << t;
+          double worst = 0;
+          for (Index y = 0; y < direct.height(); ++y)
+            for (Index x = 0; x < direct.width(); ++x)
+              worst = std::max(worst, std::abs(double(fft.at(x, y)) - double(direct.at(x, y))));
+          EXPECT_LE(worst, tol) << "ch " << ch << " method " << int(m) << " t " << t;
+        }
+      });
+    }
+  }
+  set_threads(0);
+}
+
 // SAD per band of output rows (u8: 16-bit lanes, column chunks of at most 128; f32: the f32
 // row kernel) against the general path (planes, image-sized accumulator): the same sums in
 // the same order, so the same scores bit for bit, u8 and f32, 1-4 channels, odd widths, a
