@@ -4,7 +4,8 @@
 // the ratio ours/OpenCV (< 1: we are faster); for point operations also our GB/s (bytes
 // read + written) and that as % of the STREAM copy. The 4096² image (16 MiB in, 16 MiB out)
 // partly stays in the last-level cache between runs, so those can pass 100 %; the
-// "copy" row of each size is the same bytes copied row by row, for comparison.
+// "copy" row of each size is the same bytes copied row by row, for comparison. Ours and
+// the peer are timed in alternation, call by call.
 //   imgproc1_bench [--runs N] [--filter SUBSTRING]
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vc/core/convert.hpp"
@@ -63,6 +65,29 @@ Image<u8> picture(Index w, Index h, int ch) {
     for (Index x = 0; x < w * ch; ++x)
       img.row(y)[x] = u8((x / ch * 255 / w + y * 255 / h) / 2 + (rng() & 31));
   return img;
+}
+
+// Medians of ours and the peer timed in alternation (ours, peer, ours, peer, ...) after one
+// warm-up call of each, so a change of the host's load or clock between the two is shared
+// by both: timing all of ours first favoured whichever ran when the host was quieter
+// (negate at one thread measured 1.14–1.34 that way and 0.95–1.05 alternating).
+std::pair<double, double> median_pair_ms(const std::function<void()>& ours,
+                                         const std::function<void()>& theirs) {
+  ours();
+  theirs();
+  std::vector<double> a, b;
+  for (int i = 0; i < g_runs; ++i) {
+    const auto t0 = Clock::now();
+    ours();
+    const auto t1 = Clock::now();
+    theirs();
+    const auto t2 = Clock::now();
+    a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+  }
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return {a[a.size() / 2], b[b.size() / 2]};
 }
 
 // Returns GB/s.
@@ -252,7 +277,7 @@ int main(int argc, char** argv) {
       for (int t : {1, 2}) {
         set_threads(t);
         cv::setNumThreads(t);
-        const double ours = median_ms(c.ours), theirs = median_ms(c.theirs);
+        const auto [ours, theirs] = median_pair_ms(c.ours, c.theirs);
         char gbs[32] = "", pct[16] = "";
         if (c.bytes > 0) {
           const double g = c.bytes / (ours * 1e6);

@@ -32,9 +32,9 @@ inline void add_run(Index* runs, Index& nruns, Index x0, Index x1) {
 
 #if HWY_TARGET != HWY_SCALAR
 // One vector of pixels whose source positions in 1/32 pixel are X, Y (int32 lanes), at
-// destination pixel x: writes xy and alpha, and dst when the vector can be done here (its
-// neighbourhoods all inside, or all outside under a Constant border); returns false when
-// the vector is left to the sampler.
+// destination pixel x: writes dst when the vector can be done here (its neighbourhoods all
+// inside, or all outside under a Constant border); else writes xy and alpha and returns
+// false (the vector is left to the sampler).
 template <int CH, class DI, class VI = hn::Vec<DI>>
 HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x,
                              const LinearU8Out& o) {
@@ -49,19 +49,24 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
   const auto sx = hn::Min(hn::Max(hn::ShiftRight<5>(X), lo16), hi16);
   const auto sy = hn::Min(hn::Max(hn::ShiftRight<5>(Y), lo16), hi16);
   const auto fx = hn::And(X, m31), fy = hn::And(Y, m31);
-  hn::StoreInterleaved2(sx, sy, di, o.xy + 2 * x);
-  hn::StoreU(hn::Add(hn::ShiftLeft<5>(fy), fx), di, o.alpha + x);
+  // The sampler's inputs, written only for vectors left to it (saves 12 bytes of stores
+  // per pixel, and keeps the xy and alpha rows out of the cache).
+  const auto to_sampler = [&] {
+    hn::StoreInterleaved2(sx, sy, di, o.xy + 2 * x);
+    hn::StoreU(hn::Add(hn::ShiftLeft<5>(fy), fx), di, o.alpha + x);
+    return false;
+  };
   const auto out = hn::Or(hn::Or(hn::Lt(sx, zero), hn::Lt(sy, zero)),
                           hn::Or(hn::Gt(sx, hn::Set(di, int32_t(s.w - kSpan))),
                                  hn::Gt(sy, hn::Set(di, int32_t(s.h - 2)))));
   if (!hn::AllFalse(di, out)) {
     // Constant border: a vector whose every 2 × 2 neighbourhood misses the image is the
     // border value (the sampler's first test); anything else goes to the sampler.
-    if (!s.border) return false;
+    if (!s.border) return to_sampler();
     const auto gone =
         hn::Or(hn::Or(hn::Gt(sx, hn::Set(di, int32_t(s.w - 1))), hn::Lt(sx, hn::Set(di, -1))),
                hn::Or(hn::Gt(sy, hn::Set(di, int32_t(s.h - 1))), hn::Lt(sy, hn::Set(di, -1))));
-    if (!hn::AllTrue(di, gone)) return false;
+    if (!hn::AllTrue(di, gone)) return to_sampler();
     u8* d = o.dst + CH * x;
     for (Index i = 0; i < lanes; ++i) std::memcpy(d + CH * i, s.border, CH);
     return true;
@@ -104,12 +109,23 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     for (int c = 1; c < CH; ++c)
       v = hn::Or(
           v, hn::ShiftLeftSame(blend(byte(g0, c), byte(h0, c), byte(g1, c), byte(h1, c)), 8 * c));
-    hn::Store(v, di, packed);
     if constexpr (CH == 4) {
+      hn::Store(v, di, packed);
       std::memcpy(o.dst + 4 * x, packed, std::size_t(4 * lanes));
     } else {
+      // Each 16-byte block's four pixels packed to its first 12 bytes by a byte shuffle,
+      // then the blocks stored 12 bytes apart: 16 bytes each (the next block overwrites the
+      // 4 spare ones), 12 for the last so nothing lands past this vector's pixels.
+      const hn::Repartition<uint8_t, DI> db;
+      alignas(16) static constexpr uint8_t kPack[16] = {0,  1,  2,  4,  5,  6,  8,  9,
+                                                        10, 12, 13, 14, 15, 15, 15, 15};
+      hn::Store(hn::TableLookupBytes(hn::BitCast(db, v), hn::LoadDup128(db, kPack)), db,
+                reinterpret_cast<uint8_t*>(packed));
+      const auto* bytes = reinterpret_cast<const u8*>(packed);
       u8* d = o.dst + 3 * x;
-      for (Index i = 0; i < lanes; ++i) std::memcpy(d + 3 * i, &packed[i], 3);
+      const Index blocks = lanes / 4;
+      for (Index b = 0; b + 1 < blocks; ++b) std::memcpy(d + 12 * b, bytes + 16 * b, 16);
+      std::memcpy(d + 12 * (blocks - 1), bytes + 16 * (blocks - 1), 12);
     }
   }
   return true;

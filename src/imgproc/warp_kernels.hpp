@@ -2,17 +2,18 @@
 // Row kernels of the bilinear u8 warps and remap with a SIMD path (warp_hwy.cpp), and the
 // scalar position formulas they share with warp.cpp and remap.cpp. Private to vc::imgproc.
 //
-// Each kernel computes, for n destination pixels, the source position in 1/32 pixel (X, Y)
-// and writes the sampler's inputs xy[2x] = clamp_s16(X >> 5), xy[2x + 1] = clamp_s16(Y >> 5),
-// alpha[x] = (Y & 31)·32 + (X & 31). Where a vector of pixels has its 2 × 2 neighbourhoods
-// well inside the image it also writes dst, the sampler's exact integer result: with
+// Each kernel computes, for n destination pixels, the source position in 1/32 pixel (X, Y).
+// Where a vector of pixels has its 2 × 2 neighbourhoods well inside the image it writes
+// dst, the sampler's exact integer result: with
 // fx = X & 31, fy = Y & 31,
 //   top = p00 (32 - fx) + p01 fx, bottom = p10 (32 - fx) + p11 fx,
 //   d = (top (32 - fy) + bottom fy + 512) >> 10
 // (the 15-bit weights w_ij (32 - f)·f·32 are exact and sum to 2^15). With a Constant border
 // a vector whose neighbourhoods all miss the image is the border value. The other pixels
 // are left to the caller's sampler: returned as the number of runs, runs[2 r] ..
-// runs[2 r + 1] (at most n / 2 + 1 runs).
+// runs[2 r + 1] (at most n / 2 + 1 runs), with the sampler's inputs written for the pixels
+// of the runs only: xy[2x] = clamp_s16(X >> 5), xy[2x + 1] = clamp_s16(Y >> 5),
+// alpha[x] = (Y & 31)·32 + (X & 31).
 #include <algorithm>
 #include <array>
 #include <climits>

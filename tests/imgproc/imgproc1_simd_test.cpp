@@ -10,6 +10,7 @@
 #include <random>
 
 #include "imgproc1_util.hpp"
+#include "vc/core/convert.hpp"
 #include "vc/imgproc/clahe.hpp"
 #include "vc/imgproc/colour.hpp"
 #include "vc/imgproc/geometry.hpp"
@@ -267,6 +268,36 @@ TEST(WarpSimd, BilinearU8EqualsReferenceOnEveryTarget) {
             }
       });
     });
+  }
+}
+
+TEST(WarpSimd, BilinearU8IntoASubViewWritesOnlyItsPixels) {
+  // The 3-channel kernel stores whole 16-byte blocks 12 bytes apart (the next block
+  // overwrites each one's spare 4 bytes) and 12 bytes for a vector's last block: a
+  // destination that is a sub-view of a larger canvas, every row ending on a whole vector
+  // (widths of 16 and 48 pixels), must leave the canvas around it as it was.
+  for (int ch = 1; ch <= 4; ++ch) {
+    auto img = random_image<u8>(83, 67, ch, unsigned(37 + ch));
+    for (Index w : {Index(16), Index(48), Index(51)}) {
+      for_each_target([&] {
+        for_each_thread_count([&] {
+          Image<u8> canvas(w + 9, 40, ch), ref(w, 31, ch);
+          fill<u8>(canvas.view(), 77.0);
+          const auto view = canvas.view().sub({4, 5, w, 31});
+          const auto m = rotation_matrix(40.0, 30.0, 5.0);
+          warp_affine<u8>(img.cview(), view, m, {});
+          vc::imgproc::detail::warp_affine_reference<u8>(img.cview(), ref.view(), m, {});
+          ASSERT_TRUE(same_pixels<u8>(ImageView<const u8>(view), ref.cview())) << ch << " " << w;
+          for (Index y = 0; y < 40; ++y)
+            for (Index x = 0; x < (w + 9) * ch; ++x) {
+              const bool inside = y >= 5 && y < 36 && x >= 4 * ch && x < (4 + w) * ch;
+              if (!inside) {
+                ASSERT_EQ(canvas.row(y)[x], 77) << ch << " " << w << " " << x << "," << y;
+              }
+            }
+        });
+      });
+    }
   }
 }
 
