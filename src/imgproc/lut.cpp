@@ -61,8 +61,9 @@ void lut_fast(ImageView<const u8> src, ImageView<u8> dst, std::span<const u8> ta
   const int ch = src.channels();
   if (table.size() == kEntries<u8> || ch == 1) {
     const u8* tab = table.data();
-    detail::for_each_span<u8>(
-        src, dst, [tab](const u8* s, u8* d, Index len) { detail::lut_u8_row(s, d, len, tab); });
+    detail::for_each_span_streamed<u8>(src, dst, [tab](const u8* s, u8* d, Index len, bool stream) {
+      detail::lut_u8_row(s, d, len, tab, stream);
+    });
     return;
   }
   // The interleaved tables (entry v * ch + c) made planar once, for the kernel.

@@ -15,6 +15,9 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "lut_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -43,9 +46,23 @@ HWY_INLINE __mmask64 first_n(Index n) {
   return n >= 64 ? ~__mmask64(0) : (__mmask64(1) << n) - 1;
 }
 
-void LutU8(const u8* s, u8* d, Index n, const u8* table) {
+void LutU8(const u8* s, u8* d, Index n, const u8* table, bool stream) {
   const Table256 t = load_table(table);
   Index i = 0;
+  if (stream) {
+    // A masked head up to the first 64-byte aligned destination byte, then streaming
+    // stores (they need the alignment).
+    i = std::min<Index>(n, Index((64 - reinterpret_cast<std::uintptr_t>(d) % 64) % 64));
+    if (i > 0) {
+      const __mmask64 m = first_n(i);
+      _mm512_mask_storeu_epi8(d, m, lookup(t, _mm512_maskz_loadu_epi8(m, s)));
+    }
+    for (; i + 128 <= n; i += 128) {
+      const __m512i a = _mm512_loadu_si512(s + i), b = _mm512_loadu_si512(s + i + 64);
+      _mm512_stream_si512(reinterpret_cast<__m512i*>(d + i), lookup(t, a));
+      _mm512_stream_si512(reinterpret_cast<__m512i*>(d + i + 64), lookup(t, b));
+    }
+  }
   // Two vectors per step, both loaded before either is stored (s may be d).
   for (; i + 128 <= n; i += 128) {
     const __m512i a = _mm512_loadu_si512(s + i), b = _mm512_loadu_si512(s + i + 64);
@@ -83,7 +100,7 @@ void LutChannels(const u8* s, u8* d, Index n, const u8* tables) {
 
 #else  // no byte permute across a whole table: the scalar loop
 
-void LutU8(const u8* s, u8* d, Index n, const u8* table) {
+void LutU8(const u8* s, u8* d, Index n, const u8* table, bool /*stream*/) {
   Index i = 0;
   // Four independent loads per step keep the load ports busy.
   for (; i + 4 <= n; i += 4) {
@@ -127,8 +144,8 @@ HWY_EXPORT(LutU8);
 HWY_EXPORT(LutU8Channels);
 HWY_EXPORT(LutIsVector);
 
-void lut_u8_row(const u8* s, u8* d, Index n, const u8* table) {
-  HWY_DYNAMIC_DISPATCH(LutU8)(s, d, n, table);
+void lut_u8_row(const u8* s, u8* d, Index n, const u8* table, bool stream) {
+  HWY_DYNAMIC_DISPATCH(LutU8)(s, d, n, table, stream);
 }
 void lut_u8_channels_row(const u8* s, u8* d, Index n, const u8* tables, int ch) {
   HWY_DYNAMIC_DISPATCH(LutU8Channels)(s, d, n, tables, ch);

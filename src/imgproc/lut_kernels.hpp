@@ -6,8 +6,10 @@
 
 namespace vc::imgproc::detail {
 
-// d[i] = table[s[i]], table of 256 entries.
-void lut_u8_row(const u8* s, u8* d, Index n, const u8* table);
+// d[i] = table[s[i]], table of 256 entries. stream: write by streaming stores where the
+// target has the vector look-up, unfenced (for_each_span_streamed, point_rows.hpp); the same
+// results.
+void lut_u8_row(const u8* s, u8* d, Index n, const u8* table, bool stream);
 
 // d[i] = tables[c * 256 + s[i]] with c = i mod ch, ch in 2..4: one 256-entry table per
 // channel, planar; the row starts at channel 0.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "point_kernels.hpp"
 
@@ -16,20 +17,37 @@ HWY_BEFORE_NAMESPACE();
 namespace vc::imgproc::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <class T>
-void NegateRow(const T* s, T* d, Index n, T full) {
-  const hn::ScalableTag<T> dt;
+// d[i] = one(i) for i in [0, n), by whole vectors vec(i) (elements i .. i + lanes - 1) and
+// one(i) for the rest. stream: the vectors go out by streaming stores, which need an
+// aligned address, so the elements before the first vector-aligned one are done by one().
+template <class D, class T, class VecFn, class OneFn>
+HWY_INLINE void WriteRow(D dt, T* d, Index n, bool stream, const VecFn& vec, const OneFn& one) {
   const Index lanes = Index(hn::Lanes(dt));
-  const auto vfull = hn::Set(dt, full);
   Index i = 0;
-  for (; i + lanes <= n; i += lanes) hn::StoreU(hn::Sub(vfull, hn::LoadU(dt, s + i)), dt, d + i);
-  for (; i < n; ++i) d[i] = T(full - s[i]);
+  const auto addr = reinterpret_cast<std::uintptr_t>(d);
+  if (stream && addr % sizeof(T) == 0) {
+    const std::uintptr_t bytes = std::uintptr_t(lanes) * sizeof(T);
+    const Index head = std::min(n, Index((bytes - addr % bytes) % bytes / sizeof(T)));
+    for (; i < head; ++i) d[i] = one(i);
+    for (; i + lanes <= n; i += lanes) hn::Stream(vec(i), dt, d + i);
+  }
+  for (; i + lanes <= n; i += lanes) hn::StoreU(vec(i), dt, d + i);
+  for (; i < n; ++i) d[i] = one(i);
 }
-void NegateU8(const u8* s, u8* d, Index n) {
-  NegateRow<u8>(s, d, n, 255);
+
+template <class T>
+void NegateRow(const T* s, T* d, Index n, T full, bool stream) {
+  const hn::ScalableTag<T> dt;
+  const auto vfull = hn::Set(dt, full);
+  WriteRow(
+      dt, d, n, stream, [&](Index i) { return hn::Sub(vfull, hn::LoadU(dt, s + i)); },
+      [&](Index i) { return T(full - s[i]); });
 }
-void NegateU16(const u16* s, u16* d, Index n) {
-  NegateRow<u16>(s, d, n, 65535);
+void NegateU8(const u8* s, u8* d, Index n, bool stream) {
+  NegateRow<u8>(s, d, n, 255, stream);
+}
+void NegateU16(const u16* s, u16* d, Index n, bool stream) {
+  NegateRow<u16>(s, d, n, 65535, stream);
 }
 
 // Four float vectors per u8 vector: the u8 lanes are promoted a quarter at a time.
@@ -81,55 +99,51 @@ T threshold_value(T v, T t, T mx, int mode) {
 }
 
 template <int kMode, class T>
-void ThresholdLoop(const T* s, T* d, Index n, T t, T mx) {
+void ThresholdLoop(const T* s, T* d, Index n, T t, T mx, bool stream) {
   const hn::ScalableTag<T> dt;
-  const Index lanes = Index(hn::Lanes(dt));
   const auto vt = hn::Set(dt, t);
   const auto vm = hn::Set(dt, mx);
   const auto vtrunc = hn::Set(dt, std::max<T>(t, T(0)));
-  Index i = 0;
-  for (; i + lanes <= n; i += lanes) {
+  const auto vec = [&](Index i) {
     const auto v = hn::LoadU(dt, s + i);
     const auto above = hn::Gt(v, vt);
-    hn::Vec<decltype(dt)> r;
     if constexpr (kMode == 0)
-      r = hn::IfThenElseZero(above, vm);
+      return hn::IfThenElseZero(above, vm);
     else if constexpr (kMode == 1)
-      r = hn::IfThenZeroElse(above, vm);
+      return hn::IfThenZeroElse(above, vm);
     else if constexpr (kMode == 2)
-      r = hn::IfThenElse(above, vtrunc, v);
+      return hn::IfThenElse(above, vtrunc, v);
     else if constexpr (kMode == 3)
-      r = hn::IfThenElseZero(above, v);
+      return hn::IfThenElseZero(above, v);
     else
-      r = hn::IfThenZeroElse(above, v);
-    hn::StoreU(r, dt, d + i);
-  }
-  for (; i < n; ++i) d[i] = threshold_value<T>(s[i], t, mx, kMode);
+      return hn::IfThenZeroElse(above, v);
+  };
+  WriteRow(dt, d, n, stream, vec, [&](Index i) { return threshold_value<T>(s[i], t, mx, kMode); });
 }
 
 template <class T>
-void ThresholdRow(const T* s, T* d, Index n, T t, T mx, int mode) {
+void ThresholdRow(const T* s, T* d, Index n, T t, T mx, int mode, bool stream) {
   switch (mode) {
     case 0:
-      return ThresholdLoop<0>(s, d, n, t, mx);
+      return ThresholdLoop<0>(s, d, n, t, mx, stream);
     case 1:
-      return ThresholdLoop<1>(s, d, n, t, mx);
+      return ThresholdLoop<1>(s, d, n, t, mx, stream);
     case 2:
-      return ThresholdLoop<2>(s, d, n, t, mx);
+      return ThresholdLoop<2>(s, d, n, t, mx, stream);
     case 3:
-      return ThresholdLoop<3>(s, d, n, t, mx);
+      return ThresholdLoop<3>(s, d, n, t, mx, stream);
     default:
-      return ThresholdLoop<4>(s, d, n, t, mx);
+      return ThresholdLoop<4>(s, d, n, t, mx, stream);
   }
 }
-void ThresholdU8(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode) {
-  ThresholdRow<u8>(s, d, n, t, mx, mode);
+void ThresholdU8(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode, bool stream) {
+  ThresholdRow<u8>(s, d, n, t, mx, mode, stream);
 }
-void ThresholdU16(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
-  ThresholdRow<u16>(s, d, n, t, mx, mode);
+void ThresholdU16(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode, bool stream) {
+  ThresholdRow<u16>(s, d, n, t, mx, mode, stream);
 }
-void ThresholdF32(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
-  ThresholdRow<f32>(s, d, n, t, mx, mode);
+void ThresholdF32(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode, bool stream) {
+  ThresholdRow<f32>(s, d, n, t, mx, mode, stream);
 }
 
 // s - m > -delta in 16-bit lanes (the difference needs 9 bits); delta is clamped to
@@ -238,23 +252,23 @@ u8 scale_add_u8_value(u8 v, float gain, float bias) {
   return u8(std::nearbyint(t));  // the default rounding mode: to nearest, ties to even
 }
 
-void negate_u8_row(const u8* s, u8* d, Index n) {
-  HWY_DYNAMIC_DISPATCH(NegateU8)(s, d, n);
+void negate_u8_row(const u8* s, u8* d, Index n, bool stream) {
+  HWY_DYNAMIC_DISPATCH(NegateU8)(s, d, n, stream);
 }
-void negate_u16_row(const u16* s, u16* d, Index n) {
-  HWY_DYNAMIC_DISPATCH(NegateU16)(s, d, n);
+void negate_u16_row(const u16* s, u16* d, Index n, bool stream) {
+  HWY_DYNAMIC_DISPATCH(NegateU16)(s, d, n, stream);
 }
 void scale_add_u8_row(const u8* s, u8* d, Index n, float gain, float bias) {
   HWY_DYNAMIC_DISPATCH(ScaleAddU8)(s, d, n, gain, bias);
 }
-void threshold_u8_row(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode) {
-  HWY_DYNAMIC_DISPATCH(ThresholdU8)(s, d, n, t, mx, mode);
+void threshold_u8_row(const u8* s, u8* d, Index n, u8 t, u8 mx, int mode, bool stream) {
+  HWY_DYNAMIC_DISPATCH(ThresholdU8)(s, d, n, t, mx, mode, stream);
 }
-void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode) {
-  HWY_DYNAMIC_DISPATCH(ThresholdU16)(s, d, n, t, mx, mode);
+void threshold_u16_row(const u16* s, u16* d, Index n, u16 t, u16 mx, int mode, bool stream) {
+  HWY_DYNAMIC_DISPATCH(ThresholdU16)(s, d, n, t, mx, mode, stream);
 }
-void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode) {
-  HWY_DYNAMIC_DISPATCH(ThresholdF32)(s, d, n, t, mx, mode);
+void threshold_f32_row(const f32* s, f32* d, Index n, f32 t, f32 mx, int mode, bool stream) {
+  HWY_DYNAMIC_DISPATCH(ThresholdF32)(s, d, n, t, mx, mode, stream);
 }
 void min_max_rows(const u8* s, Index stride_bytes, Index rows, Index n, int ch, u8* lo, u8* hi) {
   HWY_DYNAMIC_DISPATCH(MinMaxU8)(s, stride_bytes, rows, n, ch, lo, hi);

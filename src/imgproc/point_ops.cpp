@@ -130,11 +130,11 @@ void negate(ImageView<const T> src, ImageView<T> dst) {
     // M - v is always in range: no table needed.
     detail::check_not_empty("negate", src);
     check_same_shape("negate", src, dst);
-    detail::for_each_span<T>(src, dst, [](const T* s, T* d, Index n) {
+    detail::for_each_span_streamed<T>(src, dst, [](const T* s, T* d, Index n, bool stream) {
       if constexpr (std::is_same_v<T, u8>)
-        detail::negate_u8_row(s, d, n);
+        detail::negate_u8_row(s, d, n, stream);
       else
-        detail::negate_u16_row(s, d, n);
+        detail::negate_u16_row(s, d, n, stream);
     });
   }
 }

@@ -109,13 +109,13 @@ void threshold(ImageView<const T> src, ImageView<T> dst, double t, double max_va
     });
     return;
   }
-  detail::for_each_span<T>(src, dst, [&](const T* s, T* d, Index n) {
+  detail::for_each_span_streamed<T>(src, dst, [&](const T* s, T* d, Index n, bool stream) {
     if constexpr (std::is_same_v<T, u8>)
-      detail::threshold_u8_row(s, d, n, u8(a.th), u8(a.mx), m);
+      detail::threshold_u8_row(s, d, n, u8(a.th), u8(a.mx), m, stream);
     else if constexpr (std::is_same_v<T, u16>)
-      detail::threshold_u16_row(s, d, n, u16(a.th), u16(a.mx), m);
+      detail::threshold_u16_row(s, d, n, u16(a.th), u16(a.mx), m, stream);
     else
-      detail::threshold_f32_row(s, d, n, f32(a.th), f32(a.mx), m);
+      detail::threshold_f32_row(s, d, n, f32(a.th), f32(a.mx), m, stream);
   });
 }
 

@@ -12,8 +12,10 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "imgproc/point_rows.hpp"
 #include "imgproc1_util.hpp"
 #include "vc/imgproc/box.hpp"
+#include "vc/imgproc/lut.hpp"
 #include "vc/imgproc/point_ops.hpp"
 #include "vc/imgproc/threshold.hpp"
 
@@ -176,6 +178,83 @@ TEST(PointSimd, InPlaceOnOneLongRow) {
   auto c = contrast<u8>(img.cview(), 1.5, -20);
   contrast<u8>(img.cview(), img.view(), 1.5, -20);
   EXPECT_TRUE(same_pixels<u8>(img.cview(), c.cview()));
+}
+
+TEST(PointSimd, StreamingStoresOnLargeDestinationsEqualReference) {
+  // Destinations of kStreamBytes (16 MiB) and more are written by streaming stores after a
+  // head of elements up to the first vector-aligned one, fenced per chunk. Held to the
+  // references on every target at 1 and 2 threads: a contiguous image (one long row in
+  // chunks), a destination sub-view starting one element in (every row's head unaligned,
+  // rows strided), two channels, and in place; negate, threshold (u8, u16, f32) and the u8
+  // table look-up.
+  const auto u8_one = random_image<u8>(4099, 4097, 1, 90);
+  const auto u8_two = random_image<u8>(2051, 4097, 2, 91);
+  const auto u16_one = random_image<u16>(2899, 2897, 1, 92);
+  const auto f32_one = random_image<f32>(2053, 2049, 1, 93);
+  std::vector<u8> table(256);
+  for (int i = 0; i < 256; ++i) table[std::size_t(i)] = u8(i * 37 + 11);
+  // ref once, then fast on every target and thread count into a whole image and into a
+  // sub-view of a larger one.
+  auto check = [](auto src, const auto& fast, const auto& ref) {
+    using T = std::remove_const_t<typename decltype(src)::value_type>;
+    const Index w = src.width(), h = src.height();
+    const int ch = src.channels();
+    Image<T> want(w, h, ch), a(w, h, ch), big(w + 3, h + 1, ch);
+    ref(src, want.view());
+    const auto sub = big.view().sub({1, 1, w, h});
+    ASSERT_TRUE(vc::imgproc::detail::use_stream_stores(a.view()));
+    ASSERT_TRUE(vc::imgproc::detail::use_stream_stores(sub));
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        fast(src, a.view());
+        fast(src, sub);
+        EXPECT_TRUE(same_pixels<T>(a.cview(), want.cview())) << w << "x" << h << "x" << ch;
+        EXPECT_TRUE(same_pixels<T>(ImageView<const T>(sub), want.cview()))
+            << w << "x" << h << "x" << ch << " sub-view";
+      });
+    });
+  };
+  for (auto v : {u8_one.cview(), u8_two.cview()}) {
+    check(
+        v, [](auto s, auto d) { negate<u8>(s, d); },
+        [](auto s, auto d) {
+          vc::imgproc::detail::point_reference<u8>(s, d, [](double x) { return 255 - x; });
+        });
+    check(
+        v, [](auto s, auto d) { threshold<u8>(s, d, 100, 200, ThresholdMode::Truncate); },
+        [](auto s, auto d) {
+          vc::imgproc::detail::threshold_reference<u8>(s, d, 100, 200, ThresholdMode::Truncate);
+        });
+    check(
+        v, [&](auto s, auto d) { apply_lut(s, d, std::span<const u8>(table)); },
+        [&](auto s, auto d) { apply_lut_reference<u8>(s, d, std::span<const u8>(table)); });
+  }
+  check(
+      u16_one.cview(), [](auto s, auto d) { negate<u16>(s, d); },
+      [](auto s, auto d) {
+        vc::imgproc::detail::point_reference<u16>(s, d, [](double x) { return 65535 - x; });
+      });
+  check(
+      u16_one.cview(),
+      [](auto s, auto d) { threshold<u16>(s, d, 30000, 60000, ThresholdMode::Binary); },
+      [](auto s, auto d) {
+        vc::imgproc::detail::threshold_reference<u16>(s, d, 30000, 60000, ThresholdMode::Binary);
+      });
+  check(
+      f32_one.cview(),
+      [](auto s, auto d) { threshold<f32>(s, d, 0.5, 0.75, ThresholdMode::ToZero); },
+      [](auto s, auto d) {
+        vc::imgproc::detail::threshold_reference<f32>(s, d, 0.5, 0.75, ThresholdMode::ToZero);
+      });
+  // In place: each vector's source is read before the vector is streamed over it.
+  Image<u8> want(u8_one.width(), u8_one.height(), 1);
+  vc::imgproc::detail::point_reference<u8>(u8_one.cview(), want.view(),
+                                           [](double x) { return 255 - x; });
+  for_each_target([&] {
+    auto img = u8_one.clone();
+    negate<u8>(img.cview(), img.view());
+    EXPECT_TRUE(same_pixels<u8>(img.cview(), want.cview()));
+  });
 }
 
 // adaptive_threshold's mean method is box_filter (Replicate) then a SIMD compare: held to
