@@ -120,10 +120,20 @@ int main(int argc, char** argv) {
     for (Index y = 0; y < th; ++y)
       for (Index x = 0; x < tw; ++x) tpl.at(x, y) = src.at(x + w / 3, y + h / 3);
     cv::Mat ctpl(int(th), int(tw), CV_8UC1, tpl.data(), size_t(tpl.stride_bytes()));
-    Image<u8> tpl64(64, 64, 1);
-    for (Index y = 0; y < 64; ++y)
-      for (Index x = 0; x < 64; ++x) tpl64.at(x, y) = src.at(x + w / 3, y + h / 3);
-    cv::Mat ctpl64(64, 64, CV_8UC1, tpl64.data(), size_t(tpl64.stride_bytes()));
+    // Square grey templates cut from the picture for the FFT rows (32, 64, 128).
+    std::vector<Image<u8>> tpls;
+    std::vector<cv::Mat> ctpls;
+    for (Index n : {32, 64, 128}) {
+      Image<u8> t(n, n, 1);
+      for (Index y = 0; y < n; ++y)
+        for (Index x = 0; x < n; ++x) t.at(x, y) = src.at(x + w / 3, y + h / 3);
+      tpls.push_back(std::move(t));
+    }
+    for (const Image<u8>& t : tpls)
+      ctpls.emplace_back(int(t.height()), int(t.width()), CV_8UC1, const_cast<u8*>(t.data()),
+                         size_t(t.stride_bytes()));
+    const Image<u8>& tpl64 = tpls[1];
+    const cv::Mat& ctpl64 = ctpls[1];
     Kernel k3(3, 3, {0.05f, 0.1f, 0.05f, 0.1f, 0.4f, 0.1f, 0.05f, 0.1f, 0.05f});
     k3.values[0] = 0.06f;  // not separable: the 2D path
     Kernel k7(7, 7, std::vector<float>(49, 1.f / 49));
@@ -170,10 +180,20 @@ int main(int argc, char** argv) {
         {"matchTemplate 24 sqdiff",
          [&] { (void)match_template<u8>(src.view(), tpl.view(), MatchMethod::SqDiff); },
          [&] { cv::matchTemplate(m, ctpl, cdst, cv::TM_SQDIFF); }, slow},
-        // A 64 × 64 template: our FFT path (radix-2, complex double) against OpenCV's DFT.
+        // Templates of 32², 64² and 128²: our FFT path (real 2D FFT in double, SIMD across
+        // columns) against OpenCV's DFT (crossCorr, float).
+        {"matchTemplate 32 ccoeff_n",
+         [&] { (void)match_template<u8>(src.view(), tpls[0].view(), MatchMethod::CCoeffNormed); },
+         [&] { cv::matchTemplate(m, ctpls[0], cdst, cv::TM_CCOEFF_NORMED); }, slow},
         {"matchTemplate 64 ccoeff_n",
          [&] { (void)match_template<u8>(src.view(), tpl64.view(), MatchMethod::CCoeffNormed); },
          [&] { cv::matchTemplate(m, ctpl64, cdst, cv::TM_CCOEFF_NORMED); }, slow},
+        {"matchTemplate 64 sqdiff",
+         [&] { (void)match_template<u8>(src.view(), tpl64.view(), MatchMethod::SqDiff); },
+         [&] { cv::matchTemplate(m, ctpl64, cdst, cv::TM_SQDIFF); }, slow},
+        {"matchTemplate 128 ccoeff_n",
+         [&] { (void)match_template<u8>(src.view(), tpls[2].view(), MatchMethod::CCoeffNormed); },
+         [&] { cv::matchTemplate(m, ctpls[2], cdst, cv::TM_CCOEFF_NORMED); }, slow},
         // Our SAD has no OpenCV counterpart: the peer is TM_SQDIFF (the nearest in cost), and
         // our own sqdiff is the row above.
         {"matchTemplate 24 SAD/cvsqd",

@@ -12,6 +12,15 @@
 
 namespace vc::imgproc::detail {
 
+// The tile size of least cost for an out_w × out_h output and a kw × kh kernel, and that cost
+// (nanoseconds per channel, a model calibrated on this project's machine), so that callers
+// can weigh the FFT against the direct sum.
+struct FftPlan {
+  Index tile;
+  double cost_ns;
+};
+FftPlan fft_plan(Index kw, Index kh, Index out_w, Index out_h);
+
 // sample(c, x, y) must return the (border-extended) source value of channel c at (x, y) for
 // x in [-ax, width + kw - 1 - ax), and sink(c, x, y, value) receives each output value.
 // Computes out(x, y) = Σ_j Σ_i k(i, j) · sample(x + i - ax, y + j - ay) for the output
@@ -20,7 +29,10 @@ struct FftCorrelator {
   Index kw, kh, ax, ay, tile;
   RealFft2d fft;
   std::vector<double> spectrum_re, spectrum_im;  // conj(FFT(k)) on tile × tile, as fft lays it out
-  FftCorrelator(const float* weights, Index kw, Index kh, Index ax, Index ay);
+  // The tile is fft_plan(kw, kh, out_w, out_h).tile: run() and run_tile() take outputs of
+  // (at most) that size.
+  FftCorrelator(const float* weights, Index kw, Index kh, Index ax, Index ay, Index out_w,
+                Index out_h);
   template <class Sample, class Sink>
   void run(Index out_w, Index out_h, int channels, const Sample& sample, const Sink& sink) const;
   // One tile of run(), on the calling thread: the outputs [x0, x0 + tile − kw + 1) ×

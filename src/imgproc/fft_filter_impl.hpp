@@ -11,25 +11,27 @@
 
 namespace vc::imgproc::detail {
 
-inline Index fft_tile_size(Index kw, Index kh) {
-  // Tiles at least twice the kernel, so at least half of each tile is valid output; larger
-  // ones (up to 256, or the smallest allowed) when they cost less per valid output, about
-  // T² log T / (T − k + 1)² (a 64 × 64 kernel: 27 at T = 128, 14 at 256; 512 would be 12,
-  // but its 4 MiB of complex doubles leave L2 and cost more than they save).
+inline FftPlan fft_plan(Index kw, Index kh, Index out_w, Index out_h) {
+  // Per tile ≈ u(T) · T² log2 T for the transforms, u measured on the project's machine
+  // (AMD EPYC, AVX-512): 0.73, 0.66, 0.77, 0.95, 1.25 ns at T = 64 … 1024 (from 512 on, the
+  // 4 MiB of scratch leave L2); plus ~1 ns per tile element to load it and read it back.
+  // Tiles from the smallest that holds the kernel to 512 (or that smallest, if larger).
   const Index k = std::max(kw, kh);
-  Index tile = std::max<Index>(64, next_pow2(2 * k));
-  const auto cost = [k](Index t) {
-    const double valid = double(t - k + 1);
-    return double(t) * double(t) * std::log2(double(t)) / (valid * valid);
-  };
-  for (Index t = 2 * tile; t <= 256; t *= 2)
-    if (cost(t) < cost(tile)) tile = t;
-  return tile;
+  const Index first = std::max<Index>(16, next_pow2(k));
+  FftPlan best{first, 0};
+  for (Index t = first; t <= std::max<Index>(first, 512); t *= 2) {
+    const double u = t <= 128 ? 0.7 : t == 256 ? 0.77 : t == 512 ? 0.95 : 1.25;
+    const double tiles =
+        double((out_w + t - kw) / (t - kw + 1)) * double((out_h + t - kh) / (t - kh + 1));
+    const double ns = tiles * double(t) * double(t) * (u * std::log2(double(t)) + 1.0);
+    if (t == first || ns < best.cost_ns) best = {t, ns};
+  }
+  return best;
 }
 
 inline FftCorrelator::FftCorrelator(const float* weights, Index kw_, Index kh_, Index ax_,
-                                    Index ay_)
-    : kw(kw_), kh(kh_), ax(ax_), ay(ay_), tile(fft_tile_size(kw_, kh_)), fft(tile) {
+                                    Index ay_, Index out_w, Index out_h)
+    : kw(kw_), kh(kh_), ax(ax_), ay(ay_), tile(fft_plan(kw_, kh_, out_w, out_h).tile), fft(tile) {
   RealFft2d::Work w = fft.make_work();
   for (Index j = 0; j < kh; ++j) fft.load_row(w, j, weights + j * kw, 1, kw);
   fft.forward(w);
@@ -85,8 +87,8 @@ void FftCorrelator::run(Index out_w, Index out_h, int channels, const Sample& sa
 template <PixelType S, PixelType D>
 void correlate_fft(ImageView<const S> src, ImageView<D> dst, const Kernel& k,
                    const FilterOptions& o) {
-  const FftCorrelator fc(k.values.data(), k.width, k.height, k.ax(), k.ay());
   const Index w = src.width(), h = src.height();
+  const FftCorrelator fc(k.values.data(), k.width, k.height, k.ax(), k.ay(), w, h);
   fc.run(
       w, h, src.channels(),
       [&](int c, Index x, Index y) -> double {

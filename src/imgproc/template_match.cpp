@@ -87,7 +87,7 @@ template <PixelType T>
 void accumulate_fft(const std::vector<T>& img, Index w, const std::vector<T>& t, Index tw, Index th,
                     Index ow, Index oh, std::vector<double>& acc) {
   std::vector<float> weights(t.begin(), t.end());
-  const detail::FftCorrelator fc(weights.data(), tw, th, 0, 0);
+  const detail::FftCorrelator fc(weights.data(), tw, th, 0, 0, ow, oh);
   fc.run(
       ow, oh, 1,
       [&](int, Index x, Index y) -> double { return double(img[std::size_t(y * w + x)]); },
@@ -325,7 +325,7 @@ void match_fft_banded(ImageView<const T> image, const std::vector<std::vector<T>
   for (int c = 0; c < ch; ++c) {
     const std::vector<float> weights(tplanes[std::size_t(c)].begin(),
                                      tplanes[std::size_t(c)].end());
-    fc.emplace_back(weights.data(), tw, th, 0, 0);
+    fc.emplace_back(weights.data(), tw, th, 0, 0, ow, oh);
   }
   const Index tile = fc[0].tile, bx = tile - tw + 1, by = tile - th + 1;
   const double scale = fc[0].output_scale();
@@ -376,9 +376,18 @@ Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> temp
   check_arg(!(path == MatchPath::Direct && !direct_ok), op, "path",
             "direct path cannot take a template this large");
   check_arg(!(path == MatchPath::Fft && sad), op, "path", "SAD has no FFT path");
+  // Auto: the direct sum costs about 16 ps (u8, 16-bit pairs, plus 3 ns per position to
+  // build the pairs) or 35 ps (f32) per template pixel and position on the project's
+  // machine; the FFT what fft_plan says (both per channel; the window sums and scores cost
+  // the same on either path). On 1080p that puts the turn at about 20 × 20 (u8) and
+  // 16 × 16 (f32).
+  const double direct_ns =
+      double(ow) * double(oh) *
+      (std::is_same_v<T, u8> ? double(tw * th) * 0.016 + 3.0 : double(tw * th) * 0.035);
   const bool use_fft =
       !sad && (path == MatchPath::Fft ||
-               (path == MatchPath::Auto && (!direct_ok || tw * th >= kMatchFftMinArea)));
+               (path == MatchPath::Auto &&
+                (!direct_ok || detail::fft_plan(tw, th, ow, oh).cost_ns < direct_ns)));
 
   // Template statistics as OpenCV's meanStdDev: per-channel mean and variance (clamped ≥ 0).
   double tsum[4] = {}, tsq[4] = {};

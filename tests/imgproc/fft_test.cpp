@@ -176,7 +176,8 @@ TEST(FftCorrelator, EqualsDirectSum) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> d(-1, 1);
   for (float& v : k) v = d(rng);
-  const detail::FftCorrelator fc(k.data(), kw, kh, ax, ay);
+  const detail::FftCorrelator fc(k.data(), kw, kh, ax, ay, w, h);
+  ASSERT_LT(fc.tile, w);  // several tiles across and down
   const auto sample = [&](int, Index x, Index y) -> double {
     return x < 0 || y < 0 || x >= w || y >= h ? 0.0 : img[std::size_t(y * w + x)];
   };

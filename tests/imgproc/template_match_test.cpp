@@ -276,15 +276,15 @@ TEST(MatchTemplate, FftBandedEqualsReference) {
 
 // The FFT path (real 2D FFT in double) against the direct path (exact integers for u8):
 // every method, 1-4 channels, odd image and template sizes, a sub-view with an inner stride,
-// two tiles across and three bands down, every Highway target and 1 and 2 threads. The FFT's
+// three tiles across and three bands down, every Highway target and 1 and 2 threads. The FFT's
 // Σ T·I is within ~1e-12 relative of the exact sum, far below the f32 rounding of a score:
 // 1e-6 of the largest |score| (plain) or 1e-6 absolute (normed, scores in [-1, 1]). Its
 // kernels give equal bits on every target and its tiles are fixed, so the FFT scores are
 // also equal bit for bit across targets and thread counts.
 TEST(MatchTemplate, FftEqualsDirectEverywhere) {
   for (int ch : {1, 2, 3, 4}) {
-    Image<u8> big = random_image<u8>(149, 236, ch, 100u + unsigned(ch));
-    ImageView<const u8> img = big.view().sub({5, 3, 141, 230});  // tile 128: 2 × 3 tiles
+    Image<u8> big = random_image<u8>(309, 301, ch, 100u + unsigned(ch));
+    ImageView<const u8> img = big.view().sub({5, 3, 301, 297});  // tile 128: 3 × 3 tiles
     const Image<u8> tpl = cut(img, 60, 100, 35, 29);
     for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> direct = match_template<u8>(img, tpl.view(), m, MatchPath::Direct);

@@ -13,9 +13,10 @@
 // OpenCV's conventions where the denominator vanishes (a flat window): 0, or 1 for
 // SqDiffNormed; a CCoeffNormed with a flat template gives 1 everywhere.
 //
-// Σ T · I is computed directly (exact 32-bit integers for u8, SIMD) or, for large templates
-// (w · h ≥ kMatchFftMinArea), by FFT correlation (double); window sums come from integral images
-// in double. Other terms are double; the result is rounded to f32 once.
+// Σ T · I is computed directly (exact 32-bit integers for u8, SIMD) or, for large templates,
+// by FFT correlation (a real 2D FFT in double); MatchPath::Auto weighs the two by a cost model
+// (on 1080p the FFT from about 20 × 20 for u8, 16 × 16 for f32). Window sums come from
+// integral images in double. Other terms are double; the result is rounded to f32 once.
 // u8 and f32 images; the template must have the image's type and channel count and fit in it.
 // Source: Lewis, "Fast normalized cross-correlation", Vision Interface (1995).
 
@@ -31,6 +32,8 @@ enum class MatchMethod { SqDiff, SqDiffNormed, CCorr, CCorrNormed, CCoeff, CCoef
 
 enum class MatchPath { Auto, Direct, Fft };
 
+// The template area from which Auto took the FFT path up to session 5; Auto now decides by a
+// cost model of both paths (template_match.cpp). Kept for source compatibility.
 inline constexpr Index kMatchFftMinArea = 48 * 48;
 
 template <PixelType T>
