@@ -54,8 +54,11 @@ struct Thresholds {
   int low, high;
 };
 
-Thresholds thresholds(double low, double high, bool l2, const char* op) {
+// aperture: 7 divides the thresholds by 16, as the derivatives (canny_deriv_options); 0 for
+// precomputed derivatives, taken as they are.
+Thresholds thresholds(double low, double high, bool l2, int aperture, const char* op) {
   check_arg(std::isfinite(low) && std::isfinite(high), op, "low, high", "must be finite");
+  if (aperture == 7) low /= 16, high /= 16;
   if (low > high) std::swap(low, high);
   if (l2) {
     low = std::min(32767.0, low);
@@ -87,7 +90,8 @@ Image<u8> canny_from_derivatives_reference(ImageView<const s16> dx, ImageView<co
         Mag best = -1;
         for (int c = 0; c < ch; ++c) {
           const int u = a[x * ch + c], v = b[x * ch + c];
-          // In 64 bits: dx² + dy² exceeds INT_MAX for saturated aperture-7 derivatives.
+          // In 64 bits: dx² + dy² exceeds INT_MAX for derivatives near the s16 limits (canny(dx,
+          // dy)).
           const Mag mm = l2 ? Mag(u) * u + Mag(v) * v : Mag(std::abs(u) + std::abs(v));
           if (mm > best) {
             best = mm;
@@ -120,7 +124,7 @@ Image<u8> canny_from_derivatives_reference(ImageView<const s16> dx, ImageView<co
           keep = m > ma[x - 1] && m >= ma[x + 1];  // horizontal gradient: compare left/right
         } else {
           // tan(67.5°)·|dx| = tg22x + 2|dx| (Q15). In 64 bits: OpenCV's int overflows here for
-          // |dx| > 27146 (saturated aperture-7 derivatives) — see docs.
+          // |dx| > 27146 (derivatives given to canny(dx, dy), e.g. unscaled aperture 7) — see docs.
           const Mag tg67x = tg22x + (ax << 16);
           if (ay > tg67x) {
             keep = m > mp[x] && m >= mn[x];  // vertical gradient: up/down
@@ -338,19 +342,28 @@ Image<u8> canny_u8_fused(ImageView<const u8> src, Thresholds t, bool l2, int ape
 
 }  // namespace
 
+// The derivative options of canny(src): Replicate border; aperture 7 scaled by 1/16 and
+// rounded to s16 (half to even), as OpenCV 4's Canny does, with its thresholds divided by 16
+// — its gain of 1280 per grey level would otherwise saturate s16 (|Sobel| ≤ 326400).
+DerivOptions canny_deriv_options(int aperture) {
+  DerivOptions d;
+  d.border = Border::Replicate;
+  if (aperture == 7) d.scale = 1.0 / 16;
+  return d;
+}
+
 Image<u8> canny(ImageView<const u8> src, double low, double high, const CannyOptions& o) {
   const char* op = "canny";
   check_arg(o.aperture == 3 || o.aperture == 5 || o.aperture == 7, op, "aperture",
             "must be 3, 5 or 7");
-  const Thresholds t = thresholds(low, high, o.l2, op);
+  const Thresholds t = thresholds(low, high, o.l2, o.aperture, op);
   check_arg(!src.empty(), op, "src", "must not be empty");
   if (src.channels() == 1 && o.aperture <= 5) return canny_u8_fused(src, t, o.l2, o.aperture);
-  DerivOptions d;
-  d.border = Border::Replicate;
+  const DerivOptions d = canny_deriv_options(o.aperture);
   Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
   Image<s16> dy = sobel<s16, u8>(src, 0, 1, o.aperture, d);
-  // |Sobel| of u8 is at most 255 · Σ|w|: 1020 (aperture 3), 12240 (5); 7 saturates s16.
-  const int max_abs = o.aperture == 3 ? 1020 : o.aperture == 5 ? 12240 : 32768;
+  // |Sobel| of u8 is at most 255 · Σ|w|: 1020 (aperture 3), 12240 (5), 326400 / 16 = 20400 (7).
+  const int max_abs = o.aperture == 3 ? 1020 : o.aperture == 5 ? 12240 : 20400;
   return canny_from_derivatives(dx.view(), dy.view(), t, o.l2, max_abs);
 }
 
@@ -358,10 +371,9 @@ Image<u8> canny_reference(ImageView<const u8> src, double low, double high, cons
   const char* op = "canny";
   check_arg(o.aperture == 3 || o.aperture == 5 || o.aperture == 7, op, "aperture",
             "must be 3, 5 or 7");
-  const Thresholds t = thresholds(low, high, o.l2, op);
+  const Thresholds t = thresholds(low, high, o.l2, o.aperture, op);
   check_arg(!src.empty(), op, "src", "must not be empty");
-  DerivOptions d;
-  d.border = Border::Replicate;
+  const DerivOptions d = canny_deriv_options(o.aperture);
   Image<s16> dx = sobel<s16, u8>(src, 1, 0, o.aperture, d);
   Image<s16> dy = sobel<s16, u8>(src, 0, 1, o.aperture, d);
   return canny_from_derivatives_reference(dx.view(), dy.view(), t, o.l2);
@@ -372,7 +384,7 @@ Image<u8> canny(ImageView<const s16> dx, ImageView<const s16> dy, double low, do
   const char* op = "canny";
   check_same_shape(op, dx, dy);
   check_arg(!dx.empty(), op, "dx", "must not be empty");
-  return canny_from_derivatives(dx, dy, thresholds(low, high, l2, op), l2, 32768);
+  return canny_from_derivatives(dx, dy, thresholds(low, high, l2, 0, op), l2, 32768);
 }
 
 }  // namespace vc::imgproc

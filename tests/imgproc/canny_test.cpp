@@ -9,6 +9,7 @@
 #include "filter_test_util.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/gaussian.hpp"
+#include "vc/imgproc/gradient.hpp"
 #include "vc/imgproc/nms.hpp"
 
 namespace vc::imgproc {
@@ -29,38 +30,53 @@ TEST_P(CannyOracle, AgreesWithOpenCV) {
   const auto c = GetParam();
   Image<u8> scene = vc::test::test_scene(160, 120, 3);
   Image<u8> src = gaussian_blur<u8>(scene.view(), 1.0);
-  if (c.aperture == 7) {
-    // Aperture 7 has a gain of 1280 per grey level: with this picture's contrast |dx| would
-    // saturate s16 and overflow OpenCV's int tan-67.5° test (undefined behaviour; its two
-    // Canny entry points then disagree on ~5% of pixels). A low-contrast copy (range / 10)
-    // keeps every intermediate in range, where the results must agree exactly.
-    for (Index y = 0; y < src.height(); ++y)
-      for (Index x = 0; x < src.width(); ++x) src.at(x, y) = u8(100 + src.at(x, y) / 10);
-  }
   Image<u8> ours = canny(src.view(), c.low, c.high, CannyOptions{c.aperture, c.l2});
   cv::Mat theirs;
   cv::Canny(as_mat(src), theirs, c.low, c.high, c.aperture, c.l2);
   const auto d = compare<u8>(ours.view(), theirs);
   EXPECT_GE(1.0 - double(d.count) / double(d.total), 0.99);
-  if (c.aperture < 7) {
-    EXPECT_EQ(d.count, 0) << "pixels differing from cv::Canny";
-  } else {
-    // Aperture 7: 4 (L1) and 8 (L2) of 19200 pixels still differ even in range; not yet
-    // explained (the s16 derivatives equal cv::Sobel's exactly). Reported, held to 99.9%.
-    EXPECT_GE(1.0 - double(d.count) / double(d.total), 0.999) << d.count;
-    RecordProperty("aperture7_differing_pixels", int(d.count));
-  }
+  // Every aperture: equal on every pixel. Aperture 7 too, on a full-contrast picture: OpenCV
+  // scales its Sobel by 1/16 (rounded to s16) and divides the thresholds by 16, and so do we.
+  EXPECT_EQ(d.count, 0) << "pixels differing from cv::Canny";
   // Not a trivial map: some edges and many non-edges.
   EXPECT_GT(cv::countNonZero(theirs), 100);
 }
 
-INSTANTIATE_TEST_SUITE_P(Params, CannyOracle,
-                         ::testing::Values(CannyCase{50, 150, 3, false}, CannyCase{20, 60, 3, true},
-                                           CannyCase{150, 50, 3, false},  // swapped
-                                           CannyCase{200, 600, 5, false},
-                                           CannyCase{100, 400, 5, true},
-                                           CannyCase{1500, 4000, 7, false},
-                                           CannyCase{1000, 3000, 7, true}));
+INSTANTIATE_TEST_SUITE_P(
+    Params, CannyOracle,
+    ::testing::Values(CannyCase{50, 150, 3, false}, CannyCase{20, 60, 3, true},
+                      CannyCase{150, 50, 3, false},  // swapped
+                      CannyCase{200, 600, 5, false}, CannyCase{100, 400, 5, true},
+                      CannyCase{1500, 4000, 7, false}, CannyCase{1000, 3000, 7, true},
+                      CannyCase{15000, 40000, 7, false}, CannyCase{10000, 30000, 7, true}));
+
+// Aperture 7 is Canny on the Sobel derivatives scaled by 1/16 (rounded half to even into
+// s16) with the thresholds divided by 16: canny(src) equals canny(dx, dy) given those, and
+// cv::Canny on a three-channel picture (the multi-channel path) equals ours.
+TEST(Canny, Aperture7ScalesDerivativesAndThresholds) {
+  Image<u8> scene = vc::test::test_scene(151, 97, 5);
+  Image<u8> src = gaussian_blur<u8>(scene.view(), 1.0);
+  DerivOptions d;
+  d.border = Border::Replicate;
+  d.scale = 1.0 / 16;
+  const Image<s16> dx = sobel<s16, u8>(src.view(), 1, 0, 7, d);
+  const Image<s16> dy = sobel<s16, u8>(src.view(), 0, 1, 7, d);
+  for (bool l2 : {false, true}) {
+    const double low = l2 ? 8000 : 12000, high = l2 ? 24000 : 36000;
+    const Image<u8> a = canny(src.view(), low, high, CannyOptions{7, l2});
+    const Image<u8> b = canny(dx.view(), dy.view(), low / 16, high / 16, l2);
+    EXPECT_TRUE(vc::test::same_pixels<u8>(a.view(), b.view())) << l2;
+    EXPECT_GT(cv::countNonZero(as_mat(a)), 100);
+  }
+  Image<u8> rgb(src.width(), src.height(), 3);
+  for (Index y = 0; y < src.height(); ++y)
+    for (Index x = 0; x < src.width(); ++x)
+      for (int c = 0; c < 3; ++c) rgb.at(x, y, c) = src.at((x + 5 * c) % src.width(), y);
+  const Image<u8> ours = canny(rgb.view(), 12000, 36000, CannyOptions{7, false});
+  cv::Mat theirs;
+  cv::Canny(as_mat(rgb), theirs, 12000, 36000, 7, false);
+  EXPECT_EQ(compare<u8>(ours.view(), theirs).count, 0);
+}
 
 TEST(Canny, NoiseImageAndThreadCounts) {
   Image<u8> src = vc::test::random_image<u8>(203, 101, 1, 4);
