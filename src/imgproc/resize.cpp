@@ -418,10 +418,16 @@ void resize_area_blocks(ImageView<const T> src, ImageView<T> dst, int fx, int fy
   const int ch = src.channels();
   if constexpr (std::is_same_v<T, u8>) {
     if (fx == 2 && fy == 2) {  // the common halving: SIMD rows, same rounding as below
-      parallel_rows(dh, dw * ch * 4, [&](Index y0, Index y1) {
-        for (Index y = y0; y < y1; ++y)
-          detail::area2x2_u8_row(src.row(2 * y), src.row(2 * y + 1), dst.row(y), dw, ch);
-      });
+      // Memory-bound and fast (about 0.03 ns a source byte): chunks of 256 K source bytes
+      // (9 for 1920 × 1080 grey, as many as OpenCV's stripes), as smaller ones cost more
+      // in task hand-offs between the threads than the second thread gains.
+      parallel_rows(
+          dh, dw * ch * 4,
+          [&](Index y0, Index y1) {
+            for (Index y = y0; y < y1; ++y)
+              detail::area2x2_u8_row(src.row(2 * y), src.row(2 * y + 1), dst.row(y), dw, ch);
+          },
+          Index(1) << 18);
       return;
     }
   }
