@@ -13,17 +13,18 @@ namespace vc::imgproc::detail {
 
 inline FftPlan fft_plan(Index kw, Index kh, Index out_w, Index out_h) {
   // Per tile ≈ u(T) · T² log2 T for the transforms, u measured on the project's machine
-  // (AMD EPYC, AVX-512): 0.73, 0.66, 0.77, 0.95, 1.25 ns at T = 64 … 1024 (from 512 on, the
-  // 4 MiB of scratch leave L2); plus ~1 ns per tile element to load it and read it back.
+  // (AMD EPYC, AVX-512): 0.60, 0.50, 0.54, 0.61, 0.67 ns at T = 64 … 1024 (L2 traffic
+  // grows from 512 on, whose scratch is 4 MiB); plus ~2 ns per tile element to load it, read
+  // it back and clear it (fitted to whole-path timings of matchTemplate).
   // Tiles from the smallest that holds the kernel to 512 (or that smallest, if larger).
   const Index k = std::max(kw, kh);
   const Index first = std::max<Index>(16, next_pow2(k));
   FftPlan best{first, 0};
   for (Index t = first; t <= std::max<Index>(first, 512); t *= 2) {
-    const double u = t <= 128 ? 0.7 : t == 256 ? 0.77 : t == 512 ? 0.95 : 1.25;
+    const double u = t <= 64 ? 0.6 : t == 128 ? 0.5 : t == 256 ? 0.54 : t == 512 ? 0.61 : 0.67;
     const double tiles =
         double((out_w + t - kw) / (t - kw + 1)) * double((out_h + t - kh) / (t - kh + 1));
-    const double ns = tiles * double(t) * double(t) * (u * std::log2(double(t)) + 1.0);
+    const double ns = tiles * double(t) * double(t) * (u * std::log2(double(t)) + 2.0);
     if (t == first || ns < best.cost_ns) best = {t, ns};
   }
   return best;

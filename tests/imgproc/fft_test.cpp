@@ -45,12 +45,13 @@ Index bit_reverse(Index k, Index n) {
   return r;
 }
 
-// The SIMD column kernels equal the scalar references bit for bit (unfused products, the same
-// order) on every target, at widths around the vector sizes (tails), strides wider than the
-// width (the padding is left alone), forward and inverse.
+// The SIMD column kernels (two stages fused per pass) equal the scalar references (one stage
+// per pass) bit for bit (unfused products, the same operations per element) on every target, at
+// widths around the vector sizes (tails), strides wider than the width (the padding is left alone),
+// forward and inverse.
 TEST(FftKernels, SimdEqualsReferenceOnEveryTarget) {
   vc::test::for_each_target([] {
-    for (Index n : {2, 16, 64, 256})
+    for (Index n : {2, 8, 16, 64, 128, 256})  // odd and even numbers of stages
       for (Index width : {1, 3, 8, 13, 40, 129}) {
         const Index stride = width + 5;
         const Twiddles tw(n);
