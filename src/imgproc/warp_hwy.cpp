@@ -82,8 +82,9 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     return hn::ShiftRight<10>(
         hn::Add(hn::Add(hn::Mul(top, wy0), hn::Mul(bottom, fy)), hn::Set(di, 512)));
   };
-  const auto g0 = hn::GatherOffset(di, base, off0);
-  const auto g1 = hn::GatherOffset(di, base, off1);
+  // CH = 1, 2, 4: the 32-bit words at pixel sx of both rows.
+  const auto g0 = CH == 3 ? zero : hn::GatherOffset(di, base, off0);
+  const auto g1 = CH == 3 ? zero : hn::GatherOffset(di, base, off1);
   alignas(64) int32_t packed[64];  // CH > 1: whole pixels, then copied out
   if constexpr (CH == 1) {
     const auto r = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<8>(g0), m255), hn::And(g1, m255),
@@ -100,6 +101,46 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     const hn::Rebind<uint16_t, DI> d16;
     hn::StoreU(hn::DemoteTo(d16, v), d16, reinterpret_cast<uint16_t*>(packed));
     std::memcpy(o.dst + 2 * x, packed, std::size_t(2 * lanes));
+  } else if constexpr (CH == 3) {
+    // Both pixels' 6 bytes from 8 at sx·3 by 64-bit gathers (half the elements of two 32-bit
+    // gathers, which cost about as much per element): as 32-bit lanes, the even ones hold
+    // bytes 0..3 (pixel sx and channel 0 of sx + 1), the odd ones bytes 4..7 (channels 1
+    // and 2 of sx + 1 in their low bytes). kSpan keeps the 8 bytes inside the row.
+    const hn::Half<DI> dh;
+    const hn::Repartition<int64_t, DI> d64;
+    const auto* base64 = reinterpret_cast<const int64_t*>(s.data);
+    auto pixel_pair = [&](auto off, auto& even, auto& odd) {
+      const auto lo = hn::BitCast(
+          di, hn::GatherOffset(d64, base64, hn::PromoteTo(d64, hn::LowerHalf(dh, off))));
+      const auto hi = hn::BitCast(
+          di, hn::GatherOffset(d64, base64, hn::PromoteTo(d64, hn::UpperHalf(dh, off))));
+      even = hn::ConcatEven(di, hi, lo);
+      odd = hn::ConcatOdd(di, hi, lo);
+    };
+    VI e0, o0, e1, o1;
+    pixel_pair(off0, e0, o0);
+    pixel_pair(off1, e1, o1);
+    auto byte = [&](auto v, int c) { return hn::And(hn::ShiftRightSame(v, 8 * c), m255); };
+    // Channel c of pixel sx + 1: byte 3 of the even lanes for c = 0, else byte c - 1 of the odd.
+    auto right = [&](auto e, auto od, int c) { return c == 0 ? byte(e, 3) : byte(od, c - 1); };
+    auto v = blend(byte(e0, 0), right(e0, o0, 0), byte(e1, 0), right(e1, o1, 0));
+    for (int c = 1; c < CH; ++c)
+      v = hn::Or(
+          v, hn::ShiftLeftSame(blend(byte(e0, c), right(e0, o0, c), byte(e1, c), right(e1, o1, c)),
+                               8 * c));
+    // Each 16-byte block's four pixels packed to its first 12 bytes by a byte shuffle,
+    // then the blocks stored 12 bytes apart: 16 bytes each (the next block overwrites the
+    // 4 spare ones), 12 for the last so nothing lands past this vector's pixels.
+    const hn::Repartition<uint8_t, DI> db;
+    alignas(16) static constexpr uint8_t kPack[16] = {0,  1,  2,  4,  5,  6,  8,  9,
+                                                      10, 12, 13, 14, 15, 15, 15, 15};
+    hn::Store(hn::TableLookupBytes(hn::BitCast(db, v), hn::LoadDup128(db, kPack)), db,
+              reinterpret_cast<uint8_t*>(packed));
+    const auto* bytes = reinterpret_cast<const u8*>(packed);
+    u8* d = o.dst + 3 * x;
+    const Index blocks = lanes / 4;
+    for (Index b = 0; b + 1 < blocks; ++b) std::memcpy(d + 12 * b, bytes + 16 * b, 16);
+    std::memcpy(d + 12 * (blocks - 1), bytes + 16 * (blocks - 1), 12);
   } else {
     // Pixel sx from the gather at sx·CH, pixel sx + 1 from one more at sx·CH + CH.
     const auto h0 = hn::GatherOffset(di, base, hn::Add(off0, hn::Set(di, CH)));
@@ -109,24 +150,8 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     for (int c = 1; c < CH; ++c)
       v = hn::Or(
           v, hn::ShiftLeftSame(blend(byte(g0, c), byte(h0, c), byte(g1, c), byte(h1, c)), 8 * c));
-    if constexpr (CH == 4) {
-      hn::Store(v, di, packed);
-      std::memcpy(o.dst + 4 * x, packed, std::size_t(4 * lanes));
-    } else {
-      // Each 16-byte block's four pixels packed to its first 12 bytes by a byte shuffle,
-      // then the blocks stored 12 bytes apart: 16 bytes each (the next block overwrites the
-      // 4 spare ones), 12 for the last so nothing lands past this vector's pixels.
-      const hn::Repartition<uint8_t, DI> db;
-      alignas(16) static constexpr uint8_t kPack[16] = {0,  1,  2,  4,  5,  6,  8,  9,
-                                                        10, 12, 13, 14, 15, 15, 15, 15};
-      hn::Store(hn::TableLookupBytes(hn::BitCast(db, v), hn::LoadDup128(db, kPack)), db,
-                reinterpret_cast<uint8_t*>(packed));
-      const auto* bytes = reinterpret_cast<const u8*>(packed);
-      u8* d = o.dst + 3 * x;
-      const Index blocks = lanes / 4;
-      for (Index b = 0; b + 1 < blocks; ++b) std::memcpy(d + 12 * b, bytes + 16 * b, 16);
-      std::memcpy(d + 12 * (blocks - 1), bytes + 16 * (blocks - 1), 12);
-    }
+    hn::Store(v, di, packed);
+    std::memcpy(o.dst + 4 * x, packed, std::size_t(4 * lanes));
   }
   return true;
 }
