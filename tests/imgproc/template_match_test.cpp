@@ -21,6 +21,28 @@ constexpr MatchMethod kOpenCvMethods[] = {MatchMethod::SqDiff, MatchMethod::SqDi
                                           MatchMethod::CCorr,  MatchMethod::CCorrNormed,
                                           MatchMethod::CCoeff, MatchMethod::CCoeffNormed};
 
+// The tolerance for scores held to ref: rel of the largest |score| for the plain methods, rel
+// absolute for the normalised ones (scores in [-1, 1]).
+double score_tolerance(const Image<f32>& ref, MatchMethod m, double rel) {
+  if (m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
+      m == MatchMethod::CCoeffNormed)
+    return rel;
+  double maxabs = 0;
+  for (Index y = 0; y < ref.height(); ++y)
+    for (Index x = 0; x < ref.width(); ++x)
+      maxabs = std::max(maxabs, std::abs(double(ref.at(x, y))));
+  return rel * maxabs;
+}
+
+// The largest |a − b| over the scores (same size).
+double worst_difference(const Image<f32>& a, const Image<f32>& b) {
+  double worst = 0;
+  for (Index y = 0; y < a.height(); ++y)
+    for (Index x = 0; x < a.width(); ++x)
+      worst = std::max(worst, std::abs(double(a.at(x, y)) - double(b.at(x, y))));
+  return worst;
+}
+
 int cv_method(MatchMethod m) {
   switch (m) {
     case MatchMethod::SqDiff:
@@ -188,23 +210,13 @@ TEST(MatchTemplate, F32BandedMatchesReference) {
     const Image<f32> tpl = cut(img, 11, 30, 8, 9);
     for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> ref = match_template_reference<f32>(img, tpl.view(), m, MatchPath::Direct);
-      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
-                          m == MatchMethod::CCoeffNormed;
-      double maxabs = 0;
-      for (Index y = 0; y < ref.height(); ++y)
-        for (Index x = 0; x < ref.width(); ++x)
-          maxabs = std::max(maxabs, std::abs(double(ref.at(x, y))));
-      const double tol = normed ? 1e-6 : 1e-6 * maxabs;
+      const double tol = score_tolerance(ref, m, 1e-6);
       set_threads(1);
       const Image<f32> one = match_template<f32>(img, tpl.view(), m, MatchPath::Direct);
       set_threads(2);
       const Image<f32> two = match_template<f32>(img, tpl.view(), m, MatchPath::Direct);
       EXPECT_TRUE(vc::test::same_pixels<f32>(one.view(), two.view())) << int(m);
-      double worst = 0;
-      for (Index y = 0; y < ref.height(); ++y)
-        for (Index x = 0; x < ref.width(); ++x)
-          worst = std::max(worst, std::abs(double(one.at(x, y)) - double(ref.at(x, y))));
-      EXPECT_LE(worst, tol) << "ch " << ch << " method " << int(m);
+      EXPECT_LE(worst_difference(one, ref), tol) << "ch " << ch << " method " << int(m);
     }
   }
   set_threads(0);
@@ -251,23 +263,14 @@ TEST(MatchTemplate, FftBandedEqualsReference) {
     for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> ref = match_template_reference<u8>(img, tpl.view(), m, MatchPath::Fft);
       const Image<f32> reff = match_template_reference<f32>(imgf, tplf.view(), m, MatchPath::Fft);
-      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
-                          m == MatchMethod::CCoeffNormed;
-      double maxabs = 0;
-      for (Index y = 0; y < reff.height(); ++y)
-        for (Index x = 0; x < reff.width(); ++x)
-          maxabs = std::max(maxabs, std::abs(double(reff.at(x, y))));
+      const double tol = score_tolerance(reff, m, 1e-6);
       for (int t : {1, 2}) {
         set_threads(t);
         const Image<f32> fast = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
         EXPECT_TRUE(vc::test::same_pixels<f32>(ref.view(), fast.view()))
             << "ch " << ch << " method " << int(m) << " t " << t;
         const Image<f32> fastf = match_template<f32>(imgf, tplf.view(), m, MatchPath::Fft);
-        double worst = 0;
-        for (Index y = 0; y < reff.height(); ++y)
-          for (Index x = 0; x < reff.width(); ++x)
-            worst = std::max(worst, std::abs(double(fastf.at(x, y)) - double(reff.at(x, y))));
-        EXPECT_LE(worst, normed ? 1e-6 : 1e-6 * maxabs) << "f32 ch " << ch << " method " << int(m);
+        EXPECT_LE(worst_difference(fastf, reff), tol) << "f32 ch " << ch << " method " << int(m);
       }
     }
   }
@@ -288,13 +291,7 @@ TEST(MatchTemplate, FftEqualsDirectEverywhere) {
     const Image<u8> tpl = cut(img, 60, 100, 35, 29);
     for (MatchMethod m : kOpenCvMethods) {
       const Image<f32> direct = match_template<u8>(img, tpl.view(), m, MatchPath::Direct);
-      const bool normed = m == MatchMethod::SqDiffNormed || m == MatchMethod::CCorrNormed ||
-                          m == MatchMethod::CCoeffNormed;
-      double maxabs = 0;
-      for (Index y = 0; y < direct.height(); ++y)
-        for (Index x = 0; x < direct.width(); ++x)
-          maxabs = std::max(maxabs, std::abs(double(direct.at(x, y))));
-      const double tol = normed ? 1e-6 : 1e-6 * maxabs;
+      const double tol = score_tolerance(direct, m, 1e-6);
       const Image<f32> first = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
       vc::test::for_each_target([&] {
         for (int t : {1, 2}) {
@@ -302,11 +299,8 @@ TEST(MatchTemplate, FftEqualsDirectEverywhere) {
           const Image<f32> fft = match_template<u8>(img, tpl.view(), m, MatchPath::Fft);
           EXPECT_TRUE(vc::test::same_pixels<f32>(first.view(), fft.view()))
               << "ch " << ch << " method " << int(m) << " t " << t;
-          double worst = 0;
-          for (Index y = 0; y < direct.height(); ++y)
-            for (Index x = 0; x < direct.width(); ++x)
-              worst = std::max(worst, std::abs(double(fft.at(x, y)) - double(direct.at(x, y))));
-          EXPECT_LE(worst, tol) << "ch " << ch << " method " << int(m) << " t " << t;
+          EXPECT_LE(worst_difference(fft, direct), tol)
+              << "ch " << ch << " method " << int(m) << " t " << t;
         }
       });
     }
