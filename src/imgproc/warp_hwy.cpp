@@ -82,9 +82,9 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     return hn::ShiftRight<10>(
         hn::Add(hn::Add(hn::Mul(top, wy0), hn::Mul(bottom, fy)), hn::Set(di, 512)));
   };
-  // CH = 1, 2, 4: the 32-bit words at pixel sx of both rows.
-  const auto g0 = CH == 3 ? zero : hn::GatherOffset(di, base, off0);
-  const auto g1 = CH == 3 ? zero : hn::GatherOffset(di, base, off1);
+  // CH = 1, 2: the 32-bit words at pixel sx of both rows.
+  const auto g0 = CH > 2 ? zero : hn::GatherOffset(di, base, off0);
+  const auto g1 = CH > 2 ? zero : hn::GatherOffset(di, base, off1);
   alignas(64) int32_t packed[64];  // CH > 1: whole pixels, then copied out
   if constexpr (CH == 1) {
     const auto r = blend(hn::And(g0, m255), hn::And(hn::ShiftRight<8>(g0), m255), hn::And(g1, m255),
@@ -101,11 +101,12 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     const hn::Rebind<uint16_t, DI> d16;
     hn::StoreU(hn::DemoteTo(d16, v), d16, reinterpret_cast<uint16_t*>(packed));
     std::memcpy(o.dst + 2 * x, packed, std::size_t(2 * lanes));
-  } else if constexpr (CH == 3) {
-    // Both pixels' 6 bytes from 8 at sx·3 by 64-bit gathers (half the elements of two 32-bit
+  } else {
+    // Both pixels' bytes from 8 at sx·CH by 64-bit gathers (half the elements of two 32-bit
     // gathers, which cost about as much per element): as 32-bit lanes, the even ones hold
-    // bytes 0..3 (pixel sx and channel 0 of sx + 1), the odd ones bytes 4..7 (channels 1
-    // and 2 of sx + 1 in their low bytes). kSpan keeps the 8 bytes inside the row.
+    // bytes 0..3, the odd ones bytes 4..7. CH = 4: pixel sx and pixel sx + 1. CH = 3: pixel
+    // sx and channel 0 of sx + 1, then channels 1 and 2 of sx + 1 in the low bytes. kSpan
+    // keeps the 8 bytes inside the row.
     const hn::Half<DI> dh;
     const hn::Repartition<int64_t, DI> d64;
     const auto* base64 = reinterpret_cast<const int64_t*>(s.data);
@@ -121,13 +122,21 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     pixel_pair(off0, e0, o0);
     pixel_pair(off1, e1, o1);
     auto byte = [&](auto v, int c) { return hn::And(hn::ShiftRightSame(v, 8 * c), m255); };
-    // Channel c of pixel sx + 1: byte 3 of the even lanes for c = 0, else byte c - 1 of the odd.
-    auto right = [&](auto e, auto od, int c) { return c == 0 ? byte(e, 3) : byte(od, c - 1); };
+    // Channel c of pixel sx + 1.
+    auto right = [&](auto e, auto od, int c) {
+      if constexpr (CH == 4) return byte(od, c);
+      return c == 0 ? byte(e, 3) : byte(od, c - 1);
+    };
     auto v = blend(byte(e0, 0), right(e0, o0, 0), byte(e1, 0), right(e1, o1, 0));
     for (int c = 1; c < CH; ++c)
       v = hn::Or(
           v, hn::ShiftLeftSame(blend(byte(e0, c), right(e0, o0, c), byte(e1, c), right(e1, o1, c)),
                                8 * c));
+    if constexpr (CH == 4) {
+      hn::StoreU(hn::BitCast(hn::Repartition<uint8_t, DI>(), v), hn::Repartition<uint8_t, DI>(),
+                 o.dst + 4 * x);
+      return true;
+    }
     // Each 16-byte block's four pixels packed to its first 12 bytes by a byte shuffle,
     // then the blocks stored 12 bytes apart: 16 bytes each (the next block overwrites the
     // 4 spare ones), 12 for the last so nothing lands past this vector's pixels.
@@ -141,17 +150,6 @@ HWY_INLINE bool LinearVector(DI di, const LinearU8Source& s, VI X, VI Y, Index x
     const Index blocks = lanes / 4;
     for (Index b = 0; b + 1 < blocks; ++b) std::memcpy(d + 12 * b, bytes + 16 * b, 16);
     std::memcpy(d + 12 * (blocks - 1), bytes + 16 * (blocks - 1), 12);
-  } else {
-    // Pixel sx from the gather at sx·CH, pixel sx + 1 from one more at sx·CH + CH.
-    const auto h0 = hn::GatherOffset(di, base, hn::Add(off0, hn::Set(di, CH)));
-    const auto h1 = hn::GatherOffset(di, base, hn::Add(off1, hn::Set(di, CH)));
-    auto byte = [&](auto v, int c) { return hn::And(hn::ShiftRightSame(v, 8 * c), m255); };
-    auto v = blend(byte(g0, 0), byte(h0, 0), byte(g1, 0), byte(h1, 0));
-    for (int c = 1; c < CH; ++c)
-      v = hn::Or(
-          v, hn::ShiftLeftSame(blend(byte(g0, c), byte(h0, c), byte(g1, c), byte(h1, c)), 8 * c));
-    hn::Store(v, di, packed);
-    std::memcpy(o.dst + 4 * x, packed, std::size_t(4 * lanes));
   }
   return true;
 }
