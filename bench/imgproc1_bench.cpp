@@ -142,6 +142,13 @@ int main(int argc, char** argv) {
     std::vector<u8> table(256);
     for (int i = 0; i < 256; ++i) table[std::size_t(i)] = u8(255 - i);
     const cv::Mat cvtable(1, 256, CV_8U, table.data());
+    // cv::LUT takes 8-bit tables only: the u16 look-up is timed against our own u8 one on
+    // the same pixels (the ratio is then the cost of the 65536-entry table per pixel).
+    Image<u16> src16(sz.w, sz.h, sz.ch), dst16(sz.w, sz.h, sz.ch);
+    for (Index y = 0; y < sz.h; ++y)
+      for (Index x = 0; x < sz.w * sz.ch; ++x) src16.row(y)[x] = u16(src.row(y)[x] * 257 + x % 257);
+    std::vector<u16> table16(65536);
+    for (std::size_t i = 0; i < table16.size(); ++i) table16[i] = u16(65535 - i);
     const double px_bytes = double(sz.w) * double(sz.h) * sz.ch * 2;
     const auto rot = rotation_matrix(sz.w / 2.0, sz.h / 2.0, 17.0);
     const cv::Mat cvrot = cv_matrix(rot, 2);
@@ -175,6 +182,9 @@ int main(int argc, char** argv) {
         {"lut (table look-up)",
          [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); },
          [&] { cv::LUT(s, cvtable, d); }, px_bytes},
+        {"lut u16 (peer: our u8 lut)",
+         [&] { apply_lut(src16.cview(), dst16.view(), std::span<const u16>(table16)); },
+         [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); }, 2 * px_bytes},
         {"negate", [&] { negate<u8>(src.cview(), dst.view()); }, [&] { cv::bitwise_not(s, d); },
          px_bytes},
         {"contrast gain 1.5 bias -20", [&] { contrast<u8>(src.cview(), dst.view(), 1.5, -20); },
