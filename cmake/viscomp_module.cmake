@@ -41,5 +41,7 @@ function(vc_test name)
     VC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     VC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_link_libraries(test_${name} PRIVATE GTest::gtest_main GTest::gmock ${ARGN})
+  # GoogleTest's headers, parsed once per test executable instead of once per file.
+  target_precompile_headers(test_${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
