@@ -4,7 +4,7 @@
 // because llvmpipe reads LP_NUM_THREADS once, when its screen is created: LP_NUM_THREADS=0
 // (llvmpipe's single-threaded mode) against our 1 thread, LP_NUM_THREADS=2 against our 2.
 //
-//   pipeline_bench [--frames N] [--softpipe] [--scene NAME]
+//   pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]
 //
 // Each figure is the median over N frames (default 5) after one warm-up frame. A Mesa frame
 // is glClear + draw + glFinish (which includes OSMesa's copy of the colour buffer); ours is
@@ -415,7 +415,7 @@ double mesa_in_child(const std::function<Scene()>& make, const Texture2D& tex, i
 
 int main(int argc, char** argv) {
   int frames = 5;
-  bool softpipe = false;
+  bool softpipe = false, ours_only = false;
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -425,8 +425,10 @@ int main(int argc, char** argv) {
       softpipe = true;
     else if (a == "--scene" && i + 1 < argc)
       only = argv[++i];
+    else if (a == "--ours-only")
+      ours_only = true;  // for A/B runs of two builds of ours (e.g. under perf stat)
     else {
-      std::fprintf(stderr, "usage: pipeline_bench [--frames N] [--softpipe] [--scene NAME]\n");
+      std::fprintf(stderr, "usage: pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]\n");
       return 2;
     }
   }
@@ -445,7 +447,7 @@ int main(int argc, char** argv) {
   // Mesa first (see mesa_in_child): llvmpipe at 1 and 2 threads, softpipe at 1, per scene.
   std::vector<std::array<double, 3>> mesa(scenes.size(), {0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    if (!only.empty() && names[i] != only) continue;
+    if ((!only.empty() && names[i] != only) || ours_only) continue;
     mesa[i][0] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "0");
     mesa[i][1] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "2");
     if (softpipe)

@@ -16,6 +16,9 @@
 // The pipeline is a template over P (draw<P>), so both shaders are inlined into the vertex
 // loop and the rasteriser's inner loop. Fragments are shaded in 2×2 quads; ctx.dx/ctx.dy give
 // the quad's (coarse) derivatives of any varying, as GLSL dFdx/dFdy, for texture LOD.
+// Like a GPU, the fast rasteriser may also run fragment() for the lanes of a quad outside the
+// primitive (GL's helper invocations, varyings extrapolated) and ignore their colour, so a
+// fragment shader must not have side effects beyond its return value and ctx.
 //
 // A program may also shade a whole quad in one call, which lets it sample a texture for the
 // four fragments at once (sample_quad, one λ per quad):

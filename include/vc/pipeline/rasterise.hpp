@@ -609,6 +609,17 @@ class TileRasteriser {
           }
           for (int k = 0; k < 4; ++k)
             if (alive & (1u << k)) keep_colour(lane_of[k], colour[k], origin, colours, written);
+        } else if (kEarlyZ && batch_colour) {
+          // Nothing discards and nothing is tested after shading: all four lanes are shaded
+          // (the uncovered ones as GL's helper invocations, their colours never written), so
+          // the quad's two rows go in whole without a branch per lane.
+          const int x = bx + 2 * qx, y = by + 2 * qy;
+          for (int k = 0; k < 4; ++k) {
+            math::Vec4 colour;
+            run_fragment(quad, k, x + (k & 1), y + (k >> 1), f.z[lane_of[k]], f.iw[lane_of[k]],
+                         t.front, colour);
+            std::memcpy(colours + 4 * lane_of[k], &colour, sizeof(colour));
+          }
         } else {
           // One fragment at a time, straight into the block (measured: a per-lane program
           // through run_quad's colour array is a few per cent slower on dense meshes).
@@ -622,7 +633,7 @@ class TileRasteriser {
           }
         }
       }
-    if (kQuadProgram && kEarlyZ && batch_colour) written = mask;
+    if (kEarlyZ && batch_colour) written = mask;
     if (written)
       write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
                         j_.colour_path == ColourPath::Rgba8SrcAlpha);
