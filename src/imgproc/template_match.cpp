@@ -388,6 +388,9 @@ Image<f32> match_template_impl(ImageView<const T> image, ImageView<const T> temp
       !sad && (path == MatchPath::Fft ||
                (path == MatchPath::Auto &&
                 (!direct_ok || detail::fft_plan(tw, th, ow, oh).cost_ns < direct_ns)));
+  // The FFT's tiles hold the template: at most 4096 on a side (RealFft2d).
+  check_arg(!use_fft || std::max(tw, th) <= 4096, op, "template",
+            "too large for the FFT path (at most 4096 on a side)");
 
   // Template statistics as OpenCV's meanStdDev: per-channel mean and variance (clamped ≥ 0).
   double tsum[4] = {}, tsq[4] = {};

@@ -386,6 +386,16 @@ TEST(MatchTemplate, BadArguments) {
   EXPECT_THROW(match_template<u8>(img.view(), ImageView<const u8>(), MatchMethod::SqDiff),
                vc::Error);
   EXPECT_FALSE(parse_match_method("nope").has_value());
+  // A template wider than the FFT's largest tile (4096) on the FFT path: an error naming it,
+  // before anything tile-sized is allocated.
+  Image<u8> wide = Image<u8>::zeros(4200, 2), tpl_wide = Image<u8>::zeros(4097, 1);
+  try {
+    (void)match_template<u8>(wide.view(), tpl_wide.view(), MatchMethod::CCorr, MatchPath::Fft);
+    ADD_FAILURE() << "no error";
+  } catch (const vc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("match_template"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("FFT"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Integral, EqualsOpenCV) {
