@@ -5,6 +5,7 @@
 // pixels near the edges are left to it.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "warp_hwy.cpp"
+#include <hwy/cache_control.h>
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
@@ -164,8 +165,30 @@ Index LinearRow(const LinearU8Source& s, Index n, const LinearU8Out& o, const VP
 #if HWY_TARGET != HWY_SCALAR
   const hn::ScalableTag<int32_t> di;
   const Index lanes = Index(hn::Lanes(di));
+  // A source larger than the L2 cache: prefetch the neighbourhoods of every fourth pixel
+  // kAhead vectors ahead. A slanted walk through the source defeats the hardware
+  // prefetchers, and gathers that miss wait one after the other (4096² grey rotated 17°:
+  // 45 → 38.5 ms; a 1080p grey source, in cache, was 5 % slower with it, hence the bound).
+  constexpr Index kAhead = 4;  // vectors
+  const bool prefetch = double(s.stride < 0 ? -s.stride : s.stride) * double(s.h) > 4e6;
+  const auto vstride = hn::Set(di, int32_t(s.stride));
+  // The top row of a neighbourhood, so that it and the row below are both in the image.
+  const auto last_x = hn::Set(di, int32_t(s.w - 1));
+  const auto last_y = hn::Set(di, int32_t(std::max<Index>(s.h - 2, 0)));
+  alignas(64) int32_t ahead[64];
   for (; x + lanes <= n; x += lanes) {
     hn::Vec<decltype(di)> X, Y;
+    if (prefetch && x + (kAhead + 1) * lanes <= n) {
+      // Clamped into the image (a prefetch is only a hint, but its address stays in bounds).
+      vpos(di, x + kAhead * lanes, X, Y);
+      const auto sx = hn::Min(hn::Max(hn::ShiftRight<5>(X), hn::Zero(di)), last_x);
+      const auto sy = hn::Min(hn::Max(hn::ShiftRight<5>(Y), hn::Zero(di)), last_y);
+      hn::Store(hn::Add(hn::Mul(sy, vstride), hn::Mul(sx, hn::Set(di, CH))), di, ahead);
+      for (Index l = 0; l < lanes; l += 4) {
+        hwy::Prefetch(s.data + ahead[l]);
+        if (s.h > 1) hwy::Prefetch(s.data + ahead[l] + s.stride);
+      }
+    }
     vpos(di, x, X, Y);
     if (!LinearVector<CH>(di, s, X, Y, x, o)) add_run(o.runs, nruns, x, x + lanes);
   }

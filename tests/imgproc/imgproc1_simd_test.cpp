@@ -301,6 +301,38 @@ TEST(WarpSimd, BilinearU8IntoASubViewWritesOnlyItsPixels) {
   }
 }
 
+TEST(WarpSimd, BilinearU8WithPrefetchOnALargeSourceEqualsReference) {
+  // A source above 4 MB turns on the row kernels' software prefetch (positions four vectors
+  // ahead, clamped into the image): it must not change a result. A rotation reaching past
+  // the edges, its bottom-up view (negative stride), and remap, 1 and 3 channels.
+  for (int ch : {1, 3}) {
+    auto img = random_image<u8>(2111 / ch, 2003, ch, unsigned(47 + ch));
+    const ImageView<const u8> views[] = {img.cview(), img.cview().flipped_vertically()};
+    Image<f32> mx(203, 61, 1), my(203, 61, 1);
+    for (Index y = 0; y < 61; ++y)
+      for (Index x = 0; x < 203; ++x) {
+        mx.at(x, y) = float(x) * 3.7f - 20.f + float(y) * 0.3f;
+        my.at(x, y) = float(y) * 33.1f + float(x) * 0.9f - 15.f;
+      }
+    for_each_target([&] {
+      for_each_thread_count([&] {
+        for (auto v : views) {
+          WarpOptions o;
+          o.size = {203, 61};
+          const auto m = rotation_matrix(900.0, 1000.0, 23.0);
+          Image<u8> a(203, 61, ch), b(203, 61, ch);
+          warp_affine<u8>(v, a.view(), m, o);
+          vc::imgproc::detail::warp_affine_reference<u8>(v, b.view(), m, o);
+          ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview())) << "affine ch " << ch;
+          remap<u8>(v, a.view(), mx.cview(), my.cview(), {});
+          vc::imgproc::detail::remap_reference<u8>(v, b.view(), mx.cview(), my.cview(), {});
+          ASSERT_TRUE(same_pixels<u8>(a.cview(), b.cview())) << "remap ch " << ch;
+        }
+      });
+    });
+  }
+}
+
 TEST(WarpSimd, PerspectiveBilinearU8EqualsReferenceOnEveryTarget) {
   // The SIMD bilinear u8 perspective row (positions in double lanes, the shared gathers and
   // blend) against detail::warp_perspective_reference (the scalar position formula and the
