@@ -67,23 +67,25 @@ Image<u8> picture(Index w, Index h, int ch) {
   return img;
 }
 
-// Medians of ours and the peer timed in alternation (ours, peer, ours, peer, ...) after one
-// warm-up call of each, so a change of the host's load or clock between the two is shared
-// by both: timing all of ours first favoured whichever ran when the host was quieter
-// (negate at one thread measured 1.14–1.34 that way and 0.95–1.05 alternating).
+// Medians of ours and the peer timed in alternation (ours, peer, ours, peer, ...), so a
+// change of the host's load or clock is shared by both: timing all of ours first favoured
+// whichever ran when the host was quieter (negate at one thread measured 1.14–1.39 that
+// way, 0.95–1.05 alternating). Each timed call follows an untimed call of the same side, so
+// it finds the caches and the thread pool as a loop of its own calls leaves them: right
+// after the other side's call, its threads (OpenCV's TBB arena shares oneTBB's workers
+// with ours) were still busy or asleep, which cost a 50 µs threshold at two threads 60 %.
 std::pair<double, double> median_pair_ms(const std::function<void()>& ours,
                                          const std::function<void()>& theirs) {
-  ours();
-  theirs();
   std::vector<double> a, b;
-  for (int i = 0; i < g_runs; ++i) {
+  const auto timed = [](const std::function<void()>& f) {
+    f();
     const auto t0 = Clock::now();
-    ours();
-    const auto t1 = Clock::now();
-    theirs();
-    const auto t2 = Clock::now();
-    a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    f();
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  for (int i = 0; i < g_runs; ++i) {
+    a.push_back(timed(ours));
+    b.push_back(timed(theirs));
   }
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
