@@ -251,8 +251,12 @@ int main(int argc, char** argv) {
                          clahe(src.cview(), dst.view(), {2.0, 8, 8});
                        },
                        [&] { cv::createCLAHE(2.0, cv::Size(8, 8))->apply(s, d); }});
-      cases.push_back({"otsu threshold (choose T)", [&] { (void)otsu_threshold(src.cview()); },
-                       [&] { cv::threshold(s, cvout, 0, 255, cv::THRESH_OTSU); }});
+      // cv::threshold with THRESH_OTSU chooses T and writes the thresholded image; it cannot
+      // do the first alone, so ours does both too (timing our choice of T alone was unfair).
+      cases.push_back(
+          {"otsu threshold (choose T, apply)",
+           [&] { threshold<u8>(src.cview(), dst.view(), otsu_threshold(src.cview()), 255); },
+           [&] { cv::threshold(s, d, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU); }});
       cases.push_back({"adaptive mean block 11",
                        [&] {
                          adaptive_threshold(src.cview(), dst.view(), 255, AdaptiveMethod::Mean,
