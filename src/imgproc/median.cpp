@@ -7,7 +7,10 @@
 #include <cstring>
 #include <vector>
 
+#include <hwy/cache_control.h>
+
 #include "median_kernels.hpp"
+#include "point_rows.hpp"
 #include "vc/core/border.hpp"
 #include "vc/core/parallel.hpp"
 
@@ -31,28 +34,47 @@ void median_network(ImageView<const T> src, ImageView<T> dst, int k) {
   const Index w = src.width(), h = src.height(), r = k / 2;
   const int ch = src.channels();
   const Index n = w * ch, pad_len = (w + 2 * r) * ch;
-  parallel_for(0, h, std::max<Index>(8, (Index(1) << 15) / std::max<Index>(n, 1)),
-               [&](Index y0, Index y1) {
-                 std::vector<T> ring(static_cast<std::size_t>(pad_len * k));
-                 std::vector<const T*> rows(static_cast<std::size_t>(k));
-                 auto pad_row = [&](Index yy, T* p) {
-                   const T* s = src.row(border_index(yy, h, Border::Replicate));
-                   std::memcpy(p + r * ch, s, std::size_t(n) * sizeof(T));
-                   for (Index x = 0; x < r; ++x)
-                     for (int c = 0; c < ch; ++c) {
-                       p[x * ch + c] = s[c];
-                       p[(r + w + x) * ch + c] = s[(w - 1) * ch + c];
-                     }
-                 };
-                 const Index shift = k * (1 + (r + k) / k);
-                 auto slot = [&](Index yy) { return ring.data() + ((yy + shift) % k) * pad_len; };
-                 for (Index t = 0; t < k - 1; ++t) pad_row(y0 - r + t, slot(y0 - r + t));
-                 for (Index y = y0; y < y1; ++y) {
-                   pad_row(y + r, slot(y + r));
-                   for (Index j = 0; j < k; ++j) rows[std::size_t(j)] = slot(y - r + j);
-                   detail::median_row_simd(rows.data(), dst.row(y), n, ch, k);
-                 }
-               });
+  // 3 × 3 into a large destination is bound by memory at one thread: streaming stores skip
+  // reading each destination line into the cache (as the point operations do,
+  // point_rows.hpp), fenced once per chunk of about 1 MiB of output.
+  const bool stream = k == 3 && !std::is_same_v<T, f32> && detail::use_stream_stores(dst);
+  const Index grain =
+      stream ? (Index(1) << 20) / (n * Index(sizeof(T))) : (Index(1) << 15) / std::max<Index>(n, 1);
+  parallel_for(0, h, std::max<Index>(8, grain), [&](Index y0, Index y1) {
+    // k + 1 slots: the 3 × 3 integer path writes two rows from four.
+    const Index slots = k + 1;
+    std::vector<T> ring(static_cast<std::size_t>(pad_len * slots));
+    std::vector<const T*> rows(static_cast<std::size_t>(slots));
+    auto pad_row = [&](Index yy, T* p) {
+      const T* s = src.row(border_index(yy, h, Border::Replicate));
+      std::memcpy(p + r * ch, s, std::size_t(n) * sizeof(T));
+      for (Index x = 0; x < r; ++x)
+        for (int c = 0; c < ch; ++c) {
+          p[x * ch + c] = s[c];
+          p[(r + w + x) * ch + c] = s[(w - 1) * ch + c];
+        }
+    };
+    const Index shift = slots * (1 + r / slots);
+    auto slot = [&](Index yy) { return ring.data() + ((yy + shift) % slots) * pad_len; };
+    for (Index t = 0; t < k - 1; ++t) pad_row(y0 - r + t, slot(y0 - r + t));
+    for (Index y = y0; y < y1;) {
+      if constexpr (!std::is_same_v<T, f32>) {
+        if (k == 3 && y + 1 < y1) {
+          pad_row(y + 1, slot(y + 1));
+          pad_row(y + 2, slot(y + 2));
+          for (Index j = 0; j < 4; ++j) rows[std::size_t(j)] = slot(y - 1 + j);
+          detail::median3_rows2_simd(rows.data(), dst.row(y), dst.row(y + 1), n, ch, stream);
+          y += 2;
+          continue;
+        }
+      }
+      pad_row(y + r, slot(y + r));
+      for (Index j = 0; j < k; ++j) rows[std::size_t(j)] = slot(y - r + j);
+      detail::median_row_simd(rows.data(), dst.row(y), n, ch, k);
+      ++y;
+    }
+    if (stream) hwy::FlushStream();
+  });
 }
 
 // Perreault & Hébert: one 256-bin histogram per column (and channel) covering the k rows of

@@ -9,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "median_kernels.hpp"
 
@@ -88,6 +89,65 @@ void MedianRowK(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step) 
   }
 }
 
+// 3×3 for two output rows at once (rows[0..4) are the padded source rows y - 1 .. y + 2;
+// out0 is row y, out1 row y + 1). The network above first sorts each row's horizontal
+// triple into low, mid, high, then takes the median of (largest low, median of mids,
+// smallest high) over its three rows (Devillard's opt_med9 pruning of Paeth's network);
+// the two output rows share the sorts of their two common source rows and the max/min of
+// those rows' lows/highs. Integer lanes only: min/max there are exact and associative.
+// stream: whole vectors go out by streaming stores (the caller fences, hwy::FlushStream).
+template <class T>
+void Median3Rows2(const T* const* rows, T* HWY_RESTRICT out0, T* HWY_RESTRICT out1, Index n,
+                  Index step, bool stream) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const Index L = Index(hn::Lanes(d));
+  if (n < L) {
+    MedianRowK<3>(rows, out0, n, step);
+    MedianRowK<3>(rows + 1, out1, n, step);
+    return;
+  }
+  const auto med3 = [](V a, V b, V c) { return hn::Max(hn::Min(a, b), hn::Min(hn::Max(a, b), c)); };
+  const auto two = [&](Index at, bool st) {
+    V lo[4], mi[4], hi[4];
+    for (int j = 0; j < 4; ++j) {
+      const V a = hn::LoadU(d, rows[j] + at), b = hn::LoadU(d, rows[j] + at + step),
+              c = hn::LoadU(d, rows[j] + at + 2 * step);
+      const V bc_lo = hn::Min(b, c), bc_hi = hn::Max(b, c);
+      const V a_hi = hn::Max(a, bc_lo);
+      lo[j] = hn::Min(a, bc_lo);
+      mi[j] = hn::Min(a_hi, bc_hi);
+      hi[j] = hn::Max(a_hi, bc_hi);
+    }
+    const V lo12 = hn::Max(lo[1], lo[2]), hi12 = hn::Min(hi[1], hi[2]);
+    const V r0 = med3(hn::Max(lo[0], lo12), med3(mi[0], mi[1], mi[2]), hn::Min(hi[0], hi12));
+    const V r1 = med3(hn::Max(lo12, lo[3]), med3(mi[1], mi[2], mi[3]), hn::Min(hi12, hi[3]));
+    if (st) {
+      hn::Stream(r0, d, out0 + at);
+      hn::Stream(r1, d, out1 + at);
+    } else {
+      hn::StoreU(r0, d, out0 + at);
+      hn::StoreU(r1, d, out1 + at);
+    }
+  };
+  Index i = 0;
+  if (stream) {
+    // Streaming stores need aligned addresses: one ordinary vector covers the elements
+    // before the first aligned one; rows that do not align together are stored ordinarily.
+    const auto a0 = reinterpret_cast<std::uintptr_t>(out0);
+    const auto a1 = reinterpret_cast<std::uintptr_t>(out1);
+    const std::uintptr_t bytes = std::uintptr_t(L) * sizeof(T);
+    if (a0 % sizeof(T) == 0 && (a1 - a0) % bytes == 0) {
+      const Index head = Index((bytes - a0 % bytes) % bytes / sizeof(T));
+      if (head > 0) two(0, false);
+      for (i = head; i + L <= n; i += L) two(i, true);
+    }
+  }
+  for (; i + L <= n; i += L) two(i, false);
+  // The tail as one more vector ending at n (overlapping outputs get the same values again).
+  if (i < n) two(n - L, false);
+}
+
 // Other odd sizes up to 5 (none today): forgetful selection.
 template <class T>
 void MedianRow(const T* const* rows, T* HWY_RESTRICT out, Index n, Index step, int k) {
@@ -128,6 +188,16 @@ void MedianF32(const f32* const* r, f32* o, Index n, Index s, int k) {
   MedianRow(r, o, n, s, k);
 }
 
+void Median3Rows2U8(const u8* const* r, u8* o0, u8* o1, Index n, Index s, bool st) {
+  Median3Rows2(r, o0, o1, n, s, st);
+}
+void Median3Rows2U16(const u16* const* r, u16* o0, u16* o1, Index n, Index s, bool st) {
+  Median3Rows2(r, o0, o1, n, s, st);
+}
+void Median3Rows2S16(const s16* const* r, s16* o0, s16* o1, Index n, Index s, bool st) {
+  Median3Rows2(r, o0, o1, n, s, st);
+}
+
 }  // namespace vc::imgproc::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -148,6 +218,18 @@ void median_row_simd(const s16* const* r, s16* o, Index n, Index s, int k) {
 }
 void median_row_simd(const f32* const* r, f32* o, Index n, Index s, int k) {
   HWY_DYNAMIC_DISPATCH(MedianF32)(r, o, n, s, k);
+}
+HWY_EXPORT(Median3Rows2U8);
+HWY_EXPORT(Median3Rows2U16);
+HWY_EXPORT(Median3Rows2S16);
+void median3_rows2_simd(const u8* const* r, u8* o0, u8* o1, Index n, Index s, bool st) {
+  HWY_DYNAMIC_DISPATCH(Median3Rows2U8)(r, o0, o1, n, s, st);
+}
+void median3_rows2_simd(const u16* const* r, u16* o0, u16* o1, Index n, Index s, bool st) {
+  HWY_DYNAMIC_DISPATCH(Median3Rows2U16)(r, o0, o1, n, s, st);
+}
+void median3_rows2_simd(const s16* const* r, s16* o0, s16* o1, Index n, Index s, bool st) {
+  HWY_DYNAMIC_DISPATCH(Median3Rows2S16)(r, o0, o1, n, s, st);
 }
 }  // namespace vc::imgproc::detail
 #endif

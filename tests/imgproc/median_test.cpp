@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../support/hwy_targets.hpp"
 #include "filter_test_util.hpp"
 #include "vc/core/parallel.hpp"
 
@@ -101,6 +102,40 @@ TEST(Median, NetworksEqualReferenceOnSubViews) {
         EXPECT_TRUE(vc::test::same_pixels<u16>(refw.view(), fastw.view())) << k << " " << ch;
       }
     }
+  set_threads(0);
+}
+
+// Destinations of 16 MiB and more: the 3x3 integer path writes two rows at a time with
+// streaming stores (aligned rows, and a head before the first aligned vector otherwise);
+// chunks of an odd number of rows end with a single-row call. Every Highway target, 1 and 2
+// threads, a whole image and sub-view destinations, against nth_element.
+TEST(Median, LargeDestinationsEqualReference) {
+  const Index n = 4100;
+  Image<u8> src = random_image<u8>(n, n, 1, 301u);
+  Image<u8> ref(n, n, 1);
+  median_blur_reference<u8>(src.view(), ref.view(), 3);
+  Image<u16> srcw = random_image<u16>(2900, 2901, 1, 302u, 0, 40);  // ties
+  Image<u16> refw(2900, 2901, 1);
+  median_blur_reference<u16>(srcw.view(), refw.view(), 3);
+  Image<u8> big(n + 80, n + 9, 1);
+  Image<u16> bigw(2900 + 40, 2901 + 5, 1);
+  vc::test::for_each_target([&] {
+    for (int t : {1, 2}) {
+      set_threads(t);
+      Image<u8> fast(n, n, 1);
+      median_blur<u8>(src.view(), fast.view(), 3);
+      EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), fast.view())) << t;
+      for (Index x0 : {64, 3}) {
+        ImageView<u8> sub = big.view().sub({x0, 5, n, n});
+        median_blur<u8>(src.view(), sub, 3);
+        EXPECT_TRUE(vc::test::same_pixels<u8>(ref.view(), ImageView<const u8>(sub)))
+            << t << " " << x0;
+      }
+      ImageView<u16> subw = bigw.view().sub({7, 3, 2900, 2901});
+      median_blur<u16>(srcw.view(), subw, 3);
+      EXPECT_TRUE(vc::test::same_pixels<u16>(refw.view(), ImageView<const u16>(subw))) << t;
+    }
+  });
   set_threads(0);
 }
 
