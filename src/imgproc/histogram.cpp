@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 
 #include "checks.hpp"
@@ -80,6 +81,71 @@ void count_u8_lanes(ImageView<const u8> src, const Binning& g, Index y0, Index y
     }
 }
 
+// u8, one channel, large chunks: each pair of neighbouring pixels (s[i], s[i+1]) is one
+// increment of a 65536-entry table of 32-bit counters (their joint histogram), so a row costs
+// one counter store per two pixels instead of one per pixel; counting is bound by those
+// stores (about one per cycle), and the table's hot part stays in L1 where neighbours are
+// alike. The counts per value are then the table's row sums plus its column sums. Four pairs
+// come from one 8-byte load; a word equal to the one before is only counted (`repeats`), so
+// flat areas do not chain increments of one counter through memory. The 256 KiB table pays
+// off from about 2^16 pixels (kPairMinElements); smaller chunks use count_u8_lanes.
+constexpr Index kPairMinElements = Index(1) << 16;
+constexpr Index kPairMaxRow = Index(1) << 30;
+
+void count_u8_pairs(ImageView<const u8> src, const Binning& g, Index y0, Index y1,
+                    std::vector<std::vector<std::uint64_t>>& counts) {
+  const Index n = src.row_elements();
+  std::vector<std::uint32_t> pairs(std::size_t(1) << 16, 0);
+  std::uint64_t per_value[256] = {};
+  // The counters stay below 2^32: at most 2^31 pairs go in between flushes (rows are
+  // shorter than 2^30 elements, kPairMaxRow).
+  std::uint64_t pending = 0;
+  auto flush = [&](bool clear) {
+    std::uint32_t col[256] = {};
+    for (std::size_t b = 0; b < 256; ++b) {
+      std::uint32_t* row = pairs.data() + b * 256;
+      std::uint32_t sum = 0;
+      for (std::size_t a = 0; a < 256; ++a) sum += row[a], col[a] += row[a];
+      per_value[b] += sum;
+      if (clear) std::fill_n(row, 256, 0u);
+    }
+    for (std::size_t a = 0; a < 256; ++a) per_value[a] += col[a];
+    pending = 0;
+  };
+  std::uint32_t* p = pairs.data();
+  for (Index y = y0; y < y1; ++y) {
+    if (pending + std::uint64_t(n / 2) > (std::uint64_t(1) << 31)) flush(true);
+    pending += std::uint64_t(n / 2);
+    const u8* s = src.row(y);
+    Index i = 0;
+    std::uint64_t last = 0, repeats = 0;
+    const auto add_word = [p](std::uint64_t w, std::uint32_t k) {
+      // Which byte of w is the pair's first pixel depends on the byte order; the sums below
+      // count both pixels of every pair whichever it is.
+      p[w & 0xffff] += k, p[(w >> 16) & 0xffff] += k, p[(w >> 32) & 0xffff] += k, p[w >> 48] += k;
+    };
+    if (n >= 8) std::memcpy(&last, s, 8), add_word(last, 1), i = 8;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, s + i, 8);
+      if (w == last) {
+        ++repeats;
+        continue;
+      }
+      if (repeats > 0) add_word(last, std::uint32_t(repeats)), repeats = 0;
+      add_word(w, 1);
+      last = w;
+    }
+    if (repeats > 0) add_word(last, std::uint32_t(repeats));
+    for (; i < n; ++i) ++per_value[s[i]];
+  }
+  flush(false);
+  for (int v = 0; v < 256; ++v) {
+    const int b = bin_of<double>(g, double(v));
+    if (b >= 0) counts[0][std::size_t(b)] += per_value[v];
+  }
+}
+
 template <class T>
 void count_rows(ImageView<const T> src, const Binning& g, Index y0, Index y1,
                 std::vector<std::vector<std::uint64_t>>& counts) {
@@ -87,6 +153,8 @@ void count_rows(ImageView<const T> src, const Binning& g, Index y0, Index y1,
   if constexpr (std::is_same_v<T, u8>) {
     switch (ch) {
       case 1:
+        if ((y1 - y0) * src.width() >= kPairMinElements && src.width() < kPairMaxRow)
+          return count_u8_pairs(src, g, y0, y1, counts);
         return count_u8_lanes<4>(src, g, y0, y1, counts);
       case 2:
         return count_u8_lanes<4>(src, g, y0, y1, counts);
@@ -158,7 +226,7 @@ Histogram histogram(ImageView<const T> src, int bins, double lo, double hi) {
         for (std::size_t c = 0; c < h.counts.size(); ++c)
           for (std::size_t i = 0; i < h.counts[c].size(); ++i) h.counts[c][i] += part.counts[c][i];
       },
-      Index(1) << 18);
+      Index(1) << 20);
   return h;
 }
 

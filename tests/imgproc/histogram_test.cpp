@@ -3,6 +3,8 @@
 #include "vc/imgproc/histogram.hpp"
 
 #include <opencv2/imgproc.hpp>
+#include <random>
+#include <tuple>
 
 #include "imgproc1_util.hpp"
 #include "vc/core/error.hpp"
@@ -69,6 +71,46 @@ TEST(Histogram, ParallelEqualsReferenceAndCumulativeEndsAtPixelCount) {
   EXPECT_EQ(c.counts[0].back(), 1500u * 400u);
   for (std::size_t i = 1; i < 50; ++i)
     EXPECT_EQ(c.counts[0][i], c.counts[0][i - 1] + h.counts[0][i]);
+}
+
+TEST(Histogram, GreyPairCountsEqualReferenceOnLargeImages) {
+  // One-channel u8 images of 2^16 pixels or more per chunk are counted by pairs of
+  // neighbouring pixels (a 65536-entry joint table, histogram.cpp) with repeated 8-byte words
+  // only counted; held to the one-pixel-at-a-time reference on noise, smooth, flat, two-valued
+  // and period-8 pictures, rows shorter and longer than a word, sub-views with odd offsets,
+  // several binnings, at 1 and 2 threads.
+  std::vector<Image<u8>> pictures;
+  pictures.push_back(random_image<u8>(517, 300, 1, 31));
+  pictures.push_back(smooth_image(611, 257, 1, 32, 3.0));
+  Image<u8> flat(403, 260, 1), two(403, 260, 1), period(403, 260, 1), runs(403, 260, 1);
+  std::mt19937 rng(33);
+  for (Index y = 0; y < 260; ++y)
+    for (Index x = 0; x < 403; ++x) {
+      flat.at(x, y) = 77;
+      two.at(x, y) = u8(100 + (rng() & 1));
+      period.at(x, y) = u8((x % 8) * 31);
+      // Long runs of one value broken at random places: repeats start and end mid-row.
+      runs.at(x, y) = u8((x + 3 * y) / 50 * 40 + (rng() % 97 == 0 ? 1 : 0));
+    }
+  pictures.push_back(std::move(flat));
+  pictures.push_back(std::move(two));
+  pictures.push_back(std::move(period));
+  pictures.push_back(std::move(runs));
+  for (Index w : {1, 7, 8, 9, 15, 16, 17})
+    pictures.push_back(random_image<u8>(w, 70000 / w, 1, 34));
+  vc::test1::for_each_thread_count([&] {
+    for (const auto& img : pictures) {
+      const Index w = img.width(), h = img.height();
+      std::vector<ImageView<const u8>> views = {img.cview()};
+      if (w > 2) views.push_back(img.cview().sub({1, 3, w - 2, h - 4}));
+      for (auto v : views)
+        for (auto [bins, lo, hi] : {std::tuple{256, 0.0, 0.0}, {50, 0.0, 0.0}, {7, 10.0, 200.5}}) {
+          const auto a = histogram<u8>(v, bins, lo, hi);
+          const auto b = histogram_reference<u8>(v, bins, lo, hi);
+          EXPECT_EQ(a.counts, b.counts) << v.width() << "x" << v.height() << " bins " << bins;
+        }
+    }
+  });
 }
 
 TEST(Histogram, BadArgumentsThrow) {
