@@ -144,11 +144,16 @@ int main(int argc, char** argv) {
     std::vector<u8> table(256);
     for (int i = 0; i < 256; ++i) table[std::size_t(i)] = u8(255 - i);
     const cv::Mat cvtable(1, 256, CV_8U, table.data());
-    // cv::LUT takes 8-bit tables only: the u16 look-up is timed against our own u8 one on
-    // the same pixels (the ratio is then the cost of the 65536-entry table per pixel).
+    // cv::LUT takes 8-bit tables only: the u16 look-up is timed against cv's copy of the
+    // same u16 image (the same bytes read and written, in the same layout), so its ratio is
+    // the look-up's cost over a copy: 80 % of the copy's bandwidth is a ratio of 1.25.
     Image<u16> src16(sz.w, sz.h, sz.ch), dst16(sz.w, sz.h, sz.ch);
     for (Index y = 0; y < sz.h; ++y)
       for (Index x = 0; x < sz.w * sz.ch; ++x) src16.row(y)[x] = u16(src.row(y)[x] * 257 + x % 257);
+    const cv::Mat s16(int(sz.h), int(sz.w), CV_16UC(sz.ch), src16.data(),
+                      std::size_t(src16.cview().stride_bytes()));
+    cv::Mat d16(int(sz.h), int(sz.w), CV_16UC(sz.ch), dst16.data(),
+                std::size_t(dst16.cview().stride_bytes()));
     std::vector<u16> table16(65536);
     for (std::size_t i = 0; i < table16.size(); ++i) table16[i] = u16(65535 - i);
     const double px_bytes = double(sz.w) * double(sz.h) * sz.ch * 2;
@@ -184,9 +189,9 @@ int main(int argc, char** argv) {
         {"lut (table look-up)",
          [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); },
          [&] { cv::LUT(s, cvtable, d); }, px_bytes},
-        {"lut u16 (peer: our u8 lut)",
+        {"lut u16 (peer: u16 copyTo)",
          [&] { apply_lut(src16.cview(), dst16.view(), std::span<const u16>(table16)); },
-         [&] { apply_lut(src.cview(), dst.view(), std::span<const u8>(table)); }, 2 * px_bytes},
+         [&] { s16.copyTo(d16); }, 2 * px_bytes},
         {"negate", [&] { negate<u8>(src.cview(), dst.view()); }, [&] { cv::bitwise_not(s, d); },
          px_bytes},
         {"contrast gain 1.5 bias -20", [&] { contrast<u8>(src.cview(), dst.view(), 1.5, -20); },

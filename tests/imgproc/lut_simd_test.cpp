@@ -201,3 +201,36 @@ TEST(LutSimd, StretchEqualsDefinitionOnEveryTarget) {
     });
   });
 }
+
+// The u16 look-up (lut.cpp, scalar, not per target): a contiguous image of 16 MiB or more
+// takes the source-prefetching loop in 1 MiB chunks, a smaller one and a strided sub-view
+// the plain loop; every element is its table entry, at 1 and 2 threads, 1–4 channels, odd
+// widths, and one table for all channels or one per channel.
+TEST(LutU16, EqualsReferenceSmallLargeAndStrided) {
+  std::vector<Image<u16>> images;
+  images.push_back(random_image<u16>(4096, 2049, 1, 71));  // 16 MiB + 8 KiB: prefetching
+  images.push_back(random_image<u16>(1365, 2049, 3, 72));  // 16 MiB + with padded rows
+  for (int ch = 1; ch <= 4; ++ch)
+    for (Index w : {1, 3, 5, 31, 1021}) images.push_back(random_image<u16>(w, 7, ch, 73));
+  std::mt19937 rng(74);
+  std::vector<u16> one(65536), per_channel(65536 * 4);
+  for (auto& v : one) v = u16(rng());
+  for (auto& v : per_channel) v = u16(rng());
+  for_each_thread_count([&] {
+    for (const auto& img : images) {
+      std::vector<ImageView<const u16>> views = {img.cview()};
+      if (img.width() > 2) views.push_back(img.cview().sub({1, 2, img.width() - 2, 4}));
+      for (auto v : views)
+        for (bool shared : {true, false}) {
+          const std::span<const u16> table(shared ? one.data() : per_channel.data(),
+                                           shared ? 65536 : 65536 * std::size_t(v.channels()));
+          Image<u16> got(v.width(), v.height(), v.channels());
+          Image<u16> want(v.width(), v.height(), v.channels());
+          apply_lut(v, got.view(), table);
+          apply_lut_reference<u16>(v, want.view(), table);
+          EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
+              << v.width() << "x" << v.height() << "x" << v.channels() << " shared " << shared;
+        }
+    }
+  });
+}
