@@ -88,8 +88,9 @@ void count_u8_lanes(ImageView<const u8> src, const Binning& g, Index y0, Index y
 // alike. The counts per value are then the table's row sums plus its column sums. Four pairs
 // come from one 8-byte load; a word equal to the one before is only counted (`repeats`), so
 // flat areas do not chain increments of one counter through memory. The 256 KiB table pays
-// off from about 2^16 pixels (kPairMinElements); smaller chunks use count_u8_lanes.
-constexpr Index kPairMinElements = Index(1) << 16;
+// off from about 2^18 pixels (kPairMinElements: 512² counted 1.1 times as fast, 256² 0.65 times);
+// smaller chunks use count_u8_lanes.
+constexpr Index kPairMinElements = Index(1) << 18;
 constexpr Index kPairMaxRow = Index(1) << 30;
 
 void count_u8_pairs(ImageView<const u8> src, const Binning& g, Index y0, Index y1,

@@ -74,17 +74,17 @@ TEST(Histogram, ParallelEqualsReferenceAndCumulativeEndsAtPixelCount) {
 }
 
 TEST(Histogram, GreyPairCountsEqualReferenceOnLargeImages) {
-  // One-channel u8 images of 2^16 pixels or more per chunk are counted by pairs of
-  // neighbouring pixels (a 65536-entry joint table, histogram.cpp) with repeated 8-byte words
-  // only counted; held to the one-pixel-at-a-time reference on noise, smooth, flat, two-valued
-  // and period-8 pictures, rows shorter and longer than a word, sub-views with odd offsets,
-  // several binnings, at 1 and 2 threads.
+  // One-channel u8 images of 2^18 pixels or more per chunk (each view here has more) are counted by
+  // pairs of neighbouring pixels (a 65536-entry joint table, histogram.cpp) with repeated 8-byte
+  // words only counted; held to the one-pixel-at-a-time reference on noise, smooth, flat,
+  // two-valued and period-8 pictures, rows shorter and longer than a word, sub-views with odd
+  // offsets, several binnings, at 1 and 2 threads.
   std::vector<Image<u8>> pictures;
-  pictures.push_back(random_image<u8>(517, 300, 1, 31));
-  pictures.push_back(smooth_image(611, 257, 1, 32, 3.0));
-  Image<u8> flat(403, 260, 1), two(403, 260, 1), period(403, 260, 1), runs(403, 260, 1);
+  pictures.push_back(random_image<u8>(521, 530, 1, 31));
+  pictures.push_back(smooth_image(611, 450, 1, 32, 3.0));
+  Image<u8> flat(403, 700, 1), two(403, 700, 1), period(403, 700, 1), runs(403, 700, 1);
   std::mt19937 rng(33);
-  for (Index y = 0; y < 260; ++y)
+  for (Index y = 0; y < 700; ++y)
     for (Index x = 0; x < 403; ++x) {
       flat.at(x, y) = 77;
       two.at(x, y) = u8(100 + (rng() & 1));
@@ -97,7 +97,7 @@ TEST(Histogram, GreyPairCountsEqualReferenceOnLargeImages) {
   pictures.push_back(std::move(period));
   pictures.push_back(std::move(runs));
   for (Index w : {1, 7, 8, 9, 15, 16, 17})
-    pictures.push_back(random_image<u8>(w, 70000 / w, 1, 34));
+    pictures.push_back(random_image<u8>(w, 400000 / w, 1, 34));
   vc::test1::for_each_thread_count([&] {
     for (const auto& img : pictures) {
       const Index w = img.width(), h = img.height();
