@@ -217,7 +217,13 @@ Histogram histogram(ImageView<const T> src, int bins, double lo, double hi) {
   const Binning g = make_binning(src, bins, lo, hi);
   Histogram h = empty_histogram(g, src.channels());
   std::mutex m;
-  // Integer sums are order independent, so merging under a lock is deterministic.
+  // Chunks of 2^18 to 2^20 elements, one per thread where the image allows (a 1280 × 720 image
+  // is two chunks at two threads, not one): each grey chunk pays for a 256 KiB pair table, so
+  // they should be few, and large enough for it (kPairMinElements). The counts do not depend
+  // on the split: integer sums are order independent, so merging under a lock is
+  // deterministic.
+  const Index elements = src.width() * src.channels() * src.height();
+  const Index per_chunk = std::clamp<Index>(elements / threads(), kPairMinElements, Index(1) << 20);
   parallel_rows(
       src.height(), src.width() * src.channels(),
       [&](Index y0, Index y1) {
@@ -227,7 +233,7 @@ Histogram histogram(ImageView<const T> src, int bins, double lo, double hi) {
         for (std::size_t c = 0; c < h.counts.size(); ++c)
           for (std::size_t i = 0; i < h.counts[c].size(); ++i) h.counts[c][i] += part.counts[c][i];
       },
-      Index(1) << 20);
+      per_chunk);
   return h;
 }
 
