@@ -202,6 +202,7 @@ struct ColourProgram {
     Vec4 colour;
   };
   static constexpr bool may_discard = false, writes_depth = false;
+  static constexpr int colour_varying = 0;  // fragment() passes the colour through
   Vec4 vertex(const MeshVertex& v, Varyings& o, const Uniforms& u) const {
     o.colour = v.colour;
     return u.clip_from_world * Vec4(v.position, 1.f);
@@ -227,11 +228,12 @@ struct TexProgram {
     c = sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
     return true;
   }
-  // The same for a whole quad: its four texels filtered at once.
-  unsigned fragment_quad(QuadContext<Varyings>& ctx, const Uniforms& u, Vec4 (&c)[4]) const {
-    const Vec2 st[4] = {ctx.quad[0].st, ctx.quad[1].st, ctx.quad[2].st, ctx.quad[3].st};
-    sample_quad(*u.texture, u.sampler, st, c);
-    return 0xf;
+  // The same for a block's live quads at once: their texels filtered four quads at a time.
+  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
+    Vec2 st[QuadBatch<Varyings>::kMaxQuads][4];
+    for (int q = 0; q < b.count; ++q)
+      for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
+    sample_quads(*u.texture, u.sampler, b.count, st, b.colour);
   }
 };
 

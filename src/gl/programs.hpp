@@ -118,6 +118,20 @@ inline unsigned textured_quad(const pipeline::QuadContext<V>& ctx, const Uniform
   return 0xfu;
 }
 
+// The same for a block's live quads (fragment_quads): their texels in one sample_quads, which
+// filters four quads at a time.
+template <TexMode kTex, class V, class Base>
+inline void textured_quads(pipeline::QuadBatch<V>& b, const Uniforms& u, Base&& base) {
+  constexpr int kMax = pipeline::QuadBatch<V>::kMaxQuads;
+  Vec2 st[kMax][4];
+  for (int q = 0; q < b.count; ++q)
+    for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
+  Vec4 t[kMax][4];
+  pipeline::sample_quads(*u.texture_image, u.sampler, b.count, st, t);
+  for (int q = 0; q < b.count; ++q)
+    for (int k = 0; k < 4; ++k) b.colour[q][k] = tex_env<kTex>(base(b.quad[q][k]), t[q][k]);
+}
+
 template <bool kFlat, bool kTwoSided, TexMode kTex>
 struct VertexLit {
   using Uniforms = detail::Uniforms;
@@ -164,6 +178,10 @@ struct VertexLit {
                          Vec4 (&colour)[4]) const requires(kTex != TexMode::None) {
     return textured_quad<kTex>(ctx, u, colour,
                                [&](const Varyings& in) { return primary(in, ctx.front_facing); });
+  }
+  void fragment_quads(pipeline::QuadBatch<Varyings>& b, const Uniforms& u) const
+      requires(kTex != TexMode::None) {
+    textured_quads<kTex>(b, u, [&](const Varyings& in) { return primary(in, b.front_facing); });
   }
 };
 
@@ -221,6 +239,10 @@ struct PixelLit {
                          Vec4 (&colour)[4]) const requires(kTex != TexMode::None) {
     return textured_quad<kTex>(ctx, u, colour,
                                [&](const Varyings& in) { return lit(in, ctx.front_facing, u); });
+  }
+  void fragment_quads(pipeline::QuadBatch<Varyings>& b, const Uniforms& u) const
+      requires(kTex != TexMode::None) {
+    textured_quads<kTex>(b, u, [&](const Varyings& in) { return lit(in, b.front_facing, u); });
   }
 };
 

@@ -156,20 +156,38 @@ inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8
   }
 }
 
-void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
-                     bool blend_src_alpha) {
-#if HWY_TARGET == HWY_SCALAR
-  // One lane is less than a pixel: the scalar loop.
-  write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
-#else
-  // Whole pixels per vector: four float lanes each, at most one row of the block.
+#if HWY_TARGET != HWY_SCALAR
+// w[i] in lanes 4i .. 4i + 3 (a value per pixel, spread over its channels), reading only the
+// pixels the vector holds.
+template <class D>
+HWY_INLINE hn::Vec<D> per_pixel(D d, const float* w) {
+  if constexpr (hn::MaxLanes(D()) == 16) {
+    alignas(64) static constexpr std::int32_t kPixelOf[16] = {0, 0, 0, 0, 1, 1, 1, 1,
+                                                              2, 2, 2, 2, 3, 3, 3, 3};
+    return hn::TableLookupLanes(hn::LoadDup128(d, w), hn::SetTableIndices(d, kPixelOf));
+  } else if constexpr (hn::MaxLanes(D()) == 8) {
+    const hn::Half<D> dh;
+    return hn::Combine(d, hn::Set(dh, w[1]), hn::Set(dh, w[0]));
+  } else {
+    return hn::Set(d, w[0]);
+  }
+}
+
+// The block's colours, a vector of whole pixels (four float lanes each) at a time, to RGBA8:
+// colour_at(y, x) gives the vector of pixels x .. x + px - 1 of row y.
+template <class ColourAt>
+HWY_INLINE void write_rows(const ColourAt& colour_at, std::uint64_t mask, u8* dst, Index row_bytes,
+                           bool blend_src_alpha) {
   const hn::CappedTag<float, 4 * kBlockSize> df;
   const hn::Rebind<std::uint8_t, decltype(df)> du8;
   const hn::Rebind<std::int32_t, decltype(df)> di;
+  const hn::Half<decltype(di)> dih;
+  const hn::Rebind<double, decltype(dih)> dd;
+  const hn::Rebind<float, decltype(dd)> dfh;
   const int n = int(hn::Lanes(df));
   const int px = n / 4;  // pixels per vector: every target but HWY_SCALAR has 4 float lanes
   const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
-  const auto inv255 = hn::Set(df, 255.f);
+  const auto inv255 = hn::Set(dd, 1.0 / 255.0);
   for (int y = 0; y < kBlockSize; ++y) {
     const unsigned row = unsigned(mask >> (y * kBlockSize)) & 0xffu;
     if (!row) continue;
@@ -177,16 +195,23 @@ void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row
     for (int x = 0; x < kBlockSize; x += px) {
       const unsigned bits = (row >> x) & ((1u << px) - 1u);
       if (!bits) continue;
-      auto c = hn::LoadU(df, colour + (y * kBlockSize + x) * 4);
+      auto c = colour_at(df, y, x);
       if (blend_src_alpha) {
         // math::clamp(c, 0, 1) = min(max(c, 0), 1) with max(p, q) = p < q ? q : p and
-        // min(p, q) = q < p ? q : p; then src · a + dst · (1 - a), dst = stored / 255.
+        // min(p, q) = q < p ? q : p; then src · a + dst · (1 - a), dst = stored / 255.f,
+        // computed as float(stored · (1 / 255.0)): for the 256 values of a byte that is the
+        // correctly rounded quotient, checked exhaustively by the tests (a float multiply by
+        // 1/255.f is not, for 126 of them), and far cheaper than a division.
         const auto m = hn::IfThenElse(hn::Lt(c, zero), zero, c);
         const auto src = hn::IfThenElse(hn::Lt(one, m), one, m);
         const auto fs = hn::Broadcast<3>(src);
         const auto fd = hn::Sub(one, fs);
-        const auto stored =
-            hn::Div(hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(du8, d + x * 4))), inv255);
+        const auto bytes = hn::PromoteTo(di, hn::LoadU(du8, d + x * 4));
+        const auto lo =
+            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::LowerHalf(dih, bytes)), inv255));
+        const auto hi =
+            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::UpperHalf(dih, bytes)), inv255));
+        const auto stored = hn::Combine(df, hi, lo);
         c = hn::Add(hn::Mul(src, fs), hn::Mul(stored, fd));
       }
       const auto bytes = hn::DemoteTo(du8, unorm8(df, c));
@@ -200,6 +225,41 @@ void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row
       }
     }
   }
+}
+#endif
+
+void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
+                     bool blend_src_alpha) {
+#if HWY_TARGET == HWY_SCALAR
+  // One lane is less than a pixel: the scalar loop.
+  write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
+#else
+  write_rows(
+      [&](auto df, int y, int x) { return hn::LoadU(df, colour + (y * kBlockSize + x) * 4); }, mask,
+      dst, row_bytes, blend_src_alpha);
+#endif
+}
+
+void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
+                                 const float* d1, const float* d2, u8* dst, Index row_bytes,
+                                 bool blend_src_alpha) {
+#if HWY_TARGET == HWY_SCALAR
+  alignas(64) float colour[64 * 4];
+  for (int k = 0; k < 64; ++k)
+    for (int c = 0; c < 4; ++c) colour[4 * k + c] = v0[c] + f.p1[k] * d1[c] + f.p2[k] * d2[c];
+  write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
+#else
+  // v0 + p1 d1 + p2 d2 per channel, as the rasteriser interpolates a varying: the vertex values
+  // repeat every four lanes, each pixel's weights are spread over its four.
+  const hn::CappedTag<float, 4 * kBlockSize> df;
+  const auto a = hn::LoadDup128(df, v0), b = hn::LoadDup128(df, d1), c = hn::LoadDup128(df, d2);
+  write_rows(
+      [&](auto d, int y, int x) {
+        const int k = y * kBlockSize + x;
+        const auto p1 = per_pixel(d, f.p1 + k), p2 = per_pixel(d, f.p2 + k);
+        return hn::Add(hn::Add(a, hn::Mul(p1, b)), hn::Mul(p2, c));
+      },
+      mask, dst, row_bytes, blend_src_alpha);
 #endif
 }
 
@@ -210,6 +270,7 @@ HWY_AFTER_NAMESPACE();
 namespace vc::pipeline::detail {
 HWY_EXPORT(RasteriseBlock);
 HWY_EXPORT(WriteBlockRgba8);
+HWY_EXPORT(WriteBlockInterpolatedRgba8);
 
 void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, BlockFragments& out) {
   HWY_DYNAMIC_DISPATCH(RasteriseBlock)(edges, depth, out);
@@ -217,6 +278,12 @@ void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, Block
 void write_block_rgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
                        bool blend_src_alpha) {
   HWY_DYNAMIC_DISPATCH(WriteBlockRgba8)(colour, mask, dst, row_bytes, blend_src_alpha);
+}
+void write_block_interpolated_rgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
+                                    const float* d1, const float* d2, u8* dst, Index row_bytes,
+                                    bool blend_src_alpha) {
+  HWY_DYNAMIC_DISPATCH(WriteBlockInterpolatedRgba8)
+  (f, mask, v0, d1, d2, dst, row_bytes, blend_src_alpha);
 }
 }  // namespace vc::pipeline::detail
 #endif

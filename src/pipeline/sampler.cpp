@@ -146,28 +146,6 @@ Vec4 filter_levels(const Texture2D& t, const Sampler& s, const LevelChoice& l, V
   return a * (1.f - l.frac) + b * l.frac;
 }
 
-// The chosen level(s) filtered for the four fragments of a quad: all four at once in SIMD
-// where the kernel takes them, else one by one (the same values).
-void filter_quad(const Texture2D& t, const Sampler& s, const LevelChoice& l, const Vec2 (&st)[4],
-                 Vec4 (&out)[4]) {
-  if (l.filter == Filter::Linear && t.format() == TextureFormat::RGBA8) {
-    const detail::Rgba8Level levels[2] = {
-        {t.texels8(l.level0), int(t.width(l.level0)), int(t.height(l.level0))},
-        l.level1 < 0 ? detail::Rgba8Level{}
-                     : detail::Rgba8Level{t.texels8(l.level1), int(t.width(l.level1)),
-                                          int(t.height(l.level1))}};
-    static_assert(sizeof(st) == 8 * sizeof(float) && sizeof(out) == 16 * sizeof(float));
-    float xy[8], r[16];
-    std::memcpy(xy, st, sizeof(xy));
-    if (detail::bilinear_quad_rgba8(levels, l.level1 < 0 ? 1 : 2, l.frac, s.wrap_s == Wrap::Repeat,
-                                    s.wrap_t == Wrap::Repeat, xy, r)) {
-      std::memcpy(static_cast<void*>(out), r, sizeof(r));
-      return;
-    }
-  }
-  for (int k = 0; k < 4; ++k) out[k] = filter_levels(t, s, l, st[k]);
-}
-
 }  // namespace
 
 Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
@@ -176,16 +154,47 @@ Vec4 sample_lod(const Texture2D& t, const Sampler& s, Vec2 st, float lod) {
 }
 
 void sample_quad(const Texture2D& t, const Sampler& s, const Vec2 (&st)[4], Vec4 (&out)[4]) {
+  sample_quads(t, s, 1, &st, &out);
+}
+
+void sample_quads(const Texture2D& t, const Sampler& s, int count, const Vec2 (*st)[4],
+                  Vec4 (*out)[4]) {
   if (t.empty()) {
-    for (Vec4& o : out) o = {0.f, 0.f, 0.f, 1.f};
+    for (int q = 0; q < count; ++q)
+      for (Vec4& o : out[q]) o = {0.f, 0.f, 0.f, 1.f};
     return;
   }
   // Without mipmaps and with one filter for both, λ selects nothing: skip computing it.
   const bool lod_free = s.mipmap == MipmapMode::None && s.min_filter == s.mag_filter;
-  const LevelChoice l = lod_free
-                            ? LevelChoice{0, -1, 0.f, s.min_filter}
-                            : choose_levels(t, s, texture_lod(t, st[1] - st[0], st[2] - st[0]));
-  filter_quad(t, s, l, st, out);
+  const bool rgba8 = t.format() == TextureFormat::RGBA8;
+  auto rgba8_level = [&](int level) {
+    return detail::Rgba8Level{t.texels8(level), int(t.width(level)), int(t.height(level))};
+  };
+  for (int q0 = 0; q0 < count; q0 += detail::kMaxFilterQuads) {
+    const int n = std::min(count - q0, detail::kMaxFilterQuads);
+    LevelChoice choice[detail::kMaxFilterQuads];
+    detail::QuadLevels levels[detail::kMaxFilterQuads];
+    for (int q = 0; q < n; ++q) {
+      const Vec2(&c)[4] = st[q0 + q];
+      LevelChoice& l = choice[q];
+      l = lod_free ? LevelChoice{0, -1, 0.f, s.min_filter}
+                   : choose_levels(t, s, texture_lod(t, c[1] - c[0], c[2] - c[0]));
+      // RGBA8 bilinear quads go to the SIMD kernel; the others (count 0) are filtered below.
+      if (l.filter == Filter::Linear && rgba8) {
+        levels[q].level[0] = rgba8_level(l.level0);
+        if (l.level1 >= 0) levels[q].level[1] = rgba8_level(l.level1);
+        levels[q].frac = l.frac;
+        levels[q].count = l.level1 < 0 ? 1 : 2;
+      }
+    }
+    static_assert(sizeof(*st) == 8 * sizeof(float) && sizeof(*out) == 16 * sizeof(float));
+    const std::uint32_t done = detail::bilinear_quads_rgba8(
+        levels, n, s.wrap_s == Wrap::Repeat, s.wrap_t == Wrap::Repeat,
+        reinterpret_cast<const float*>(st + q0), reinterpret_cast<float*>(out + q0));
+    for (int q = 0; q < n; ++q)
+      if (!(done >> q & 1u))
+        for (int k = 0; k < 4; ++k) out[q0 + q][k] = filter_levels(t, s, choice[q], st[q0 + q][k]);
+  }
 }
 
 }  // namespace vc::pipeline

@@ -1,14 +1,18 @@
 // The sampler's SIMD kernel (see vc/pipeline/detail/texture_filter.hpp), compiled for every
-// Highway target and chosen at run time. The coordinates of the quad's four fragments are
-// computed in four lanes; the texels of the four footprints are gathered into four vectors
-// by texel position (t00, t10, t01, t11: each the RGBA bytes of fragments 0–3), so that one
-// lane is one channel of one fragment and the filter is the scalar expression, lane-wise.
+// Highway target and chosen at run time. Quads go four at a time: the texel coordinates of
+// their 16 fragments are computed in 16 lanes (one AVX-512 vector; lane 4q + k is fragment k
+// of quad q), then each quad's four footprints are gathered into four vectors by texel
+// position (t00, t10, t01, t11: each the RGBA bytes of fragments 0–3), so that one lane is one
+// channel of one fragment and the filter is the scalar expression, lane-wise. The four quads'
+// chains are independent, so the core overlaps them.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "texture_filter_hwy.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "vc/pipeline/detail/texture_filter.hpp"
 
@@ -17,36 +21,94 @@ namespace vc::pipeline::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 #if HWY_TARGET == HWY_SCALAR
-bool BilinearQuadRgba8(const Rgba8Level*, int, float, bool, bool, const float*, float*) {
-  return false;  // one lane: the caller's per-fragment filter is the same work
+std::uint32_t BilinearQuadsRgba8(const QuadLevels*, int, bool, bool, const float*, float*) {
+  return 0;  // one lane: the caller's per-fragment filter is the same work
 }
 #else
 using D4 = hn::Full128<float>;
-using DI4 = hn::Full128<int32_t>;
 using D16 = hn::Full128<uint8_t>;
-// The output: 16 floats, lane 4k + c = channel c of fragment k, in vectors of the target.
 using DF = hn::ScalableTag<float>;
-constexpr int kChunks = 16 / int(hn::MaxLanes(DF()));
+using DI = hn::RebindToSigned<DF>;
+constexpr int kLanes = int(hn::MaxLanes(DF()));
+constexpr int kChunks = 16 / kLanes;  // vectors per 16 floats: a quad's output, a group's lanes
+constexpr int kGroup = 4;             // quads per pass: 16 fragments
 
 // floor_to_int of sampler.cpp: NaN -> 0, clamped to ±1e9, floored.
-HWY_INLINE hn::Vec<DI4> floor_to_int(hn::Vec<D4> v) {
-  const D4 d;
-  const DI4 di;
+HWY_INLINE hn::Vec<DI> floor_to_int(hn::Vec<DF> v) {
+  const DF d;
+  const DI di;
   const auto clamped = hn::Min(hn::Max(v, hn::Set(d, -1.0e9f)), hn::Set(d, 1.0e9f));
   const auto i = hn::ConvertTo(di, hn::Floor(clamped));
   return hn::IfThenElseZero(hn::RebindMask(di, hn::Eq(v, v)), i);
 }
 
-// The first texel of each footprint along one axis, wrapped under Repeat as the scalar filter
-// wraps it (a mask for a power-of-two side, else repeat_index lane by lane).
-HWY_INLINE hn::Vec<DI4> first_texel(hn::Vec<DI4> i, int n, bool repeat) {
-  const DI4 di;
-  if (!repeat) return i;
-  if ((n & (n - 1)) == 0) return hn::And(i, hn::Set(di, n - 1));
-  alignas(16) int32_t lane[4];
-  hn::Store(i, di, lane);
-  for (int32_t& x : lane) x = repeat_index(x, n);
-  return hn::Load(di, lane);
+// The four values at `four` spread over lanes first_lane .. first_lane + Lanes(d) of 16: lane
+// 4k + c takes value k.
+template <class D>
+HWY_INLINE hn::Vec<D> per_fragment(D d, const hn::TFromD<D>* four, int first_lane) {
+  alignas(64) static constexpr int32_t kFragmentOf[16] = {0, 0, 0, 0, 1, 1, 1, 1,
+                                                          2, 2, 2, 2, 3, 3, 3, 3};
+  return hn::TableLookupLanes(hn::LoadDup128(d, four),
+                              hn::SetTableIndices(d, kFragmentOf + first_lane));
+}
+
+// One level per quad (lv[q]) for a group's 16 fragments, whose (s, t) pairs are at st: the
+// index of each footprint's first texel t00, and its weights a, b. Returns the fragments whose
+// footprint lies inside its level (bit 4q + k).
+HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool repeat_s,
+                                 bool repeat_t, const float* st, int32_t* first, float* a,
+                                 float* b) {
+  const DF d;
+  const DI di;
+  alignas(16) float wf[kGroup], hf[kGroup];
+  alignas(16) int32_t wi[kGroup], hi[kGroup];
+  bool pow2 = true;
+  for (int q = 0; q < kGroup; ++q) {
+    wi[q] = lv[q]->width;
+    hi[q] = lv[q]->height;
+    wf[q] = float(wi[q]);
+    hf[q] = float(hi[q]);
+    pow2 = pow2 && (wi[q] & (wi[q] - 1)) == 0 && (hi[q] & (hi[q] - 1)) == 0;
+  }
+  const auto half = hn::Set(d, 0.5f);
+  const auto one = hn::Set(di, 1), minus1 = hn::Set(di, -1);
+  unsigned inside_bits = 0;
+  for (int c = 0; c < kChunks; ++c) {
+    const int lane0 = c * kLanes;
+    hn::Vec<DF> s, t;
+    hn::LoadInterleaved2(d, st + 2 * lane0, s, t);
+    const auto uu = hn::Sub(hn::Mul(s, per_fragment(d, wf, lane0)), half);
+    const auto vv = hn::Sub(hn::Mul(t, per_fragment(d, hf, lane0)), half);
+    const auto w = per_fragment(di, wi, lane0), h = per_fragment(di, hi, lane0);
+    auto i0 = floor_to_int(uu), j0 = floor_to_int(vv);
+    // The Repeat wrap of the first texel: a mask for power-of-two sides, else lane by lane.
+    if ((repeat_s || repeat_t) && pow2) {
+      if (repeat_s) i0 = hn::And(i0, hn::Sub(w, one));
+      if (repeat_t) j0 = hn::And(j0, hn::Sub(h, one));
+    } else if (repeat_s || repeat_t) {
+      alignas(64) int32_t li[16], lj[16];
+      hn::Store(i0, di, li);
+      hn::Store(j0, di, lj);
+      for (int k = 0; k < kLanes; ++k) {
+        const int q = (lane0 + k) / 4;
+        if (repeat_s) li[k] = repeat_index(li[k], wi[q]);
+        if (repeat_t) lj[k] = repeat_index(lj[k], hi[q]);
+      }
+      i0 = hn::Load(di, li);
+      j0 = hn::Load(di, lj);
+    }
+    // i >= 0 as i > -1 (Highway 1.0 has no integer Ge).
+    const auto inside = hn::And(hn::And(hn::Gt(i0, minus1), hn::Lt(i0, hn::Sub(w, one))),
+                                hn::And(hn::Gt(j0, minus1), hn::Lt(j0, hn::Sub(h, one))));
+    std::uint8_t bits[8] = {};
+    hn::StoreMaskBits(di, inside, bits);
+    inside_bits |= (unsigned(bits[0]) | unsigned(bits[1]) << 8) << lane0;
+    // j0 · w + i0 < 2^28 inside the level; outside, the value is not used.
+    hn::Store(hn::Add(hn::Mul(j0, w), i0), di, first + lane0);
+    hn::Store(hn::Sub(uu, hn::Floor(uu)), d, a + lane0);
+    hn::Store(hn::Sub(vv, hn::Floor(vv)), d, b + lane0);
+  }
+  return inside_bits;
 }
 
 // Lanes c .. c + Lanes(d) of 16 bytes as floats: from the vector itself when it fills DF, else
@@ -60,42 +122,17 @@ HWY_INLINE hn::Vec<D> unorm8_lanes(D d, hn::Vec<D16> v, const u8* copy_at_c) {
     return hn::ConvertTo(d, hn::PromoteTo(di, hn::LoadU(hn::Rebind<uint8_t, D>(), copy_at_c)));
 }
 
-// The four values at `four` spread over the 16 outputs: lane 4k + c takes value k.
-HWY_INLINE hn::Vec<DF> per_fragment(const float* four, int c) {
-  const DF d;
-  alignas(64) static constexpr int32_t kFragmentOf[16] = {0, 0, 0, 0, 1, 1, 1, 1,
-                                                          2, 2, 2, 2, 3, 3, 3, 3};
-  return hn::TableLookupLanes(hn::LoadDup128(d, four), hn::SetTableIndices(d, kFragmentOf + c));
-}
-
-// One level's bilinear filter of the four fragments into r; false when a footprint leaves it.
-HWY_INLINE bool filter_level(const Rgba8Level& level, bool repeat_s, bool repeat_t, hn::Vec<D4> s,
-                             hn::Vec<D4> t, hn::Vec<DF> (&r)[kChunks]) {
-  const D4 d4;
-  const DI4 di4;
-  const int w = level.width, h = level.height;
-  const auto half = hn::Set(d4, 0.5f);
-  const auto uu = hn::Sub(hn::Mul(s, hn::Set(d4, float(w))), half);
-  const auto vv = hn::Sub(hn::Mul(t, hn::Set(d4, float(h))), half);
-  const auto i0 = first_texel(floor_to_int(uu), w, repeat_s);
-  const auto j0 = first_texel(floor_to_int(vv), h, repeat_t);
-  const auto minus1 = hn::Set(di4, -1);  // i >= 0 as i > -1 (Highway 1.0 has no integer Ge)
-  const auto inside = hn::And(hn::And(hn::Gt(i0, minus1), hn::Lt(i0, hn::Set(di4, w - 1))),
-                              hn::And(hn::Gt(j0, minus1), hn::Lt(j0, hn::Set(di4, h - 1))));
-  if (!hn::AllTrue(di4, inside)) return false;
-  alignas(16) int32_t first[4];  // texel index of t00 (j0 · w + i0 < 2^28)
-  hn::Store(hn::Add(hn::Mul(j0, hn::Set(di4, w)), i0), di4, first);
-  alignas(16) float a4[4], b4[4];
-  hn::Store(hn::Sub(uu, hn::Floor(uu)), d4, a4);
-  hn::Store(hn::Sub(vv, hn::Floor(vv)), d4, b4);
-
+// One quad's bilinear filter in one level, its four footprints starting at texels first[k]
+// with weights a4[k], b4[k] (all inside the level), into r.
+HWY_INLINE void filter_quad(const Rgba8Level& level, const int32_t* first, const float* a4,
+                            const float* b4, hn::Vec<DF> (&r)[kChunks]) {
   // Fragment k's footprint as four u32 texels [t00 t10 t01 t11], then a 4×4 transpose into
   // one vector per texel position, each the RGBA bytes of fragments 0–3.
   const D16 d16;
   const hn::Full64<uint8_t> d8x8;
   const hn::Full128<uint32_t> du32;
   const hn::Full128<uint64_t> du64;
-  const std::ptrdiff_t row_bytes = std::ptrdiff_t(w) * 4;
+  const std::ptrdiff_t row_bytes = std::ptrdiff_t(level.width) * 4;
   hn::Vec<decltype(du32)> x[4];
   for (int k = 0; k < 4; ++k) {
     const u8* row0 = level.texels + std::ptrdiff_t(first[k]) * 4;
@@ -115,20 +152,18 @@ HWY_INLINE bool filter_level(const Rgba8Level& level, bool repeat_s, bool repeat
     for (int p = 0; p < 4; ++p) hn::Store(texels[p], d16, bytes[p]);
 
   const DF d;
-  const int lanes = int(hn::Lanes(d));
   const auto one = hn::Set(d, 1.f), k255 = hn::Set(d, 1.f / 255.f);
   for (int c = 0; c < kChunks; ++c) {
-    const auto wa = per_fragment(a4, c * lanes), wb = per_fragment(b4, c * lanes);
+    const auto wa = per_fragment(d, a4, c * kLanes), wb = per_fragment(d, b4, c * kLanes);
     const auto oma = hn::Sub(one, wa), omb = hn::Sub(one, wb);
     // c · (1/255), as Texture2D::fetch expands a unorm8 channel.
     hn::Vec<DF> tx[4];
     for (int p = 0; p < 4; ++p)
-      tx[p] = hn::Mul(unorm8_lanes(d, texels[p], bytes[p] + c * lanes), k255);
+      tx[p] = hn::Mul(unorm8_lanes(d, texels[p], bytes[p] + c * kLanes), k255);
     const auto top = hn::Add(hn::Mul(tx[0], oma), hn::Mul(tx[1], wa));
     const auto bottom = hn::Add(hn::Mul(tx[2], oma), hn::Mul(tx[3], wa));
     r[c] = hn::Add(hn::Mul(top, omb), hn::Mul(bottom, wb));
   }
-  return true;
 }
 
 // Stores v one fragment (four floats) at a time, as the caller reads it back.
@@ -150,28 +185,58 @@ HWY_INLINE void store_fragments(D d, hn::Vec<D> v, float* out) {
   }
 }
 
-bool BilinearQuadRgba8(const Rgba8Level* levels, int count, float frac, bool repeat_s,
-                       bool repeat_t, const float* st, float* out) {
-  // The coordinates were written as four (s, t) pairs: read them as such (a wider load
-  // spanning two narrower stores would wait for the stores to reach the cache).
-  const D4 d4;
-  const hn::Full64<float> d2;
-  const auto lo = hn::Combine(d4, hn::LoadU(d2, st + 2), hn::LoadU(d2, st));
-  const auto hi = hn::Combine(d4, hn::LoadU(d2, st + 6), hn::LoadU(d2, st + 4));
-  const auto s = hn::ConcatEven(d4, hi, lo), t = hn::ConcatOdd(d4, hi, lo);
-  hn::Vec<DF> r[kChunks];
-  if (!filter_level(levels[0], repeat_s, repeat_t, s, t, r)) return false;
+std::uint32_t BilinearQuadsRgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
+                                 const float* st, float* out) {
   const DF d;
-  const int lanes = int(hn::Lanes(d));
-  if (count == 2) {
-    hn::Vec<DF> r1[kChunks];
-    if (!filter_level(levels[1], repeat_s, repeat_t, s, t, r1)) return false;
-    // a · (1 - frac) + b · frac, as sample_lod blends two levels.
-    const auto f = hn::Set(d, frac), omf = hn::Set(d, 1.f - frac);
-    for (int c = 0; c < kChunks; ++c) r[c] = hn::Add(hn::Mul(r[c], omf), hn::Mul(r1[c], f));
+  std::uint32_t done = 0;
+  for (int g = 0; g < n; g += kGroup) {
+    const int m = std::min(kGroup, n - g);
+    const QuadLevels* gq = quads + g;
+    // The group's lanes without a quad to filter take another quad's levels: computed, unused.
+    int stand_in = -1;
+    bool two = false;
+    for (int q = 0; q < m; ++q)
+      if (gq[q].count > 0) {
+        if (stand_in < 0) stand_in = q;
+        two = two || gq[q].count == 2;
+      }
+    if (stand_in < 0) continue;
+    const Rgba8Level* lv0[kGroup];
+    const Rgba8Level* lv1[kGroup];
+    for (int q = 0; q < kGroup; ++q) {
+      const QuadLevels& l = gq[q < m && gq[q].count > 0 ? q : stand_in];
+      lv0[q] = &l.level[0];
+      lv1[q] = &l.level[l.count == 2 ? 1 : 0];
+    }
+    const float* gst = st + 8 * g;
+    alignas(64) float padded[8 * kGroup] = {};
+    if (m < kGroup) {
+      std::memcpy(padded, gst, sizeof(float) * 8 * std::size_t(m));
+      gst = padded;
+    }
+    alignas(64) int32_t first0[16], first1[16];
+    alignas(64) float a0[16], b0[16], a1[16], b1[16];
+    const unsigned in0 = group_coords(lv0, repeat_s, repeat_t, gst, first0, a0, b0);
+    const unsigned in1 = two ? group_coords(lv1, repeat_s, repeat_t, gst, first1, a1, b1) : 0xffffu;
+    for (int q = 0; q < m; ++q) {
+      const QuadLevels& l = gq[q];
+      if (l.count == 0 || (in0 >> 4 * q & 0xfu) != 0xfu) continue;
+      if (l.count == 2 && (in1 >> 4 * q & 0xfu) != 0xfu) continue;
+      hn::Vec<DF> r[kChunks];
+      filter_quad(l.level[0], first0 + 4 * q, a0 + 4 * q, b0 + 4 * q, r);
+      if (l.count == 2) {
+        hn::Vec<DF> r1[kChunks];
+        filter_quad(l.level[1], first1 + 4 * q, a1 + 4 * q, b1 + 4 * q, r1);
+        // a · (1 - frac) + b · frac, as sample_lod blends two levels.
+        const auto f = hn::Set(d, l.frac), omf = hn::Set(d, 1.f - l.frac);
+        for (int c = 0; c < kChunks; ++c) r[c] = hn::Add(hn::Mul(r[c], omf), hn::Mul(r1[c], f));
+      }
+      float* o = out + 16 * (g + q);
+      for (int c = 0; c < kChunks; ++c) store_fragments(d, r[c], o + c * kLanes);
+      done |= 1u << (g + q);
+    }
   }
-  for (int c = 0; c < kChunks; ++c) store_fragments(d, r[c], out + c * lanes);
-  return true;
+  return done;
 }
 #endif
 
@@ -180,11 +245,11 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace vc::pipeline::detail {
-HWY_EXPORT(BilinearQuadRgba8);
+HWY_EXPORT(BilinearQuadsRgba8);
 
-bool bilinear_quad_rgba8(const Rgba8Level* levels, int count, float frac, bool repeat_s,
-                         bool repeat_t, const float* st, float* out) {
-  return HWY_DYNAMIC_DISPATCH(BilinearQuadRgba8)(levels, count, frac, repeat_s, repeat_t, st, out);
+std::uint32_t bilinear_quads_rgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
+                                   const float* st, float* out) {
+  return HWY_DYNAMIC_DISPATCH(BilinearQuadsRgba8)(quads, n, repeat_s, repeat_t, st, out);
 }
 }  // namespace vc::pipeline::detail
 #endif

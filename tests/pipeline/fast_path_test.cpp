@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <string>
@@ -16,6 +17,7 @@
 #include "../support/hwy_targets.hpp"
 #include "programs.hpp"
 #include "vc/core/parallel.hpp"
+#include "vc/pipeline/detail/rasterise_block.hpp"
 #include "vc/pipeline/triangle_setup.hpp"
 
 namespace vc::pipeline::test {
@@ -53,6 +55,73 @@ struct TexQuadProgram : TexProgram<kDiscard> {
       if (!kDiscard || t[k].x >= 0.1f) kept |= 1u << k;
     }
     return kept;
+  }
+};
+
+// The same program shading a block's live quads in one call (fragment_quads, sample_quads),
+// using the batch's positions and depths too: the fast rasteriser calls it, the reference
+// calls fragment() per lane.
+template <bool kDiscard>
+struct TexBatchProgram : TexProgram<kDiscard> {
+  using Varyings = typename TexProgram<kDiscard>::Varyings;
+  using Uniforms = TexUniforms;
+  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
+    Vec2 st[QuadBatch<Varyings>::kMaxQuads][4];
+    for (int q = 0; q < b.count; ++q)
+      for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
+    Vec4 t[QuadBatch<Varyings>::kMaxQuads][4];
+    sample_quads(*u.texture, u.sampler, b.count, st, t);
+    for (int q = 0; q < b.count; ++q)
+      for (int k = 0; k < 4; ++k) {
+        b.colour[q][k] = b.quad[q][k].colour * t[q][k];
+        if (kDiscard && t[q][k].x < 0.1f) b.kept[q] &= ~(1u << k);
+      }
+  }
+};
+
+// Gouraud shading: the colour is the varying, unchanged; with kSays it tells the rasteriser so
+// (colour_varying), which then writes the blocks of larger triangles without fragment().
+template <bool kSays>
+struct GouraudProgram {
+  using Uniforms = TexUniforms;
+  struct Varyings {
+    Vec2 st;  // unused: puts the colour at float 2, not 0
+    Vec4 colour;
+  };
+  static constexpr bool may_discard = false;
+  static constexpr bool writes_depth = false;
+  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
+    out.st = v.st;
+    out.colour = v.colour;
+    return v.position;
+  }
+  bool fragment(const Varyings& in, FragmentContext<Varyings>&, const Uniforms&,
+                Vec4& colour) const {
+    colour = in.colour;
+    return true;
+  }
+};
+template <>
+struct GouraudProgram<true> : GouraudProgram<false> {
+  static constexpr int colour_varying = 2;
+};
+
+// fragment_quads' context against fragment()'s: colour from gl_FragCoord (x, y, z, w), so
+// that a wrong position or depth of any lane in a batch changes the bytes.
+struct CoordProgram : GouraudProgram<false> {
+  static Vec4 shade(const Vec4& c, const Vec4& frag_coord) {
+    return Vec4(frag_coord.x / 301.f, frag_coord.y / 203.f, frag_coord.z, frag_coord.w * c.w);
+  }
+  bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms&,
+                Vec4& colour) const {
+    colour = shade(in.colour, ctx.frag_coord);
+    return true;
+  }
+};
+struct CoordBatchProgram : CoordProgram {
+  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms&) const {
+    for (int q = 0; q < b.count; ++q)
+      for (int k = 0; k < 4; ++k) b.colour[q][k] = shade(b.quad[q][k].colour, b.frag_coord(q, k));
   }
 };
 
@@ -267,6 +336,81 @@ TEST(FastPath, QuadProgramSameBytesAsReference) {
       const Bytes fast =
           render<TexQuadProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 1);
       EXPECT_TRUE(ref == fast);
+    });
+  }
+}
+
+// Every case drawn by the reference rasteriser with Ref, and on the fast path with Fast (a
+// program with a fast entry Ref lacks; every target, 2 threads) and with Ref (7 threads):
+// the same bytes.
+template <class Ref, class Fast>
+void expect_same_bytes_as_reference(unsigned seed) {
+  for (const Case& k : cases()) {
+    SCOPED_TRACE(k.name);
+    const Bytes ref = render<Ref>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
+    vc::test::for_each_target([&] {
+      EXPECT_TRUE(ref == render<Fast>(k.state, k.float_attachment, k.overdraw, false, seed, 2));
+    });
+    EXPECT_TRUE(ref == render<Ref>(k.state, k.float_attachment, k.overdraw, false, seed, 7));
+    ++seed;
+  }
+}
+
+TEST(FastPath, BatchProgramSameBytesAsReference) {
+  static_assert(detail::has_fragment_quads<TexBatchProgram<false>>());
+  static_assert(!detail::has_fragment_quads<TexQuadProgram<false>>());
+  expect_same_bytes_as_reference<TexProgram<false>, TexBatchProgram<false>>(41);
+  expect_same_bytes_as_reference<CoordProgram, CoordBatchProgram>(51);
+  // Through fragment_quad instead, the same bytes too.
+  expect_same_bytes_as_reference<TexProgram<false>, TexQuadProgram<false>>(41);
+  const std::vector<Case> all = cases();
+  for (const Case& k : {all[1], all[14]}) {
+    SCOPED_TRACE(std::string("discarding, ") + k.name);
+    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
+    vc::test::for_each_target([&] {
+      const Bytes fast =
+          render<TexBatchProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 1);
+      EXPECT_TRUE(ref == fast);
+    });
+  }
+}
+
+TEST(FastPath, ColourVaryingProgramSameBytesAsReference) {
+  static_assert(detail::colour_varying_of<GouraudProgram<true>>() == 2);
+  static_assert(detail::colour_varying_of<GouraudProgram<false>>() == -1);
+  expect_same_bytes_as_reference<GouraudProgram<false>, GouraudProgram<true>>(61);
+}
+
+// The blend of the block write takes stored / 255 as float(stored · (1 / 255.0)): the
+// correctly rounded quotient for every byte (a float multiply by 1/255.f is not: it misses
+// by an ulp for about half of them, which the test counts so that the check can fail).
+TEST(FastPath, BlockBlendReadsEveryStoredByteExactly) {
+  int float_misses = 0;
+  for (int c = 0; c < 256; ++c) {
+    const volatile double k = 1.0 / 255.0;  // volatile: computed at run time like the kernel
+    const volatile float kf = 1.f / 255.f;
+    EXPECT_EQ(float(double(c) * k), float(c) / 255.f) << c;
+    float_misses += float(c) * kf != float(c) / 255.f;
+  }
+  EXPECT_GT(float_misses, 0);
+  // And the kernel over all 256 stored values (64 pixels × 4 channels) for a few source
+  // alphas, against the scalar blend of rasterise.hpp's write_colour_fast.
+  for (const float alpha : {0.f, 0.3f, 0.5f, 0.77f, 1.f}) {
+    alignas(64) float colour[256];
+    for (int i = 0; i < 256; ++i)
+      colour[i] = i % 4 == 3 ? alpha : float((i * 37) % 101) / 100.f * 1.2f - 0.1f;
+    u8 want[256];
+    for (int i = 0; i < 256; ++i) {
+      const float* src = colour + (i & ~3);
+      const auto clamp01 = [](float v) { return std::min(std::max(v, 0.f), 1.f); };
+      const float fs = clamp01(src[3]);
+      want[i] = unorm8_branchless(clamp01(src[i & 3]) * fs + float(i) / 255.f * (1.f - fs));
+    }
+    vc::test::for_each_target([&] {
+      u8 block[256];
+      for (int i = 0; i < 256; ++i) block[i] = u8(i);  // rows of 32 bytes
+      detail::write_block_rgba8(colour, ~std::uint64_t(0), block, 32, true);
+      for (int i = 0; i < 256; ++i) ASSERT_EQ(block[i], want[i]) << "alpha " << alpha << " " << i;
     });
   }
 }

@@ -221,28 +221,106 @@ TEST(Texture, SampleQuadSameBitsAsPerFragment) {
   EXPECT_GE(checks, quads);  // at least one target each
 }
 
+// sample_quads over batches that cross the kernel's groups of four quads and its 16-quad
+// calls, each quad with its own λ (so one group mixes levels, one and two of them, and
+// magnified quads), to the bits of sample() per fragment, on every target.
+TEST(Texture, SampleQuadsSameBitsAsPerFragment) {
+  const Wrap wraps[3] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat};
+  const MipmapMode mips[3] = {MipmapMode::None, MipmapMode::Nearest, MipmapMode::Linear};
+  const TextureFormat fmts[2] = {TextureFormat::RGBA8, TextureFormat::R8};
+  const Index sizes[2][2] = {{64, 32}, {37, 20}};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> coord(-1.5f, 2.5f), unit(0.f, 1.f);
+  int quads = 0, checks = 0;
+  constexpr int kQuads = 19;
+  for (TextureFormat fmt : fmts)
+    for (const auto& size : sizes) {
+      const Texture2D tex = random_texture(fmt, size[0], size[1], 3 + int(fmt));
+      for (Wrap w : wraps)
+        for (MipmapMode mip : mips)
+          for (Filter min : {Filter::Linear, Filter::Nearest}) {
+            Sampler s;
+            s.wrap_s = w;
+            s.wrap_t = w == Wrap::Repeat ? Wrap::ClampToEdge : Wrap::Repeat;
+            s.mag_filter = Filter::Linear;
+            s.min_filter = min;
+            s.mipmap = mip;
+            Vec2 st[kQuads][4];
+            for (int q = 0; q < kQuads; ++q) {
+              // Derivatives from 1/16 texel to 16 texels per pixel; the middle of the texture
+              // half the time, so that most quads' footprints are inside their levels.
+              const float scale = std::exp2(8.f * unit(rng) - 4.f);
+              const Vec2 dx(scale * (unit(rng) - 0.3f) / float(size[0]),
+                            scale * (unit(rng) - 0.3f) / float(size[1]));
+              const Vec2 dy(scale * (unit(rng) - 0.3f) / float(size[0]),
+                            scale * (unit(rng) - 0.3f) / float(size[1]));
+              st[q][0] = q % 2 ? Vec2(0.3f + 0.4f * unit(rng), 0.3f + 0.4f * unit(rng))
+                               : Vec2(coord(rng), coord(rng));
+              if (q == 5) st[q][0].y = std::numeric_limits<float>::quiet_NaN();
+              st[q][1] = st[q][0] + dx;
+              st[q][2] = st[q][0] + dy;
+              st[q][3] = st[q][0] + dx + dy;
+            }
+            for (int count : {kQuads, 3, 1}) {
+              vc::test::for_each_target([&] {
+                Vec4 got[kQuads][4];
+                sample_quads(tex, s, count, st, got);
+                for (int q = 0; q < count; ++q)
+                  for (int k = 0; k < 4; ++k) {
+                    const Vec4 want =
+                        sample(tex, s, st[q][k], st[q][1] - st[q][0], st[q][2] - st[q][0]);
+                    for (int c = 0; c < 4; ++c)
+                      ASSERT_EQ(std::memcmp(&got[q][k][c], &want[c], sizeof(float)), 0)
+                          << "fmt " << int(fmt) << " " << size[0] << "x" << size[1] << " wrap "
+                          << int(w) << " mip " << int(mip) << " quad " << q << " of " << count
+                          << " fragment " << k << " channel " << c << ": " << got[q][k][c] << " vs "
+                          << want[c];
+                  }
+                ++checks;
+              });
+              quads += count;
+            }
+          }
+    }
+  EXPECT_EQ(quads, 2 * 2 * 3 * 3 * 2 * (kQuads + 3 + 1));
+  EXPECT_GE(checks, 2 * 2 * 3 * 3 * 2 * 3);  // at least one target each
+}
+
 // The SIMD kernel really filters interior footprints (on every target with 4-lane vectors),
-// to the scalar filter's bits, and declines a quad with a footprint across the level's edge.
+// to the scalar filter's bits, declines a quad with a footprint across the level's edge and
+// leaves a quad of count 0 alone, also in the second group of four.
 TEST(Texture, QuadKernelFiltersInteriorFootprints) {
   const Texture2D tex = random_texture(TextureFormat::RGBA8, 64, 32, 3);
-  const detail::Rgba8Level level{tex.texels8(0), 64, 32};
-  Sampler s;
-  s.min_filter = s.mag_filter = Filter::Linear;
-  s.mipmap = MipmapMode::None;
+  detail::QuadLevels one;
+  one.level[0] = {tex.texels8(0), 64, 32};
+  one.count = 1;
   const float inside[8] = {0.3f, 0.4f, 0.31f, 0.4f, 0.3f, 0.43f, 0.31f, 0.43f};
   float edge[8];
   std::copy(inside, inside + 8, edge);
   edge[6] = 0.001f;  // fragment 3's footprint starts at texel -1 (ClampToEdge)
+  // Quads 0, 2, 5 inside, 1 and 4 across the edge, 3 of count 0.
+  detail::QuadLevels levels[6] = {one, one, one, one, one, one};
+  levels[3].count = 0;
+  float st[6 * 8];
+  for (int q = 0; q < 6; ++q) std::copy(inside, inside + 8, st + 8 * q);
+  std::copy(edge, edge + 8, st + 8);
+  std::copy(edge, edge + 8, st + 32);
+  Sampler s;
+  s.min_filter = s.mag_filter = Filter::Linear;
+  s.mipmap = MipmapMode::None;
   vc::test::for_each_target([&] {
     const bool simd = hwy::SupportedTargets() != HWY_SCALAR;
-    float out[16];
-    ASSERT_EQ(detail::bilinear_quad_rgba8(&level, 1, 0.f, true, true, inside, out), simd);
+    float out[6 * 16] = {};
+    ASSERT_EQ(detail::bilinear_quads_rgba8(levels, 6, false, false, st, out),
+              simd ? 0b100101u : 0u);
     if (simd)
-      for (int k = 0; k < 4; ++k) {
-        const Vec4 want = sample_lod(tex, s, Vec2(inside[2 * k], inside[2 * k + 1]), 0.f);
-        for (int c = 0; c < 4; ++c) EXPECT_EQ(out[4 * k + c], want[c]) << k << " " << c;
-      }
-    EXPECT_FALSE(detail::bilinear_quad_rgba8(&level, 1, 0.f, false, false, edge, out));
+      for (int q : {0, 2, 5})
+        for (int k = 0; k < 4; ++k) {
+          const Vec4 want = sample_lod(tex, s, Vec2(inside[2 * k], inside[2 * k + 1]), 0.f);
+          for (int c = 0; c < 4; ++c)
+            EXPECT_EQ(out[16 * q + 4 * k + c], want[c]) << q << " " << k << " " << c;
+        }
+    for (int i = 16; i < 32; ++i) EXPECT_EQ(out[i], 0.f);  // quad 1 left alone
   });
 }
 

@@ -8,6 +8,8 @@
 //     static constexpr bool writes_depth = false;  // fragment() sets ctx.frag_depth
 //     static constexpr std::uint64_t flat_mask = 0; // optional: bit i = float i of Varyings
 //                                                   // is flat (provoking vertex's value)
+//     static constexpr int colour_varying = 0;      // optional: fragment() sets colour to
+//                                                   // floats [k, k + 4) of Varyings, unchanged
 //     Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const;  // clip position
 //     bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
 //                   Vec4& colour) const;    // false = discard
@@ -29,6 +31,23 @@
 // It must compute for each lane what fragment() computes: the fast rasteriser calls it for
 // the quads of triangles, the reference rasteriser (and lines and points) call fragment(),
 // and tests hold the two to the same bytes.
+//
+// A program whose fragment colour is one of its varyings unchanged (Gouraud shading, GL's
+// fixed-function colour) may say so with colour_varying = k (the index of the colour's first
+// float in Varyings): the fast rasteriser then interpolates and writes the colours of the
+// blocks of larger triangles in SIMD without calling fragment() (when nothing is tested after
+// shading and the colour goes to one RGBA8 attachment). fragment() must still compute exactly
+// that; tests hold the two to the same bytes.
+//
+// Or it may shade all the live quads of an 8×8 block in one call, so that the sampler filters
+// several quads' texels per kernel call and their latency chains overlap (sample_quads):
+//
+//     void fragment_quads(QuadBatch<Varyings>& batch, const Uniforms& u) const;
+//
+// setting batch.colour[q][k] for every lane, and batch.kept[q] (preset to 0xf) when it
+// discards. The fast rasteriser prefers it to fragment_quad for the blocks of larger
+// triangles (a quad of a small triangle comes as a batch of one when the program has no
+// fragment_quad); per lane it must compute what fragment() computes.
 
 #include <concepts>
 #include <cstdint>
@@ -83,7 +102,47 @@ struct QuadContext : QuadVaryings<V> {
   }
 };
 
+// The live quads of one 8×8 block (at most kMaxQuads), for fragment_quads: quad q's four
+// lanes are as QuadContext's, quad[q][k] its varyings, and the program writes colour[q][k]
+// (preset to (0, 0, 0, 1)) and, when it discards, clears bits of kept[q] (preset to 0xf).
+template <class V>
+struct QuadBatch {
+  static constexpr int kMaxQuads = 16;
+  int count = 0;
+  bool front_facing = true;
+  const V (*quad)[4] = nullptr;  // quad[q][k]: the varyings of lane k of quad q
+  unsigned covered[kMaxQuads];   // bit k: lane k of quad q is a fragment of the primitive
+  math::Vec4 (*colour)[4] = nullptr;
+  unsigned kept[kMaxQuads];
+  // The block's pixel (0, 0) in the window, and where each quad's lane 0 lies in the block
+  // (pixel index y · 8 + x): what x(), y(), z(), iw() read.
+  int block_x = 0, block_y = 0;
+  unsigned char base[kMaxQuads];
+  const float* block_z = nullptr;   // gl_FragCoord.z of the block's 64 pixels, row by row
+  const float* block_iw = nullptr;  // gl_FragCoord.w likewise
+
+  QuadVaryings<V> varyings(int q) const { return {quad[q]}; }
+  int x(int q) const { return block_x + (base[q] & 7); }  // lane 0 of quad q
+  int y(int q) const { return block_y + (base[q] >> 3); }
+  float z(int q, int lane) const { return block_z[pixel(q, lane)]; }
+  float iw(int q, int lane) const { return block_iw[pixel(q, lane)]; }
+  math::Vec4 frag_coord(int q, int lane) const {
+    return {float(x(q) + (lane & 1)) + 0.5f, float(y(q) + (lane >> 1)) + 0.5f, z(q, lane),
+            iw(q, lane)};
+  }
+
+ private:
+  int pixel(int q, int lane) const { return base[q] + (lane & 1) + (lane >> 1) * 8; }
+};
+
 namespace detail {
+template <class P>
+constexpr bool has_fragment_quads() {
+  using V = typename P::Varyings;
+  return requires(const P& p, QuadBatch<V>& b, const typename P::Uniforms& u) {
+    p.fragment_quads(b, u);
+  };
+}
 template <class P>
 constexpr bool has_fragment_quad() {
   using V = typename P::Varyings;
@@ -98,6 +157,13 @@ constexpr std::uint64_t flat_mask_of() {
     return P::flat_mask;
   else
     return 0;
+}
+template <class P>
+constexpr int colour_varying_of() {  // -1: fragment() computes its colour
+  if constexpr (requires { P::colour_varying; })
+    return P::colour_varying;
+  else
+    return -1;
 }
 template <class P>
 constexpr int varying_floats() {

@@ -97,6 +97,10 @@ class TileRasteriser {
   static constexpr int N = varying_floats<P>();
   static constexpr bool kEarlyZ = !P::may_discard && !P::writes_depth;
   static constexpr bool kQuadProgram = has_fragment_quad<P>();
+  static constexpr bool kBatchProgram = has_fragment_quads<P>();
+  static_assert(!kBatchProgram || !P::writes_depth, "fragment_quads cannot write depth");
+  static constexpr int kColourVarying = colour_varying_of<P>();
+  static_assert(kColourVarying < 0 || kColourVarying + 4 <= N, "colour_varying outside Varyings");
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -415,6 +419,44 @@ class TileRasteriser {
     return alive;
   }
 
+  // The late depth and stencil tests of a quad's lanes in `alive` (a program that does not
+  // write depth); returns the lanes that pass.
+  unsigned late_tests(unsigned alive, int x, int y, const float* z, int z_stride) const {
+    if constexpr (!kEarlyZ) {
+      for (int k = 0; k < 4; ++k)
+        if ((alive & (1u << k)) && !depth_stencil(Index(y + (k >> 1)) * t_.width + x + (k & 1),
+                                                  z[(k & 1) + (k >> 1) * z_stride]))
+          alive &= ~(1u << k);
+    }
+    return alive;
+  }
+
+  // One quad through a batch program's fragment_quads() as a batch of one, then the late
+  // tests; returns the lanes that survive, with their colours.
+  unsigned run_quad_batch(const V (&quad)[4], unsigned covered, int x, int y, const float* z,
+                          const float* iw, bool front, math::Vec4 (&colour)[4]) const {
+    static_assert(kBatchProgram);
+    float bz[kBlockSize + 2], biw[kBlockSize + 2];  // the lanes at block pixels 0, 1, 8, 9
+    bz[0] = z[0], bz[1] = z[1], bz[kBlockSize] = z[2], bz[kBlockSize + 1] = z[3];
+    biw[0] = iw[0], biw[1] = iw[1], biw[kBlockSize] = iw[2], biw[kBlockSize + 1] = iw[3];
+    QuadBatch<V> b;
+    b.count = 1;
+    b.front_facing = front;
+    b.quad = &quad;
+    b.covered[0] = covered;
+    b.colour = &colour;
+    b.kept[0] = 0xfu;
+    b.block_x = x;
+    b.block_y = y;
+    b.base[0] = 0;
+    b.block_z = bz;
+    b.block_iw = biw;
+    for (math::Vec4& c : colour) c = {0.f, 0.f, 0.f, 1.f};
+    j_.program.fragment_quads(b, j_.uniforms);
+    const unsigned alive = P::may_discard ? b.kept[0] & covered : covered;
+    return late_tests(alive, x, y, z, 2);
+  }
+
   // Edge values in 32 bits. The loops evaluate E_i only at pixel centres within one pixel of
   // the triangle's pixel box, so within W + 256 (x) and H + 256 (y) of every vertex, with W × H
   // the fixed-point box of the vertices. With E_i(P) = dx (P.y - A.y) - dy (P.x - A.x) for a
@@ -574,69 +616,145 @@ class TileRasteriser {
     }
     if (!mask) return;
     const bool batch_colour = j_.colour_path != ColourPath::Generic;
+    if constexpr (kEarlyZ && kColourVarying >= 0) {
+      // The colour is a varying: interpolated and written in SIMD, helper pixels included
+      // (computed, not written), without fragment().
+      if (batch_colour) {
+        const float* c = vv + kColourVarying;
+        write_block_interpolated_rgba8(f, mask, c, c + N, c + 2 * N, t_.c8[0] + origin * 4,
+                                       t_.width * 4, j_.colour_path == ColourPath::Rgba8SrcAlpha);
+        return;
+      }
+    }
     alignas(64) float colours[64 * 4];
     std::uint64_t written = 0;
+    if constexpr (kBatchProgram) {
+      shade_block_batch(t, vv, bx, by, f, mask, colours, written);
+    } else {
+      for (int qy = 0; qy < 4; ++qy)
+        for (int qx = 0; qx < 4; ++qx) {
+          const int base = qy * 16 + qx * 2;
+          const int lane_of[4] = {base, base + 1, base + 8, base + 9};
+          const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
+          if (!qm) continue;
+          V quad[4];
+          if constexpr (N > 0) {
+            float out[4][N];
+            for (int k = 0; k < 4; ++k) {
+              const float p1 = f.p1[lane_of[k]], p2 = f.p2[lane_of[k]];
+              for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
+            }
+            std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
+          }
+          if constexpr (kQuadProgram) {
+            float z[4], iw[4];
+            for (int k = 0; k < 4; ++k) {
+              z[k] = f.z[lane_of[k]];
+              iw[k] = f.iw[lane_of[k]];
+            }
+            math::Vec4 colour[4];  // run_quad sets all four
+            const unsigned alive =
+                run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
+            if (kEarlyZ && batch_colour) {
+              // Early depth means no discard and no late test: every covered lane survives, so both
+              // rows of the quad go in whole, and the block's coverage mask is what gets written.
+              std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
+              std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
+              continue;
+            }
+            for (int k = 0; k < 4; ++k)
+              if (alive & (1u << k)) keep_colour(lane_of[k], colour[k], origin, colours, written);
+          } else if (kEarlyZ && batch_colour) {
+            // Nothing discards and nothing is tested after shading: all four lanes are shaded
+            // (the uncovered ones as GL's helper invocations, their colours never written), so
+            // the quad's two rows go in whole without a branch per lane.
+            const int x = bx + 2 * qx, y = by + 2 * qy;
+            for (int k = 0; k < 4; ++k) {
+              math::Vec4 colour;
+              run_fragment(quad, k, x + (k & 1), y + (k >> 1), f.z[lane_of[k]], f.iw[lane_of[k]],
+                           t.front, colour);
+              std::memcpy(colours + 4 * lane_of[k], &colour, sizeof(colour));
+            }
+          } else {
+            // One fragment at a time, straight into the block (measured: a per-lane program
+            // through run_quad's colour array is a few per cent slower on dense meshes).
+            for (int k = 0; k < 4; ++k) {
+              if (!(qm & (1u << k))) continue;
+              const int lane = lane_of[k];
+              const int x = bx + (lane & 7), y = by + (lane >> 3);
+              math::Vec4 colour;
+              if (run_fragment(quad, k, x, y, f.z[lane], f.iw[lane], t.front, colour))
+                keep_colour(lane, colour, origin, colours, written);
+            }
+          }
+        }
+    }
+    if (kEarlyZ && batch_colour) written = mask;
+    if (written)
+      write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
+                        j_.colour_path == ColourPath::Rgba8SrcAlpha);
+  }
+
+  // The live quads of a SIMD block through a batch program's fragment_quads() in one call,
+  // then as simd_block's per-quad loop: late tests, and the colours into the block's array
+  // (or written now on the generic path).
+  void shade_block_batch(const TriangleSetup& t, const float* vv, int bx, int by,
+                         const BlockFragments& f, std::uint64_t mask, float* colours,
+                         std::uint64_t& written) const {
+    constexpr int kMax = QuadBatch<V>::kMaxQuads;
+    QuadBatch<V> b;
+    // The varyings are built as floats and become V objects by the copy (V is trivially
+    // copyable), which spares zero-initialising 64 V.
+    alignas(64) unsigned char storage[kMax * 4 * sizeof(V)];
+    int n = 0;
     for (int qy = 0; qy < 4; ++qy)
       for (int qx = 0; qx < 4; ++qx) {
         const int base = qy * 16 + qx * 2;
-        const int lane_of[4] = {base, base + 1, base + 8, base + 9};
         const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
         if (!qm) continue;
-        V quad[4];
         if constexpr (N > 0) {
+          const int lane_of[4] = {base, base + 1, base + 8, base + 9};
           float out[4][N];
           for (int k = 0; k < 4; ++k) {
             const float p1 = f.p1[lane_of[k]], p2 = f.p2[lane_of[k]];
             for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
           }
-          std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
+          std::memcpy(storage + std::size_t(n) * sizeof(out), out, sizeof(out));
         }
-        if constexpr (kQuadProgram) {
-          float z[4], iw[4];
-          for (int k = 0; k < 4; ++k) {
-            z[k] = f.z[lane_of[k]];
-            iw[k] = f.iw[lane_of[k]];
-          }
-          math::Vec4 colour[4];  // run_quad sets all four
-          const unsigned alive =
-              run_quad(quad, qm, bx + 2 * qx, by + 2 * qy, z, iw, t.front, colour);
-          if (kEarlyZ && batch_colour) {
-            // Early depth means no discard and no late test: every covered lane survives, so both
-            // rows of the quad go in whole, and the block's coverage mask is what gets written.
-            std::memcpy(colours + 4 * base, &colour[0], sizeof(float) * 8);
-            std::memcpy(colours + 4 * (base + 8), &colour[2], sizeof(float) * 8);
-            continue;
-          }
-          for (int k = 0; k < 4; ++k)
-            if (alive & (1u << k)) keep_colour(lane_of[k], colour[k], origin, colours, written);
-        } else if (kEarlyZ && batch_colour) {
-          // Nothing discards and nothing is tested after shading: all four lanes are shaded
-          // (the uncovered ones as GL's helper invocations, their colours never written), so
-          // the quad's two rows go in whole without a branch per lane.
-          const int x = bx + 2 * qx, y = by + 2 * qy;
-          for (int k = 0; k < 4; ++k) {
-            math::Vec4 colour;
-            run_fragment(quad, k, x + (k & 1), y + (k >> 1), f.z[lane_of[k]], f.iw[lane_of[k]],
-                         t.front, colour);
-            std::memcpy(colours + 4 * lane_of[k], &colour, sizeof(colour));
-          }
-        } else {
-          // One fragment at a time, straight into the block (measured: a per-lane program
-          // through run_quad's colour array is a few per cent slower on dense meshes).
-          for (int k = 0; k < 4; ++k) {
-            if (!(qm & (1u << k))) continue;
-            const int lane = lane_of[k];
-            const int x = bx + (lane & 7), y = by + (lane >> 3);
-            math::Vec4 colour;
-            if (run_fragment(quad, k, x, y, f.z[lane], f.iw[lane], t.front, colour))
-              keep_colour(lane, colour, origin, colours, written);
-          }
-        }
+        b.covered[n] = qm;
+        b.base[n] = static_cast<unsigned char>(base);
+        b.kept[n] = 0xfu;
+        ++n;
       }
-    if (kEarlyZ && batch_colour) written = mask;
-    if (written)
-      write_block_rgba8(colours, written, t_.c8[0] + origin * 4, t_.width * 4,
-                        j_.colour_path == ColourPath::Rgba8SrcAlpha);
+    math::Vec4 colour[kMax][4];
+    for (auto& quad : colour)
+      for (math::Vec4& c : quad) c = {0.f, 0.f, 0.f, 1.f};
+    b.count = n;
+    b.front_facing = t.front;
+    b.quad = reinterpret_cast<const V(*)[4]>(storage);
+    b.colour = colour;
+    b.block_x = bx;
+    b.block_y = by;
+    b.block_z = f.z;
+    b.block_iw = f.iw;
+    j_.program.fragment_quads(b, j_.uniforms);
+    const bool batch_colour = j_.colour_path != ColourPath::Generic;
+    const Index origin = Index(by) * t_.width + bx;
+    for (int q = 0; q < n; ++q) {
+      const int base = b.base[q];
+      if (kEarlyZ && batch_colour) {
+        // As simd_block's quad programs: both rows of the quad go in whole.
+        std::memcpy(colours + 4 * base, &colour[q][0], sizeof(float) * 8);
+        std::memcpy(colours + 4 * (base + 8), &colour[q][2], sizeof(float) * 8);
+        continue;
+      }
+      unsigned alive = P::may_discard ? b.kept[q] & b.covered[q] : b.covered[q];
+      alive = late_tests(alive, bx + (base & 7), by + (base >> 3), f.z + base, kBlockSize);
+      for (int k = 0; k < 4; ++k)
+        if (alive & (1u << k))
+          keep_colour(base + (k & 1) + (k >> 1) * kBlockSize, colour[q][k], origin, colours,
+                      written);
+    }
   }
 
   template <class I>
@@ -679,9 +797,13 @@ class TileRasteriser {
         for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
       std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
     }
-    if constexpr (kQuadProgram) {
+    if constexpr (kQuadProgram || kBatchProgram) {
       math::Vec4 colour[4];
-      const unsigned alive = run_quad(quad, mask, qx, qy, z, iw, t.front, colour);
+      unsigned alive;
+      if constexpr (kQuadProgram)
+        alive = run_quad(quad, mask, qx, qy, z, iw, t.front, colour);
+      else
+        alive = run_quad_batch(quad, mask, qx, qy, z, iw, t.front, colour);
       for (int k = 0; k < 4; ++k)
         if (alive & (1u << k)) write_colour_fast(pix_of(k), colour[k]);
     } else {

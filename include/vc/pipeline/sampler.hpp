@@ -55,4 +55,11 @@ inline math::Vec4 sample(const Texture2D& texture, const Sampler& sampler, math:
 void sample_quad(const Texture2D& texture, const Sampler& sampler, const math::Vec2 (&st)[4],
                  math::Vec4 (&out)[4]);
 
+// sample_quad for `count` quads at once (count >= 0): out[q][k] is exactly
+// sample(texture, sampler, st[q][k], st[q][1] - st[q][0], st[q][2] - st[q][0]), with λ per quad.
+// RGBA8 bilinear quads are filtered four at a time in SIMD, so that their chains overlap: the
+// entry for programs that shade a whole block's quads in one call (fragment_quads).
+void sample_quads(const Texture2D& texture, const Sampler& sampler, int count,
+                  const math::Vec2 (*st)[4], math::Vec4 (*out)[4]);
+
 }  // namespace vc::pipeline

@@ -59,4 +59,12 @@ void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, Block
 void write_block_rgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
                        bool blend_src_alpha);
 
+// write_block_rgba8 of colours interpolated over the block, for programs whose fragment colour
+// is a varying unchanged (Gouraud shading): channel c of pixel k is
+// v0[c] + f.p1[k] · d1[c] + f.p2[k] · d2[c], as the rasteriser interpolates a varying, with
+// v0 the value at vertex 0 and d1, d2 the differences at vertices 1 and 2.
+void write_block_interpolated_rgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
+                                    const float* d1, const float* d2, u8* dst, Index row_bytes,
+                                    bool blend_src_alpha);
+
 }  // namespace vc::pipeline::detail

@@ -1,9 +1,11 @@
 #pragma once
 // The sampler's SIMD kernel (src/pipeline/texture_filter_hwy.cpp, Highway with dynamic
-// dispatch): the bilinear filter of the four fragments of a 2×2 quad at once, for an RGBA8
-// level. Every value is the one sampler.cpp's per-fragment filter computes, by the same float
+// dispatch): the bilinear filter of the fragments of up to 16 2×2 quads at once, for an RGBA8
+// texture. Every value is the one sampler.cpp's per-fragment filter computes, by the same float
 // operations in the same order (no fused multiply-adds): tests/pipeline/texture_test.cpp holds
 // the two to the same bits on every Highway target.
+
+#include <cstdint>
 
 #include "vc/core/pixel.hpp"
 
@@ -23,14 +25,26 @@ struct Rgba8Level {
   int width = 0, height = 0;
 };
 
-// Filters `count` (1 or 2) levels bilinearly at the normalised coordinates of the quad's four
-// fragments, st = s0, t0, s1, t1, s2, t2, s3, t3: out[4k + c] is channel c of fragment k,
-// and with two levels it is level 0's value · (1 - frac) + level 1's · frac (a linear mipmap
-// blend). Under Repeat (repeat_s, repeat_t) the footprint's first texel is wrapped first, as
-// the scalar filter does. Returns false, leaving `out` alone, when some fragment's footprint
-// is not inside its level (the caller filters the quad one fragment at a time then), and on
-// targets without 4-lane vectors.
-bool bilinear_quad_rgba8(const Rgba8Level* levels, int count, float frac, bool repeat_s,
-                         bool repeat_t, const float* st, float* out);
+// What a quad's λ chose: `count` (1 or 2) levels, blended as level 0 · (1 - frac) + level 1 ·
+// frac (a linear mipmap); count 0 leaves the quad to the caller.
+struct QuadLevels {
+  Rgba8Level level[2];
+  float frac = 0.f;
+  int count = 0;
+};
+
+// The most quads one call filters (an 8×8 block's).
+inline constexpr int kMaxFilterQuads = 16;
+
+// Filters the quads q < n (n <= kMaxFilterQuads) bilinearly at the normalised coordinates of
+// their four fragments, st[8q .. 8q + 7] = s0, t0, s1, t1, s2, t2, s3, t3 (lanes as
+// QuadContext): out[16q + 4k + c] is channel c of fragment k of quad q. Under Repeat
+// (repeat_s, repeat_t) the footprint's first texel is wrapped first, as the scalar filter does.
+// Returns the quads done (bit q); a quad is left alone when its count is 0, when some
+// fragment's footprint is not inside its level (the caller filters it one fragment at a time
+// then), and on targets without 4-lane vectors. Quads are filtered four at a time, so that
+// their independent chains overlap.
+std::uint32_t bilinear_quads_rgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
+                                   const float* st, float* out);
 
 }  // namespace vc::pipeline::detail
