@@ -214,7 +214,9 @@ HWY_INLINE void write_rows(const ColourAt& colour_at, std::uint64_t mask, u8* ds
         const auto stored = hn::Combine(df, hi, lo);
         c = hn::Add(hn::Mul(src, fs), hn::Mul(stored, fd));
       }
-      const auto bytes = hn::DemoteTo(du8, unorm8(df, c));
+      // unorm8 is in [0, 255]: the low byte of each lane is its saturated value.
+      const hn::RebindToUnsigned<decltype(di)> du32;
+      const auto bytes = hn::U8FromU32(hn::BitCast(du32, unorm8(df, c)));
       if (bits == (1u << px) - 1u) {
         hn::StoreU(bytes, du8, d + x * 4);
       } else {

@@ -170,30 +170,35 @@ void sample_quads(const Texture2D& t, const Sampler& s, int count, const Vec2 (*
   auto rgba8_level = [&](int level) {
     return detail::Rgba8Level{t.texels8(level), int(t.width(level)), int(t.height(level))};
   };
+  const LevelChoice fixed{0, -1, 0.f, s.min_filter};
+  auto choice_of = [&](const Vec2(&c)[4]) {
+    return lod_free ? fixed : choose_levels(t, s, texture_lod(t, c[1] - c[0], c[2] - c[0]));
+  };
   for (int q0 = 0; q0 < count; q0 += detail::kMaxFilterQuads) {
     const int n = std::min(count - q0, detail::kMaxFilterQuads);
-    LevelChoice choice[detail::kMaxFilterQuads];
-    detail::QuadLevels levels[detail::kMaxFilterQuads];
+    detail::QuadLevels levels[detail::kMaxFilterQuads];  // each set below
     for (int q = 0; q < n; ++q) {
-      const Vec2(&c)[4] = st[q0 + q];
-      LevelChoice& l = choice[q];
-      l = lod_free ? LevelChoice{0, -1, 0.f, s.min_filter}
-                   : choose_levels(t, s, texture_lod(t, c[1] - c[0], c[2] - c[0]));
+      const LevelChoice l = choice_of(st[q0 + q]);
       // RGBA8 bilinear quads go to the SIMD kernel; the others (count 0) are filtered below.
+      detail::QuadLevels& ql = levels[q];
+      ql.count = 0;
       if (l.filter == Filter::Linear && rgba8) {
-        levels[q].level[0] = rgba8_level(l.level0);
-        if (l.level1 >= 0) levels[q].level[1] = rgba8_level(l.level1);
-        levels[q].frac = l.frac;
-        levels[q].count = l.level1 < 0 ? 1 : 2;
+        ql.level[0] = rgba8_level(l.level0);
+        ql.level[1] = l.level1 < 0 ? ql.level[0] : rgba8_level(l.level1);
+        ql.frac = l.frac;
+        ql.count = l.level1 < 0 ? 1 : 2;
       }
     }
     static_assert(sizeof(*st) == 8 * sizeof(float) && sizeof(*out) == 16 * sizeof(float));
     const std::uint32_t done = detail::bilinear_quads_rgba8(
         levels, n, s.wrap_s == Wrap::Repeat, s.wrap_t == Wrap::Repeat,
         reinterpret_cast<const float*>(st + q0), reinterpret_cast<float*>(out + q0));
+    // The rest one fragment at a time (their level choice computed again: this is rare).
     for (int q = 0; q < n; ++q)
-      if (!(done >> q & 1u))
-        for (int k = 0; k < 4; ++k) out[q0 + q][k] = filter_levels(t, s, choice[q], st[q0 + q][k]);
+      if (!(done >> q & 1u)) {
+        const LevelChoice l = choice_of(st[q0 + q]);
+        for (int k = 0; k < 4; ++k) out[q0 + q][k] = filter_levels(t, s, l, st[q0 + q][k]);
+      }
   }
 }
 

@@ -291,7 +291,7 @@ TEST(Texture, SampleQuadsSameBitsAsPerFragment) {
 // leaves a quad of count 0 alone, also in the second group of four.
 TEST(Texture, QuadKernelFiltersInteriorFootprints) {
   const Texture2D tex = random_texture(TextureFormat::RGBA8, 64, 32, 3);
-  detail::QuadLevels one;
+  detail::QuadLevels one{};
   one.level[0] = {tex.texels8(0), 64, 32};
   one.count = 1;
   const float inside[8] = {0.3f, 0.4f, 0.31f, 0.4f, 0.3f, 0.43f, 0.31f, 0.43f};

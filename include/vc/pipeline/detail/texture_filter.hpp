@@ -21,16 +21,17 @@ inline int repeat_index(int i, int n) {
 
 // One level of an RGBA8 texture: width × height texels, rows tightly packed.
 struct Rgba8Level {
-  const u8* texels = nullptr;
-  int width = 0, height = 0;
+  const u8* texels;
+  int width, height;
 };
 
 // What a quad's λ chose: `count` (1 or 2) levels, blended as level 0 · (1 - frac) + level 1 ·
 // frac (a linear mipmap); count 0 leaves the quad to the caller.
+// No member initialisers: the sampler fills an array of them per block, field by field.
 struct QuadLevels {
   Rgba8Level level[2];
-  float frac = 0.f;
-  int count = 0;
+  float frac;
+  int count;
 };
 
 // The most quads one call filters (an 8×8 block's).
