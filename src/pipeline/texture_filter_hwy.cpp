@@ -54,10 +54,12 @@ HWY_INLINE hn::Vec<D> per_fragment(D d, const hn::TFromD<D>* four, int first_lan
 
 // One level per quad (lv[q]) for a group's 16 fragments, whose (s, t) pairs are at st: the
 // index of each footprint's first texel t00, and its weights a, b. Returns the fragments whose
-// footprint lies inside its level (bit 4q + k).
+// footprint the kernel filters (bit 4q + k): inside the level, or under Repeat wrapping from
+// the last texel column (row) to the first, which sets the fragment's bit in wrapped_s
+// (wrapped_t).
 HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool repeat_s,
-                                 bool repeat_t, const float* st, int32_t* first, float* a,
-                                 float* b) {
+                                 bool repeat_t, const float* st, int32_t* first, float* a, float* b,
+                                 unsigned& wrapped_s, unsigned& wrapped_t) {
   const DF d;
   const DI di;
   alignas(16) float wf[kGroup], hf[kGroup];
@@ -97,12 +99,21 @@ HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool rep
       i0 = hn::Load(di, li);
       j0 = hn::Load(di, lj);
     }
-    // i >= 0 as i > -1 (Highway 1.0 has no integer Ge).
-    const auto inside = hn::And(hn::And(hn::Gt(i0, minus1), hn::Lt(i0, hn::Sub(w, one))),
-                                hn::And(hn::Gt(j0, minus1), hn::Lt(j0, hn::Sub(h, one))));
-    std::uint8_t bits[8] = {};
-    hn::StoreMaskBits(di, inside, bits);
-    inside_bits |= (unsigned(bits[0]) | unsigned(bits[1]) << 8) << lane0;
+    // i >= 0 as i > -1 (Highway 1.0 has no integer Ge). A wrapped first texel is in
+    // [0, n - 1]; the last one's footprint continues at texel 0.
+    const auto last_s = hn::Eq(i0, hn::Sub(w, one)), last_t = hn::Eq(j0, hn::Sub(h, one));
+    const auto in_s = hn::And(hn::Gt(i0, minus1), hn::Lt(i0, hn::Sub(w, one)));
+    const auto in_t = hn::And(hn::Gt(j0, minus1), hn::Lt(j0, hn::Sub(h, one)));
+    const auto ok_s = repeat_s ? hn::Or(in_s, last_s) : in_s;
+    const auto ok_t = repeat_t ? hn::Or(in_t, last_t) : in_t;
+    const auto bits_of = [&](auto m) {
+      std::uint8_t bits[8] = {};
+      hn::StoreMaskBits(di, m, bits);
+      return (unsigned(bits[0]) | unsigned(bits[1]) << 8) << lane0;
+    };
+    inside_bits |= bits_of(hn::And(ok_s, ok_t));
+    if (repeat_s) wrapped_s |= bits_of(last_s);
+    if (repeat_t) wrapped_t |= bits_of(last_t);
     // j0 · w + i0 < 2^28 inside the level; outside, the value is not used.
     hn::Store(hn::Add(hn::Mul(j0, w), i0), di, first + lane0);
     hn::Store(hn::Sub(uu, hn::Floor(uu)), d, a + lane0);
@@ -123,9 +134,11 @@ HWY_INLINE hn::Vec<D> unorm8_lanes(D d, hn::Vec<D16> v, const u8* copy_at_c) {
 }
 
 // One quad's bilinear filter in one level, its four footprints starting at texels first[k]
-// with weights a4[k], b4[k] (all inside the level), into r.
+// with weights a4[k], b4[k] (inside the level, or wrapping to column (row) 0 where bit k of
+// wrap_s (wrap_t) is set), into r.
 HWY_INLINE void filter_quad(const Rgba8Level& level, const int32_t* first, const float* a4,
-                            const float* b4, hn::Vec<DF> (&r)[kChunks]) {
+                            const float* b4, unsigned wrap_s, unsigned wrap_t,
+                            hn::Vec<DF> (&r)[kChunks]) {
   // Fragment k's footprint as four u32 texels [t00 t10 t01 t11], then a 4×4 transpose into
   // one vector per texel position, each the RGBA bytes of fragments 0–3.
   const D16 d16;
@@ -136,8 +149,22 @@ HWY_INLINE void filter_quad(const Rgba8Level& level, const int32_t* first, const
   hn::Vec<decltype(du32)> x[4];
   for (int k = 0; k < 4; ++k) {
     const u8* row0 = level.texels + std::ptrdiff_t(first[k]) * 4;
-    x[k] = hn::BitCast(du32,
-                       hn::Combine(d16, hn::LoadU(d8x8, row0 + row_bytes), hn::LoadU(d8x8, row0)));
+    if (((wrap_s | wrap_t) >> k & 1u) == 0) {
+      x[k] = hn::BitCast(
+          du32, hn::Combine(d16, hn::LoadU(d8x8, row0 + row_bytes), hn::LoadU(d8x8, row0)));
+      continue;
+    }
+    // The footprint wraps: its second column (row) is column (row) 0, texel by texel.
+    const std::ptrdiff_t i0 = first[k] % level.width;
+    const std::ptrdiff_t ds = (wrap_s >> k & 1u) ? -i0 * 4 : 4;
+    const std::ptrdiff_t dt =
+        (wrap_t >> k & 1u) ? -std::ptrdiff_t(first[k] / level.width) * row_bytes : row_bytes;
+    alignas(16) uint32_t texel[4];
+    std::memcpy(&texel[0], row0, 4);
+    std::memcpy(&texel[1], row0 + ds, 4);
+    std::memcpy(&texel[2], row0 + dt, 4);
+    std::memcpy(&texel[3], row0 + dt + ds, 4);
+    x[k] = hn::Load(du32, texel);
   }
   const auto l01 = hn::BitCast(du64, hn::InterleaveLower(du32, x[0], x[1]));
   const auto h01 = hn::BitCast(du64, hn::InterleaveUpper(du32, x[0], x[1]));
@@ -216,17 +243,21 @@ std::uint32_t BilinearQuadsRgba8(const QuadLevels* quads, int n, bool repeat_s, 
     }
     alignas(64) int32_t first0[16], first1[16];
     alignas(64) float a0[16], b0[16], a1[16], b1[16];
-    const unsigned in0 = group_coords(lv0, repeat_s, repeat_t, gst, first0, a0, b0);
-    const unsigned in1 = two ? group_coords(lv1, repeat_s, repeat_t, gst, first1, a1, b1) : 0xffffu;
+    unsigned ws0 = 0, wt0 = 0, ws1 = 0, wt1 = 0;
+    const unsigned in0 = group_coords(lv0, repeat_s, repeat_t, gst, first0, a0, b0, ws0, wt0);
+    const unsigned in1 =
+        two ? group_coords(lv1, repeat_s, repeat_t, gst, first1, a1, b1, ws1, wt1) : 0xffffu;
     for (int q = 0; q < m; ++q) {
       const QuadLevels& l = gq[q];
       if (l.count == 0 || (in0 >> 4 * q & 0xfu) != 0xfu) continue;
       if (l.count == 2 && (in1 >> 4 * q & 0xfu) != 0xfu) continue;
       hn::Vec<DF> r[kChunks];
-      filter_quad(l.level[0], first0 + 4 * q, a0 + 4 * q, b0 + 4 * q, r);
+      filter_quad(l.level[0], first0 + 4 * q, a0 + 4 * q, b0 + 4 * q, ws0 >> 4 * q & 0xfu,
+                  wt0 >> 4 * q & 0xfu, r);
       if (l.count == 2) {
         hn::Vec<DF> r1[kChunks];
-        filter_quad(l.level[1], first1 + 4 * q, a1 + 4 * q, b1 + 4 * q, r1);
+        filter_quad(l.level[1], first1 + 4 * q, a1 + 4 * q, b1 + 4 * q, ws1 >> 4 * q & 0xfu,
+                    wt1 >> 4 * q & 0xfu, r1);
         // a · (1 - frac) + b · frac, as sample_lod blends two levels.
         const auto f = hn::Set(d, l.frac), omf = hn::Set(d, 1.f - l.frac);
         for (int c = 0; c < kChunks; ++c) r[c] = hn::Add(hn::Mul(r[c], omf), hn::Mul(r1[c], f));

@@ -322,6 +322,24 @@ TEST(Texture, QuadKernelFiltersInteriorFootprints) {
         }
     for (int i = 16; i < 32; ++i) EXPECT_EQ(out[i], 0.f);  // quad 1 left alone
   });
+  // Under Repeat a footprint from the last column (row) to the first is the kernel's too.
+  float wrap[8];
+  std::copy(inside, inside + 8, wrap);
+  wrap[2] = 0.999f;            // fragment 1: texel 63 and texel 0
+  wrap[5] = 0.995f;            // fragment 2: row 31 and row 0
+  wrap[6] = wrap[7] = 0.999f;  // fragment 3: both
+  Sampler r = s;
+  r.wrap_s = r.wrap_t = Wrap::Repeat;
+  vc::test::for_each_target([&] {
+    const bool simd = hwy::SupportedTargets() != HWY_SCALAR;
+    float out[16] = {};
+    ASSERT_EQ(detail::bilinear_quads_rgba8(&one, 1, true, true, wrap, out), simd ? 1u : 0u);
+    if (simd)
+      for (int k = 0; k < 4; ++k) {
+        const Vec4 want = sample_lod(tex, r, Vec2(wrap[2 * k], wrap[2 * k + 1]), 0.f);
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(out[4 * k + c], want[c]) << k << " " << c;
+      }
+  });
 }
 
 TEST(Texture, LevelOfDetailFromDerivatives) {
