@@ -37,7 +37,27 @@ struct TexUniforms {
 // Modulates colour by a trilinear texture lookup; discards texels whose red is below 0.1 when
 // kDiscard (late depth test).
 template <bool kDiscard>
-struct TexProgram;
+struct TexProgram {
+  using Uniforms = TexUniforms;
+  struct Varyings {
+    Vec2 st;
+    Vec4 colour;  // at float 2: colour_varying programs below say so
+  };
+  static constexpr bool may_discard = kDiscard;
+  static constexpr bool writes_depth = false;
+  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
+    out.colour = v.colour;
+    out.st = v.st;
+    return v.position;
+  }
+  bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    const Vec4 t =
+        sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
+    colour = in.colour * t;
+    return !kDiscard || t.x >= 0.1f;
+  }
+};
 
 // The same program shading whole quads (fragment_quad, sample_quad): the fast rasteriser
 // calls it, the reference calls fragment() per lane.
@@ -82,19 +102,7 @@ struct TexBatchProgram : TexProgram<kDiscard> {
 // Gouraud shading: the colour is the varying, unchanged; with kSays it tells the rasteriser so
 // (colour_varying), which then writes the blocks of larger triangles without fragment().
 template <bool kSays>
-struct GouraudProgram {
-  using Uniforms = TexUniforms;
-  struct Varyings {
-    Vec2 st;  // unused: puts the colour at float 2, not 0
-    Vec4 colour;
-  };
-  static constexpr bool may_discard = false;
-  static constexpr bool writes_depth = false;
-  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
-    out.st = v.st;
-    out.colour = v.colour;
-    return v.position;
-  }
+struct GouraudProgram : TexProgram<false> {
   bool fragment(const Varyings& in, FragmentContext<Varyings>&, const Uniforms&,
                 Vec4& colour) const {
     colour = in.colour;
@@ -122,29 +130,6 @@ struct CoordBatchProgram : CoordProgram {
   void fragment_quads(QuadBatch<Varyings>& b, const Uniforms&) const {
     for (int q = 0; q < b.count; ++q)
       for (int k = 0; k < 4; ++k) b.colour[q][k] = shade(b.quad[q][k].colour, b.frag_coord(q, k));
-  }
-};
-
-template <bool kDiscard>
-struct TexProgram {
-  using Uniforms = TexUniforms;
-  struct Varyings {
-    Vec4 colour;
-    Vec2 st;
-  };
-  static constexpr bool may_discard = kDiscard;
-  static constexpr bool writes_depth = false;
-  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
-    out.colour = v.colour;
-    out.st = v.st;
-    return v.position;
-  }
-  bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
-                Vec4& colour) const {
-    const Vec4 t =
-        sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
-    colour = in.colour * t;
-    return !kDiscard || t.x >= 0.1f;
   }
 };
 
@@ -299,47 +284,6 @@ TEST(FastPath, SameBytesAsReference) {
   }
 }
 
-TEST(FastPath, DiscardingProgramSameBytesAsReference) {
-  for (const Case& k : cases()) {
-    SCOPED_TRACE(k.name);
-    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
-    vc::test::for_each_target([&] {
-      const Bytes fast =
-          render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 3);
-      EXPECT_TRUE(ref == fast);
-    });
-  }
-}
-
-TEST(FastPath, QuadProgramSameBytesAsReference) {
-  static_assert(detail::has_fragment_quad<TexQuadProgram<false>>());
-  static_assert(!detail::has_fragment_quad<TexProgram<false>>());
-  unsigned seed = 21;
-  for (const Case& k : cases()) {
-    SCOPED_TRACE(k.name);
-    const Bytes ref =
-        render<TexProgram<false>>(k.state, k.float_attachment, k.overdraw, true, seed, 1);
-    vc::test::for_each_target([&] {
-      const Bytes fast =
-          render<TexQuadProgram<false>>(k.state, k.float_attachment, k.overdraw, false, seed, 2);
-      EXPECT_TRUE(ref == fast);
-    });
-    ++seed;
-  }
-  const std::vector<Case> all = cases();
-  ASSERT_EQ(std::string(all[14].name), "stencil");
-  for (const Case& k : {all[1], all[14]}) {
-    ASSERT_TRUE(k.state.depth_func == CompareFunc::Less);
-    SCOPED_TRACE(std::string("discarding, ") + k.name);
-    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
-    vc::test::for_each_target([&] {
-      const Bytes fast =
-          render<TexQuadProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 1);
-      EXPECT_TRUE(ref == fast);
-    });
-  }
-}
-
 // Every case drawn by the reference rasteriser with Ref, and on the fast path with Fast (a
 // program with a fast entry Ref lacks; every target, 2 threads) and with Ref (7 threads):
 // the same bytes.
@@ -356,23 +300,44 @@ void expect_same_bytes_as_reference(unsigned seed) {
   }
 }
 
+// The discarding TexProgram drawn by the reference, and Fast (TexProgram<true> or one with a
+// fast entry) on the fast path on every target: the same bytes, case by case.
+template <class Fast>
+void expect_discarding_same_bytes(const std::vector<Case>& which, int threads) {
+  for (const Case& k : which) {
+    SCOPED_TRACE(std::string("discarding, ") + k.name);
+    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
+    vc::test::for_each_target([&] {
+      EXPECT_TRUE(ref == render<Fast>(k.state, k.float_attachment, k.overdraw, false, 9, threads));
+    });
+  }
+}
+
+// Discarding programs with a quad entry: a case without and one with stencil (late tests).
+std::vector<Case> discarding_quad_cases() {
+  const std::vector<Case> all = cases();
+  EXPECT_EQ(std::string(all[14].name), "stencil");
+  EXPECT_TRUE(all[1].state.depth_func == CompareFunc::Less);
+  return {all[1], all[14]};
+}
+
+TEST(FastPath, DiscardingProgramSameBytesAsReference) {
+  expect_discarding_same_bytes<TexProgram<true>>(cases(), 3);
+}
+
+TEST(FastPath, QuadProgramSameBytesAsReference) {
+  static_assert(detail::has_fragment_quad<TexQuadProgram<false>>());
+  static_assert(!detail::has_fragment_quad<TexProgram<false>>());
+  expect_same_bytes_as_reference<TexProgram<false>, TexQuadProgram<false>>(21);
+  expect_discarding_same_bytes<TexQuadProgram<true>>(discarding_quad_cases(), 1);
+}
+
 TEST(FastPath, BatchProgramSameBytesAsReference) {
   static_assert(detail::has_fragment_quads<TexBatchProgram<false>>());
   static_assert(!detail::has_fragment_quads<TexQuadProgram<false>>());
   expect_same_bytes_as_reference<TexProgram<false>, TexBatchProgram<false>>(41);
   expect_same_bytes_as_reference<CoordProgram, CoordBatchProgram>(51);
-  // Through fragment_quad instead, the same bytes too.
-  expect_same_bytes_as_reference<TexProgram<false>, TexQuadProgram<false>>(41);
-  const std::vector<Case> all = cases();
-  for (const Case& k : {all[1], all[14]}) {
-    SCOPED_TRACE(std::string("discarding, ") + k.name);
-    const Bytes ref = render<TexProgram<true>>(k.state, k.float_attachment, k.overdraw, true, 9, 1);
-    vc::test::for_each_target([&] {
-      const Bytes fast =
-          render<TexBatchProgram<true>>(k.state, k.float_attachment, k.overdraw, false, 9, 1);
-      EXPECT_TRUE(ref == fast);
-    });
-  }
+  expect_discarding_same_bytes<TexBatchProgram<true>>(discarding_quad_cases(), 1);
 }
 
 TEST(FastPath, ColourVaryingProgramSameBytesAsReference) {
