@@ -27,6 +27,13 @@ include(cmake/viscomp_module.cmake)
 if(VC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC keeps one writable descriptor per UBSan check, and ASan pads and registers each of them
+  # as a global: 94 MB of .data in viscomp, 0.35 s at every start (registration, shadow
+  # poisoning, LeakSanitizer's scan of .data). Our globals are a few constant tables, so
+  # global-buffer-overflow checks are not worth that; heap and stack checks stay on.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(--param=asan-globals=0)
+  endif()
 endif()
 
 find_package(TBB REQUIRED)

@@ -43,5 +43,12 @@ function(vc_test name)
   target_link_libraries(test_${name} PRIVATE GTest::gtest_main GTest::gmock ${ARGN})
   # GoogleTest's headers, parsed once per test executable instead of once per file.
   target_precompile_headers(test_${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  # Batches of files (unity build): GoogleTest's and the library headers' inline code is
+  # compiled once per batch instead of once per file. GCC's -Wsubobject-linkage is meant for
+  # headers, and in a batch every file but the first looks like one.
+  set_target_properties(test_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_${name} PRIVATE -Wno-subobject-linkage)
+  endif()
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()

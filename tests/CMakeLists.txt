@@ -6,6 +6,19 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
 
 # One test executable per module: tests/<module>/*.cpp. Oracle tests link the peer they
 # compare against (OpenCV, GLM, OSMesa).
+# Files whose helpers share names with another file's are batched apart: the point, colour
+# and geometry tests (imgproc1_util.hpp) and the filter tests (filter_test_util.hpp) each
+# define random_image; interpolation_test.cpp and osmesa_oracle_test.cpp have helpers of the
+# same names as other pipeline tests.
+file(GLOB imgproc1_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/imgproc/*.cpp)
+foreach(f ${imgproc1_tests})
+  file(STRINGS ${f} uses_imgproc1_util REGEX "imgproc1_util.hpp")
+  if(uses_imgproc1_util)
+    set_source_files_properties(${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+endforeach()
+set_source_files_properties(pipeline/interpolation_test.cpp pipeline/osmesa_oracle_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 vc_test(core vc::core ${OpenCV_LIBS})
 vc_test(math vc::math glm::glm)
 vc_test(raster vc::raster ${OpenCV_LIBS})

@@ -15,7 +15,7 @@
 #include "vc/core/error.hpp"
 #include "vc/glu/mipmap.hpp"
 
-namespace vc::glu {
+namespace vc::glu::mipmap_test {
 namespace {
 
 struct Mesa {
@@ -103,4 +103,4 @@ TEST(Mipmap, PowerOfTwoRuleAndTexture) {
 }
 
 }  // namespace
-}  // namespace vc::glu
+}  // namespace vc::glu::mipmap_test

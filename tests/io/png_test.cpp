@@ -8,7 +8,7 @@
 
 #include "io_test_util.hpp"
 
-namespace vc::io::test {
+namespace vc::io::test::png_test {
 namespace {
 
 class PngRoundTrip : public ::testing::TestWithParam<std::tuple<Depth, int>> {};
@@ -253,4 +253,4 @@ TEST(Png, RejectsDepthsItCannotHold) {
 }
 
 }  // namespace
-}  // namespace vc::io::test
+}  // namespace vc::io::test::png_test

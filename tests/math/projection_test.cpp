@@ -16,7 +16,7 @@
 #include "vc/math/projection.hpp"
 #include "vc/math/transform.hpp"
 
-namespace vc::math {
+namespace vc::math::projection_test {
 namespace {
 
 using test::from_glm;
@@ -233,4 +233,4 @@ TEST(Projection, DegenerateParametersThrowNamingFunctionAndArgument) {
 }
 
 }  // namespace
-}  // namespace vc::math
+}  // namespace vc::math::projection_test

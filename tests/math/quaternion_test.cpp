@@ -12,7 +12,7 @@
 #include "vc/math/quaternion.hpp"
 #include "vc/math/transform.hpp"
 
-namespace vc::math {
+namespace vc::math::quaternion_test {
 namespace {
 
 using test::from_glm;
@@ -133,4 +133,4 @@ TEST(Quaternion, ZeroQuaternionAndZeroAxisThrow) {
 }
 
 }  // namespace
-}  // namespace vc::math
+}  // namespace vc::math::quaternion_test

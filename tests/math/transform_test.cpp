@@ -13,7 +13,7 @@
 #include "vc/math/geometry.hpp"
 #include "vc/math/transform.hpp"
 
-namespace vc::math {
+namespace vc::math::transform_test {
 namespace {
 
 using test::from_glm;
@@ -265,4 +265,4 @@ TEST(Transform, ZeroOrNanAxisThrows) {
 }
 
 }  // namespace
-}  // namespace vc::math
+}  // namespace vc::math::transform_test

@@ -3,7 +3,7 @@
 
 #include "vc/mesh/topology.hpp"
 
-namespace vc::mesh {
+namespace vc::mesh::topology_test {
 namespace {
 
 // A cube as 6 quads on 8 shared vertices, counter-clockwise seen from outside.
@@ -101,4 +101,4 @@ TEST(Topology, IsolatedVerticesDoNotCountInEuler) {
 }
 
 }  // namespace
-}  // namespace vc::mesh
+}  // namespace vc::mesh::topology_test

@@ -6,7 +6,7 @@
 #include "command.hpp"
 #include "vc/imgproc/filter.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_blur {
 namespace {
 
 struct BlurOptions {
@@ -80,4 +80,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_blur

@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/point_ops.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_brightness {
 namespace {
 struct Options : ip1::IoOptions {
   double add = 0;
@@ -24,4 +24,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_brightness

@@ -5,7 +5,7 @@
 #include "command.hpp"
 #include "vc/imgproc/canny.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_canny {
 namespace {
 
 struct CannyCliOptions {
@@ -41,4 +41,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_canny

@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/channels.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_channel {
 namespace {
 struct Options : ip1::IoOptions {
   std::string pick;
@@ -27,4 +27,4 @@ const bool registered =
                         };
                       }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_channel

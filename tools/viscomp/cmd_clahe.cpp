@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/clahe.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_clahe {
 namespace {
 struct Options : ip1::IoOptions {
   double clip = 40;
@@ -24,4 +24,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_clahe

@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/colour.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_colour {
 namespace {
 struct Options : ip1::IoOptions {
   std::string to, from = "rgb";
@@ -31,4 +31,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_colour

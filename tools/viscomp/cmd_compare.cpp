@@ -7,7 +7,7 @@
 #include "command.hpp"
 #include "vc/imgproc/quality.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_compare {
 namespace {
 
 struct CompareOptions {
@@ -48,4 +48,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_compare

@@ -10,7 +10,7 @@
 #include "vc/core/error.hpp"
 #include "vc/imgproc/colour.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_convert {
 namespace {
 
 struct ConvertOptions {
@@ -86,4 +86,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_convert

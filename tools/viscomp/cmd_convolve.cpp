@@ -7,7 +7,7 @@
 #include "vc/imgproc/convolve.hpp"
 #include "vc/imgproc/kernel.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_convolve {
 namespace {
 
 struct ConvolveOptions {
@@ -60,4 +60,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_convolve

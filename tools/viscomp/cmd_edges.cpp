@@ -13,7 +13,7 @@
 #include "vc/imgproc/edges.hpp"
 #include "vc/imgproc/gradient.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_edges {
 namespace {
 
 struct EdgesOptions {
@@ -103,4 +103,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_edges

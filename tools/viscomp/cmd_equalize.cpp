@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/equalize.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_equalize {
 namespace {
 const bool registered = register_command(
     {"equalize", "Histogram equalisation of each channel (as cv::equalizeHist)",
@@ -24,4 +24,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_equalize

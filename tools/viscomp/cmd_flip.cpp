@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/geometry.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_flip {
 namespace {
 struct Options : ip1::IoOptions {
   bool horizontal = false, vertical = false, both = false;
@@ -30,4 +30,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_flip

@@ -3,7 +3,7 @@
 #include "vc/imgproc/channels.hpp"
 #include "vc/imgproc/colour.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_grey {
 namespace {
 const bool registered = register_command(
     {"grey", "RGB(A) to grey: Y = 0.299 R + 0.587 G + 0.114 B (BT.601, as cv::cvtColor)",
@@ -22,4 +22,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_grey

@@ -5,7 +5,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/histogram.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_histogram {
 namespace {
 struct Options : ip1::IoOptions {
   int bins = 256;
@@ -61,4 +61,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_histogram

@@ -9,7 +9,7 @@
 #include "command.hpp"
 #include "image_stats.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_info {
 namespace {
 
 struct InfoOptions {
@@ -56,4 +56,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_info

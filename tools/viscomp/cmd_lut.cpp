@@ -3,7 +3,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/lut.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_lut {
 namespace {
 struct Options : ip1::IoOptions {
   std::string table;
@@ -41,4 +41,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_lut

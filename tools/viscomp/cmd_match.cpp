@@ -10,7 +10,7 @@
 #include "vc/core/convert.hpp"
 #include "vc/imgproc/template_match.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_match {
 namespace {
 
 struct MatchOptions {
@@ -96,4 +96,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_match

@@ -12,7 +12,7 @@
 #include "vc/mesh/weld.hpp"
 #include "vc/shapes/shapes.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_mesh {
 namespace {
 
 struct MeshOptions {
@@ -122,4 +122,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_mesh

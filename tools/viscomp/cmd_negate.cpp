@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/point_ops.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_negate {
 namespace {
 const bool registered =
     register_command({"negate", "Invert every pixel: I' = max - I", "viscomp negate in.png out.png",
@@ -19,4 +19,4 @@ const bool registered =
                         };
                       }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_negate

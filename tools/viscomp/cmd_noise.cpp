@@ -6,7 +6,7 @@
 #include "command.hpp"
 #include "vc/imgproc/noise.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_noise {
 namespace {
 
 struct NoiseOptions {
@@ -46,4 +46,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_noise

@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/point_ops.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_quantise {
 namespace {
 struct Options : ip1::IoOptions {
   int levels = 2;
@@ -23,4 +23,4 @@ const bool registered =
                         };
                       }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_quantise

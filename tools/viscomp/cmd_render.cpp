@@ -15,7 +15,7 @@
 #include "vc/scene/scene_file.hpp"
 #include "vc/shapes/shapes.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_render {
 namespace {
 
 struct RenderArgs {
@@ -224,4 +224,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_render

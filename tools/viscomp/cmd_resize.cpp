@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/resize.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_resize {
 namespace {
 struct Options : ip1::IoOptions {
   std::string size, interp = "linear";
@@ -40,4 +40,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_resize

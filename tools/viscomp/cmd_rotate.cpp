@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/geometry.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_rotate {
 namespace {
 struct Options : ip1::IoOptions {
   double angle = 0;
@@ -40,4 +40,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_rotate

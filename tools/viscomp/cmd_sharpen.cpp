@@ -4,7 +4,7 @@
 #include "command.hpp"
 #include "vc/imgproc/sharpen.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_sharpen {
 namespace {
 
 struct SharpenOptions {
@@ -36,4 +36,4 @@ const bool registered = register_command(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_sharpen

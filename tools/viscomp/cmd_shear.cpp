@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/geometry.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_shear {
 namespace {
 const bool registered = ip1::register_warp_command(
     "shear", "Shear: x' = x + kx y, y' = ky x + y (output grown to fit)",
@@ -13,4 +13,4 @@ const bool registered = ip1::register_warp_command(
       return imgproc::shear<T>(v, kx, ky, wo);
     });
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_shear

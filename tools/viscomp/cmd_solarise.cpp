@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/point_ops.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_solarise {
 namespace {
 struct Options : ip1::IoOptions {
   double threshold = NAN;
@@ -24,4 +24,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_solarise

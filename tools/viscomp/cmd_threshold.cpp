@@ -7,7 +7,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/threshold.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_threshold {
 namespace {
 struct Options : ip1::IoOptions {
   double value = 0, percentile = 0, max = NAN, c = 0;
@@ -87,4 +87,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_threshold

@@ -2,7 +2,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/geometry.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_translate {
 namespace {
 const bool registered = ip1::register_warp_command(
     "translate", "Move the picture by (dx, dy) pixels (sub-pixel shifts interpolate)",
@@ -13,4 +13,4 @@ const bool registered = ip1::register_warp_command(
       return imgproc::translate<T>(v, dx, dy, wo);
     });
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_translate

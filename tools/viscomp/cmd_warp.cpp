@@ -4,7 +4,7 @@
 #include "imgproc1_cli.hpp"
 #include "vc/imgproc/warp.hpp"
 
-namespace vc::cli {
+namespace vc::cli::cmd_warp {
 namespace {
 struct Options : ip1::IoOptions {
   std::string affine, perspective, size, interp = "linear", border = "constant";
@@ -43,4 +43,4 @@ const bool registered = register_command(
        };
      }});
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::cmd_warp

@@ -130,7 +130,7 @@ struct DemoOptions {
   CommonOptions common;
 };
 
-const bool registered = register_command(
+const bool demo_registered = register_command(
     {"demo", "Write the demo gallery: every section's pictures and an index.html",
      "viscomp demo --out out && xdg-open out/index.html", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<DemoOptions>();

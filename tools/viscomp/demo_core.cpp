@@ -13,7 +13,7 @@
 #include "vc/raster/line_clip.hpp"
 #include "vc/raster/polygon_clip.hpp"
 
-namespace vc::cli {
+namespace vc::cli::demo_core {
 namespace {
 
 using raster::Colour;
@@ -167,4 +167,4 @@ const bool registered =
                            }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_core

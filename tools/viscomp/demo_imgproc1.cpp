@@ -12,7 +12,7 @@
 #include "vc/imgproc/resize.hpp"
 #include "vc/imgproc/threshold.hpp"
 
-namespace vc::cli {
+namespace vc::cli::demo_imgproc1 {
 namespace {
 
 using namespace vc::imgproc;
@@ -55,4 +55,4 @@ const bool registered = register_demo_section(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_imgproc1

@@ -14,7 +14,7 @@
 #include "vc/imgproc/sharpen.hpp"
 #include "vc/imgproc/template_match.hpp"
 
-namespace vc::cli {
+namespace vc::cli::demo_imgproc2 {
 namespace {
 
 void pictures(DemoGallery& g) {
@@ -59,4 +59,4 @@ const bool registered =
     register_demo_section({"Image processing: filters, edges, template matching", 45, pictures});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_imgproc2

@@ -12,7 +12,7 @@
 #include "vc/raster/draw.hpp"
 #include "vc/shapes/shapes.hpp"
 
-namespace vc::cli {
+namespace vc::cli::demo_mesh {
 namespace {
 
 using math::Vec3;
@@ -110,4 +110,4 @@ const bool registered = register_demo_section(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_mesh

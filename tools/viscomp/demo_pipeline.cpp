@@ -10,7 +10,7 @@
 #include "vc/pipeline/draw.hpp"
 #include "vc/pipeline/sampler.hpp"
 
-namespace vc::cli {
+namespace vc::cli::demo_pipeline {
 namespace {
 
 using math::Mat4;
@@ -196,4 +196,4 @@ void make(DemoGallery& g) {
 const bool registered = register_demo_section({"Graphics pipeline", 60, make});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_pipeline

@@ -14,7 +14,7 @@
 #define VC_DEMO_HAS_TESSELLATOR 1
 #endif
 
-namespace vc::cli {
+namespace vc::cli::demo_render {
 namespace {
 
 // The gallery's teapot: copper, lit by a white key light and a dim blue fill light.
@@ -159,4 +159,4 @@ const bool registered = register_demo_section(
      }});
 
 }  // namespace
-}  // namespace vc::cli
+}  // namespace vc::cli::demo_render
