@@ -431,6 +431,25 @@ class TileRasteriser {
     return alive;
   }
 
+  // The varyings of a quad's four lanes, at perspective weights (p1[k], p2[k]) of the plane
+  // vv (per float: its value at vertex 0, then its steps along p1 and p2), as four V at out.
+  static void interpolate_quad(const float* vv, const float (&p1)[4], const float (&p2)[4],
+                               void* out) {
+    if constexpr (N > 0) {
+      float o[4][N];
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < N; ++i) o[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
+      std::memcpy(out, o, sizeof(o));
+    }
+  }
+  // Likewise for the quad of a SIMD block whose lane 0 is block pixel `base`.
+  static void interpolate_block_quad(const float* vv, const BlockFragments& f, int base,
+                                     void* out) {
+    const float p1[4] = {f.p1[base], f.p1[base + 1], f.p1[base + 8], f.p1[base + 9]};
+    const float p2[4] = {f.p2[base], f.p2[base + 1], f.p2[base + 8], f.p2[base + 9]};
+    interpolate_quad(vv, p1, p2, out);
+  }
+
   // One quad through a batch program's fragment_quads() as a batch of one, then the late
   // tests; returns the lanes that survive, with their colours.
   unsigned run_quad_batch(const V (&quad)[4], unsigned covered, int x, int y, const float* z,
@@ -638,14 +657,7 @@ class TileRasteriser {
           const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
           if (!qm) continue;
           V quad[4];
-          if constexpr (N > 0) {
-            float out[4][N];
-            for (int k = 0; k < 4; ++k) {
-              const float p1 = f.p1[lane_of[k]], p2 = f.p2[lane_of[k]];
-              for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
-            }
-            std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
-          }
+          interpolate_block_quad(vv, f, base, quad);
           if constexpr (kQuadProgram) {
             float z[4], iw[4];
             for (int k = 0; k < 4; ++k) {
@@ -712,15 +724,7 @@ class TileRasteriser {
         const int base = qy * 16 + qx * 2;
         const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
         if (!qm) continue;
-        if constexpr (N > 0) {
-          const int lane_of[4] = {base, base + 1, base + 8, base + 9};
-          float out[4][N];
-          for (int k = 0; k < 4; ++k) {
-            const float p1 = f.p1[lane_of[k]], p2 = f.p2[lane_of[k]];
-            for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1 * vv[N + i] + p2 * vv[2 * N + i];
-          }
-          std::memcpy(storage + std::size_t(n) * sizeof(out), out, sizeof(out));
-        }
+        interpolate_block_quad(vv, f, base, storage + std::size_t(n) * 4 * sizeof(V));
         b.covered[n] = qm;
         b.base[n] = static_cast<unsigned char>(base);
         b.kept[n] = 0xfu;
@@ -791,12 +795,7 @@ class TileRasteriser {
       p1[k] = q1 / s;
       p2[k] = q2 / s;
     }
-    if constexpr (N > 0) {
-      float out[4][N];
-      for (int k = 0; k < 4; ++k)
-        for (int i = 0; i < N; ++i) out[k][i] = vv[i] + p1[k] * vv[N + i] + p2[k] * vv[2 * N + i];
-      std::memcpy(static_cast<void*>(quad), out, sizeof(quad));
-    }
+    interpolate_quad(vv, p1, p2, quad);
     if constexpr (kQuadProgram || kBatchProgram) {
       math::Vec4 colour[4];
       unsigned alive;
