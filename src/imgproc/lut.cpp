@@ -2,7 +2,6 @@
 // LUT text-file reader of `viscomp lut`.
 #include "vc/imgproc/lut.hpp"
 
-#include <hwy/cache_control.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -30,29 +29,6 @@ void check_lut_args(ImageView<const T> src, ImageView<T> dst, std::span<const T>
       "must have " + std::to_string(n) + " entries (or " + std::to_string(n) + " × channels)");
 }
 
-// d[i] = tab[s[i]] for one span of u16. A scalar loop: a 65536-entry table is far too large
-// for registers, and an AVX-512 gather costs about as much per element as a scalar load (Zen 4,
-// measured). Four independent look-ups per step keep the load ports busy; in the cache the
-// loop runs at about one element per cycle, bound by its memory operations (a source load and
-// a table load per element, a store per four). prefetch (destinations of 16 MiB or more): the
-// source 4 KiB ahead is requested once per line, so that its misses do not queue behind the
-// table loads (4096² u16 on one core: 2.2–2.35 → 2.6–2.85 elements/ns, noisy host); in the
-// cache the extra instructions only cost.
-void lut_u16_span(const u16* s, u16* d, Index len, const u16* tab, bool prefetch) {
-  constexpr Index kBlock = 1024, kAhead = 2048, kLine = 64 / Index(sizeof(u16));
-  Index i = 0;
-  for (Index end = 0; i < len; i = end) {
-    end = std::min(len, i + kBlock);
-    if (prefetch)
-      for (Index p = i + kAhead; p < std::min(len, end + kAhead); p += kLine) hwy::Prefetch(s + p);
-    for (; i + 4 <= end; i += 4) {
-      const u16 a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
-      d[i] = a, d[i + 1] = b, d[i + 2] = c, d[i + 3] = e;
-    }
-    for (; i < end; ++i) d[i] = tab[s[i]];
-  }
-}
-
 void lut_fast(ImageView<const u16> src, ImageView<u16> dst, std::span<const u16> table) {
   const Index n = src.row_elements();
   const int ch = src.channels();
@@ -63,7 +39,7 @@ void lut_fast(ImageView<const u16> src, ImageView<u16> dst, std::span<const u16>
     // (streaming them out of a buffer measured no faster).
     detail::for_each_span_streamed<u16>(src, dst,
                                         [tab](const u16* s, u16* d, Index len, bool large) {
-                                          lut_u16_span(s, d, len, tab, large);
+                                          detail::lut_u16_row(s, d, len, tab, large);
                                         });
     return;
   }

@@ -7,6 +7,11 @@
 // and keep the scalar loop. Highway 1.0.3 compiles AVX3_DL only when asked (below), and has
 // no op for vpermt2b, hence the raw intrinsics on that target. Row ends use masked loads and
 // stores, which never touch the bytes they leave out.
+//
+// The u16 look-up (65536 entries, 128 KiB: far too large for registers) is a scalar loop on
+// every target, in blocks of 1024 elements; on AVX-512 (AVX3, AVX3_DL) a block whose values
+// all lie within 256 of each other (measured first, exactly: its minimum and maximum) looks
+// them up in the 256 entries from its minimum on, held in eight registers, by vpermt2w.
 #ifndef HWY_WANT_AVX3_DL
 #define HWY_WANT_AVX3_DL
 #endif
@@ -14,6 +19,8 @@
 #define HWY_TARGET_INCLUDE "lut_hwy.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
+
+#include <hwy/cache_control.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -120,6 +127,120 @@ void LutChannels(const u8* s, u8* d, Index n, const u8* tables) {
 
 #endif
 
+// d[i] = tab[s[i]], i in [0, n): the scalar loop. Four independent look-ups per step keep the
+// load ports busy; it runs at about one element per cycle, bound by its loads (a source and
+// a table load per element) and, for a table spread over more than the L1 cache, by the
+// table's L1 misses. An AVX-512 gather costs about as much per element (Zen 4, measured).
+HWY_INLINE void LutU16Scalar(const u16* s, u16* d, Index n, const u16* tab) {
+  Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const u16 a = tab[s[i]], b = tab[s[i + 1]], c = tab[s[i + 2]], e = tab[s[i + 3]];
+    d[i] = a, d[i + 1] = b, d[i + 2] = c, d[i + 3] = e;
+  }
+  for (; i < n; ++i) d[i] = tab[s[i]];
+}
+
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+
+// The lanes 0..n-1 of a vector of 32 u16.
+HWY_INLINE __mmask32 first_n16(Index n) {
+  return n >= 32 ? ~__mmask32(0) : (__mmask32(1) << n) - 1;
+}
+
+// The smallest and largest lane of a vector of u16: halved down to eight lanes, then
+// phminposuw (of the values, and of their complements for the maximum).
+HWY_INLINE void min_max_lanes(__m512i lo, __m512i hi, unsigned* mn, unsigned* mx) {
+  __m256i l = _mm256_min_epu16(_mm512_castsi512_si256(lo), _mm512_extracti64x4_epi64(lo, 1));
+  __m256i h = _mm256_max_epu16(_mm512_castsi512_si256(hi), _mm512_extracti64x4_epi64(hi, 1));
+  const __m128i l8 = _mm_min_epu16(_mm256_castsi256_si128(l), _mm256_extracti128_si256(l, 1));
+  const __m128i h8 = _mm_max_epu16(_mm256_castsi256_si128(h), _mm256_extracti128_si256(h, 1));
+  *mn = unsigned(_mm_cvtsi128_si32(_mm_minpos_epu16(l8))) & 0xFFFFu;
+  *mx = 0xFFFFu -
+        (unsigned(_mm_cvtsi128_si32(_mm_minpos_epu16(_mm_xor_si128(h8, _mm_set1_epi16(-1))))) &
+         0xFFFFu);
+}
+
+// Whether all n elements of s (n >= 1) lie within [lo, lo + 255]; then *lo is their minimum.
+// Gives up after the first vector when that one alone spans more (the usual case for data
+// that uses the whole range), so the test costs little where it fails.
+HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo) {
+  __m512i vmin = _mm512_set1_epi16(-1), vmax = _mm512_setzero_si512();
+  unsigned mn = 0, mx = 0;
+  for (Index i = 0; i < n; i += 32) {
+    const __mmask32 m = first_n16(n - i);
+    const __m512i v = _mm512_maskz_loadu_epi16(m, s + i);
+    vmin = _mm512_mask_min_epu16(vmin, m, vmin, v);
+    vmax = _mm512_mask_max_epu16(vmax, m, vmax, v);
+    if (i == 0) {
+      min_max_lanes(vmin, vmax, &mn, &mx);
+      if (mx - mn > 255) return false;
+    }
+  }
+  min_max_lanes(vmin, vmax, &mn, &mx);
+  *lo = mn;
+  return mx - mn <= 255;
+}
+
+// tab[base + k], k in 0..255: eight registers of 32 entries.
+struct Table256x16 {
+  __m512i q[8];
+};
+
+// The entries of idx (each in 0..255): vpermt2w picks from a 64-entry pair of registers by
+// the low six bits; bits 6 and 7 choose among the four pairs.
+HWY_INLINE __m512i lookup16(const Table256x16& t, __m512i idx) {
+  const __m512i a = _mm512_permutex2var_epi16(t.q[0], idx, t.q[1]);
+  const __m512i b = _mm512_permutex2var_epi16(t.q[2], idx, t.q[3]);
+  const __m512i c = _mm512_permutex2var_epi16(t.q[4], idx, t.q[5]);
+  const __m512i e = _mm512_permutex2var_epi16(t.q[6], idx, t.q[7]);
+  const __mmask32 bit6 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(64));
+  const __mmask32 bit7 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(128));
+  return _mm512_mask_blend_epi16(bit7, _mm512_mask_blend_epi16(bit6, a, b),
+                                 _mm512_mask_blend_epi16(bit6, c, e));
+}
+
+// One block: the register look-up when its values are narrow, else the scalar loop. Each
+// vector is loaded before it is stored (s may be d).
+HWY_INLINE void LutU16Block(const u16* s, u16* d, Index n, const u16* tab) {
+  unsigned lo = 0;
+  if (!narrow_range(s, n, &lo)) return LutU16Scalar(s, d, n, tab);
+  // 256 entries from `base` on, within the table; they cover [lo, lo + 255] ∩ 0..65535.
+  const unsigned base = std::min(lo, 65536u - 256u);
+  Table256x16 t;
+  for (int k = 0; k < 8; ++k) t.q[k] = _mm512_loadu_si512(tab + base + 32 * k);
+  const __m512i vbase = _mm512_set1_epi16(short(base));
+  Index i = 0;
+  for (; i + 32 <= n; i += 32)
+    _mm512_storeu_si512(d + i, lookup16(t, _mm512_sub_epi16(_mm512_loadu_si512(s + i), vbase)));
+  if (i < n) {
+    const __mmask32 m = first_n16(n - i);
+    const __m512i idx = _mm512_sub_epi16(_mm512_maskz_loadu_epi16(m, s + i), vbase);
+    _mm512_mask_storeu_epi16(d + i, m, lookup16(t, idx));
+  }
+}
+
+#else
+
+HWY_INLINE void LutU16Block(const u16* s, u16* d, Index n, const u16* tab) {
+  LutU16Scalar(s, d, n, tab);
+}
+
+#endif
+
+// Blocks of 1024 elements. prefetch (destinations of 16 MiB or more): the source 4 KiB ahead
+// is requested once per line, so that its misses do not queue behind the table loads
+// (4096² u16 on one core: 2.2–2.35 → 2.6–2.85 elements/ns, noisy host); in the cache the
+// extra instructions only cost.
+void LutU16(const u16* s, u16* d, Index n, const u16* tab, bool prefetch) {
+  constexpr Index kBlock = 1024, kAhead = 2048, kLine = 64 / Index(sizeof(u16));
+  for (Index i = 0; i < n; i += kBlock) {
+    const Index end = std::min(n, i + kBlock);
+    if (prefetch)
+      for (Index p = i + kAhead; p < std::min(n, end + kAhead); p += kLine) hwy::Prefetch(s + p);
+    LutU16Block(s + i, d + i, end - i, tab);
+  }
+}
+
 void LutU8Channels(const u8* s, u8* d, Index n, const u8* tables, int ch) {
   switch (ch) {
     case 2:
@@ -142,6 +263,7 @@ HWY_AFTER_NAMESPACE();
 namespace vc::imgproc::detail {
 HWY_EXPORT(LutU8);
 HWY_EXPORT(LutU8Channels);
+HWY_EXPORT(LutU16);
 HWY_EXPORT(LutIsVector);
 
 void lut_u8_row(const u8* s, u8* d, Index n, const u8* table, bool stream) {
@@ -149,6 +271,9 @@ void lut_u8_row(const u8* s, u8* d, Index n, const u8* table, bool stream) {
 }
 void lut_u8_channels_row(const u8* s, u8* d, Index n, const u8* tables, int ch) {
   HWY_DYNAMIC_DISPATCH(LutU8Channels)(s, d, n, tables, ch);
+}
+void lut_u16_row(const u16* s, u16* d, Index n, const u16* table, bool prefetch) {
+  HWY_DYNAMIC_DISPATCH(LutU16)(s, d, n, table, prefetch);
 }
 bool lut_u8_is_vector() {
   return HWY_DYNAMIC_DISPATCH(LutIsVector)();

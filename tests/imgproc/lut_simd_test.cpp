@@ -234,3 +234,76 @@ TEST(LutU16, EqualsReferenceSmallLargeAndStrided) {
     }
   });
 }
+
+namespace imgproc_test::lut_simd_test {
+
+// An image whose elements are base + (a random value below `range`), with `outliers`
+// elements (at random places) set to base + range, which makes their 1024-element block
+// of the kernel too wide for the register look-up; values are clipped to 65535.
+Image<u16> narrow_image(Index w, Index h, int ch, unsigned base, unsigned range, int outliers,
+                        unsigned seed) {
+  std::mt19937 rng(seed);
+  Image<u16> img(w, h, ch);
+  const auto value = [&](unsigned v) { return u16(std::min(v, 65535u)); };
+  for (Index y = 0; y < h; ++y)
+    for (Index i = 0; i < w * ch; ++i) img.row(y)[i] = value(base + unsigned(rng() % range));
+  for (int k = 0; k < outliers; ++k)
+    img.row(Index(rng() % unsigned(h)))[rng() % unsigned(w * ch)] = value(base + range);
+  return img;
+}
+
+}  // namespace imgproc_test::lut_simd_test
+
+// The u16 look-up's register path (AVX-512: a block of values within 256 of each other is
+// looked up by vpermt2w in the 256 entries from its minimum on) held to the reference on
+// every target: ranges of 1..257 values (256 is the widest the registers hold, 257 must
+// fall back), bases at 0, mid-range and at the top of the table (where the 256 entries
+// start below the block's minimum), blocks made wide by one outlier, contiguous images
+// (blocks across rows), odd widths and strided sub-views, 1–4 channels, in place, at 1 and
+// 2 threads.
+TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
+  using imgproc_test::lut_simd_test::narrow_image;
+  std::mt19937 rng(75);
+  std::vector<u16> table(65536);
+  for (auto& v : table) v = u16(rng());
+  const std::span<const u16> tab(table);
+  struct Case {
+    Index w, h;
+    int ch;
+    unsigned base, range;
+    int outliers;
+  };
+  std::vector<Case> cases;
+  for (unsigned base : {0u, 1000u, 65279u, 65300u, 65535u - 255u, 65535u})
+    for (unsigned range : {1u, 2u, 63u, 64u, 65u, 128u, 255u, 256u, 257u}) {
+      cases.push_back({512, 6, 1, base, range, 0});  // contiguous: blocks span rows
+      cases.push_back({333, 5, 3, base, range, 0});  // padded rows, odd width
+    }
+  for (int outliers : {1, 3, 40})
+    for (int ch = 1; ch <= 4; ++ch) cases.push_back({1021, 9, ch, 4000, 200, outliers});
+  for (Index w : {1, 2, 31, 32, 33, 1023, 1025}) cases.push_back({w, 3, 1, 777, 256, 0});
+  unsigned seed = 76;
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (const Case& c : cases) {
+        const Image<u16> img = narrow_image(c.w, c.h, c.ch, c.base, c.range, c.outliers, seed++);
+        std::vector<ImageView<const u16>> views = {img.cview()};
+        if (c.w > 2 && c.h > 2) views.push_back(img.cview().sub({1, 1, c.w - 2, c.h - 2}));
+        for (auto v : views) {
+          Image<u16> got(v.width(), v.height(), v.channels());
+          Image<u16> want(v.width(), v.height(), v.channels());
+          apply_lut(v, got.view(), tab);
+          apply_lut_reference<u16>(v, want.view(), tab);
+          EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
+              << v.width() << "x" << v.height() << "x" << v.channels() << " base " << c.base
+              << " range " << c.range << " outliers " << c.outliers;
+          Image<u16> in_place = img.clone();
+          apply_lut(in_place.cview(), in_place.view(), tab);
+          Image<u16> whole(img.width(), img.height(), img.channels());
+          apply_lut_reference<u16>(img.cview(), whole.view(), tab);
+          EXPECT_TRUE(same_pixels<u16>(in_place.cview(), whole.cview())) << "in place";
+        }
+      }
+    });
+  });
+}
