@@ -228,12 +228,10 @@ struct TexProgram {
     c = sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
     return true;
   }
-  // The same for a block's live quads at once: their texels filtered four quads at a time.
+  // The same for a block's live quads at once: their texels filtered four quads at a time,
+  // the coordinates read in place from the batch.
   void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
-    Vec2 st[QuadBatch<Varyings>::kMaxQuads][4];
-    for (int q = 0; q < b.count; ++q)
-      for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
-    sample_quads(*u.texture, u.sampler, b.count, st, b.colour);
+    sample_quads(*u.texture, u.sampler, b, &Varyings::st, b.colour);
   }
 };
 
@@ -430,7 +428,8 @@ int main(int argc, char** argv) {
     else if (a == "--ours-only")
       ours_only = true;  // for A/B runs of two builds of ours (e.g. under perf stat)
     else {
-      std::fprintf(stderr, "usage: pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]\n");
+      std::fprintf(
+          stderr, "usage: pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]\n");
       return 2;
     }
   }

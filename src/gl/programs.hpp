@@ -119,15 +119,12 @@ inline unsigned textured_quad(const pipeline::QuadContext<V>& ctx, const Uniform
 }
 
 // The same for a block's live quads (fragment_quads): their texels in one sample_quads, which
-// filters four quads at a time.
+// filters four quads at a time, reading st in place from the batch.
 template <TexMode kTex, class V, class Base>
 inline void textured_quads(pipeline::QuadBatch<V>& b, const Uniforms& u, Base&& base) {
   constexpr int kMax = pipeline::QuadBatch<V>::kMaxQuads;
-  Vec2 st[kMax][4];
-  for (int q = 0; q < b.count; ++q)
-    for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
   Vec4 t[kMax][4];
-  pipeline::sample_quads(*u.texture_image, u.sampler, b.count, st, t);
+  pipeline::sample_quads(*u.texture_image, u.sampler, b, &V::st, t);
   for (int q = 0; q < b.count; ++q)
     for (int k = 0; k < 4; ++k) b.colour[q][k] = tex_env<kTex>(base(b.quad[q][k]), t[q][k]);
 }

@@ -242,6 +242,35 @@ void WriteBlockRgba8(const float* colour, std::uint64_t mask, u8* dst, Index row
 #endif
 }
 
+void WriteBlockQuadsRgba8(const float* const* quad_colour, std::uint64_t mask, u8* dst,
+                          Index row_bytes, bool blend_src_alpha) {
+  // Pixel (x, y) is lane (x & 1) + 2 (y & 1) of slot (y / 2) · 4 + x / 2.
+#if HWY_TARGET == HWY_SCALAR
+  alignas(64) float colour[64 * 4];
+  for (int k = 0; k < 64; ++k) {
+    const int x = k % kBlockSize, y = k / kBlockSize;
+    std::memcpy(colour + 4 * k, quad_colour[(y / 2) * 4 + x / 2] + 4 * ((x & 1) + 2 * (y & 1)),
+                sizeof(float) * 4);
+  }
+  write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
+#else
+  write_rows(
+      [&](auto d, int y, int x) {
+        // A quad's row is its lanes 2 (y & 1) and 2 (y & 1) + 1: eight floats in a row.
+        const int slot = (y / 2) * 4 + x / 2;
+        const float* c = quad_colour[slot] + 8 * (y & 1) + 4 * (x & 1);
+        if constexpr (hn::MaxLanes(decltype(d)()) == 16) {
+          const hn::Half<decltype(d)> dh;
+          return hn::Combine(d, hn::LoadU(dh, quad_colour[slot + 1] + 8 * (y & 1)),
+                             hn::LoadU(dh, c));
+        } else {
+          return hn::LoadU(d, c);  // 8 lanes: the two pixels of one quad row; 4: one pixel
+        }
+      },
+      mask, dst, row_bytes, blend_src_alpha);
+#endif
+}
+
 void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
                                  const float* d1, const float* d2, u8* dst, Index row_bytes,
                                  bool blend_src_alpha) {
@@ -272,6 +301,7 @@ HWY_AFTER_NAMESPACE();
 namespace vc::pipeline::detail {
 HWY_EXPORT(RasteriseBlock);
 HWY_EXPORT(WriteBlockRgba8);
+HWY_EXPORT(WriteBlockQuadsRgba8);
 HWY_EXPORT(WriteBlockInterpolatedRgba8);
 
 void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, BlockFragments& out) {
@@ -280,6 +310,10 @@ void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, Block
 void write_block_rgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
                        bool blend_src_alpha) {
   HWY_DYNAMIC_DISPATCH(WriteBlockRgba8)(colour, mask, dst, row_bytes, blend_src_alpha);
+}
+void write_block_quads_rgba8(const float* const* quad_colour, std::uint64_t mask, u8* dst,
+                             Index row_bytes, bool blend_src_alpha) {
+  HWY_DYNAMIC_DISPATCH(WriteBlockQuadsRgba8)(quad_colour, mask, dst, row_bytes, blend_src_alpha);
 }
 void write_block_interpolated_rgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
                                     const float* d1, const float* d2, u8* dst, Index row_bytes,

@@ -32,13 +32,19 @@ int wrap_index(int i, int n, Wrap mode) {
   return 0;
 }
 
-float texture_lod(const Texture2D& texture, Vec2 d_dx, Vec2 d_dy) {
-  if (texture.empty()) return 0.f;
+namespace {
+// ρ² of texture_lod: max(|∂(u,v)/∂x|², |∂(u,v)/∂y|²) in texels of level 0 (texture not empty).
+float rho_squared(const Texture2D& texture, Vec2 d_dx, Vec2 d_dy) {
   const float w = float(texture.width()), h = float(texture.height());
   const float ax = d_dx.x * w, ay = d_dx.y * h, bx = d_dy.x * w, by = d_dy.y * h;
-  const float rho2 = std::max(ax * ax + ay * ay, bx * bx + by * by);
+  return std::max(ax * ax + ay * ay, bx * bx + by * by);
+}
+}  // namespace
+
+float texture_lod(const Texture2D& texture, Vec2 d_dx, Vec2 d_dy) {
+  if (texture.empty()) return 0.f;
   // log2(sqrt(r)) = 0.5 log2(r); log2(0) = -inf selects magnification.
-  return 0.5f * std::log2(rho2);
+  return 0.5f * std::log2(rho_squared(texture, d_dx, d_dy));
 }
 
 namespace {
@@ -116,7 +122,7 @@ struct LevelChoice {
   Filter filter = Filter::Nearest;
 };
 
-LevelChoice choose_levels(const Texture2D& t, const Sampler& s, float lod) {
+inline LevelChoice choose_levels(const Texture2D& t, const Sampler& s, float lod) {
   float lambda = lod + s.lod_bias;
   if (!(lambda == lambda)) lambda = 0.f;
   lambda = std::clamp(lambda, s.min_lod, s.max_lod);
@@ -159,11 +165,22 @@ void sample_quad(const Texture2D& t, const Sampler& s, const Vec2 (&st)[4], Vec4
 
 void sample_quads(const Texture2D& t, const Sampler& s, int count, const Vec2 (*st)[4],
                   Vec4 (*out)[4]) {
+  static_assert(sizeof(*st) == 8 * sizeof(float));
+  sample_quads_strided(t, s, count, reinterpret_cast<const float*>(st), 2, out);
+}
+
+void sample_quads_strided(const Texture2D& t, const Sampler& s, int count, const float* st,
+                          int stride, Vec4 (*out)[4]) {
   if (t.empty()) {
     for (int q = 0; q < count; ++q)
       for (Vec4& o : out[q]) o = {0.f, 0.f, 0.f, 1.f};
     return;
   }
+  // Fragment k of quad q.
+  auto st_of = [&](int q, int k) {
+    const float* p = st + std::ptrdiff_t(4 * q + k) * stride;
+    return Vec2{p[0], p[1]};
+  };
   // Without mipmaps and with one filter for both, λ selects nothing: skip computing it.
   const bool lod_free = s.mipmap == MipmapMode::None && s.min_filter == s.mag_filter;
   const bool rgba8 = t.format() == TextureFormat::RGBA8;
@@ -171,33 +188,52 @@ void sample_quads(const Texture2D& t, const Sampler& s, int count, const Vec2 (*
     return detail::Rgba8Level{t.texels8(level), int(t.width(level)), int(t.height(level))};
   };
   const LevelChoice fixed{0, -1, 0.f, s.min_filter};
-  auto choice_of = [&](const Vec2(&c)[4]) {
-    return lod_free ? fixed : choose_levels(t, s, texture_lod(t, c[1] - c[0], c[2] - c[0]));
+  auto choice_of = [&](int q) {
+    if (lod_free) return fixed;
+    const Vec2 s0 = st_of(q, 0);
+    return choose_levels(t, s, texture_lod(t, st_of(q, 1) - s0, st_of(q, 2) - s0));
   };
+  // What the kernel is told for a quad, built whole in a local and copied whole: storing the
+  // fields one by one and reading them back as wider loads stalls on store forwarding.
+  auto levels_of = [&](const LevelChoice& l) {
+    detail::QuadLevels ql{};
+    if (l.filter == Filter::Linear && rgba8) {
+      const detail::Rgba8Level l0 = rgba8_level(l.level0);
+      ql.level[0] = l0;
+      ql.level[1] = l.level1 < 0 ? l0 : rgba8_level(l.level1);
+      ql.frac = l.frac;
+      ql.count = l.level1 < 0 ? 1 : 2;
+    }
+    return ql;
+  };
+  const detail::QuadLevels fixed_levels = levels_of(fixed);
   for (int q0 = 0; q0 < count; q0 += detail::kMaxFilterQuads) {
     const int n = std::min(count - q0, detail::kMaxFilterQuads);
+    // RGBA8 bilinear quads go to the SIMD kernel; the others (count 0) are filtered below.
     detail::QuadLevels levels[detail::kMaxFilterQuads];  // each set below
-    for (int q = 0; q < n; ++q) {
-      const LevelChoice l = choice_of(st[q0 + q]);
-      // RGBA8 bilinear quads go to the SIMD kernel; the others (count 0) are filtered below.
-      detail::QuadLevels& ql = levels[q];
-      ql.count = 0;
-      if (l.filter == Filter::Linear && rgba8) {
-        ql.level[0] = rgba8_level(l.level0);
-        ql.level[1] = l.level1 < 0 ? ql.level[0] : rgba8_level(l.level1);
-        ql.frac = l.frac;
-        ql.count = l.level1 < 0 ? 1 : 2;
+    if (lod_free) {
+      for (int q = 0; q < n; ++q) levels[q] = fixed_levels;
+    } else {
+      // texture_lod and choose_levels of each quad, in three passes over the quads (derivatives,
+      // log2, level choice) so that they are independent loops the core overlaps, not one
+      // long chain per quad.
+      float lod[detail::kMaxFilterQuads];
+      for (int q = 0; q < n; ++q) {
+        const Vec2 s0 = st_of(q0 + q, 0);
+        lod[q] = rho_squared(t, st_of(q0 + q, 1) - s0, st_of(q0 + q, 2) - s0);
       }
+      for (int q = 0; q < n; ++q) lod[q] = 0.5f * std::log2(lod[q]);
+      for (int q = 0; q < n; ++q) levels[q] = levels_of(choose_levels(t, s, lod[q]));
     }
-    static_assert(sizeof(*st) == 8 * sizeof(float) && sizeof(*out) == 16 * sizeof(float));
+    static_assert(sizeof(*out) == 16 * sizeof(float));
     const std::uint32_t done = detail::bilinear_quads_rgba8(
         levels, n, s.wrap_s == Wrap::Repeat, s.wrap_t == Wrap::Repeat,
-        reinterpret_cast<const float*>(st + q0), reinterpret_cast<float*>(out + q0));
+        st + std::ptrdiff_t(4 * q0) * stride, reinterpret_cast<float*>(out + q0), stride);
     // The rest one fragment at a time (their level choice computed again: this is rare).
     for (int q = 0; q < n; ++q)
       if (!(done >> q & 1u)) {
-        const LevelChoice l = choice_of(st[q0 + q]);
-        for (int k = 0; k < 4; ++k) out[q0 + q][k] = filter_levels(t, s, l, st[q0 + q][k]);
+        const LevelChoice l = choice_of(q0 + q);
+        for (int k = 0; k < 4; ++k) out[q0 + q][k] = filter_levels(t, s, l, st_of(q0 + q, k));
       }
   }
 }

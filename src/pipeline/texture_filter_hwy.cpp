@@ -21,7 +21,7 @@ namespace vc::pipeline::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 #if HWY_TARGET == HWY_SCALAR
-std::uint32_t BilinearQuadsRgba8(const QuadLevels*, int, bool, bool, const float*, float*) {
+std::uint32_t BilinearQuadsRgba8(const QuadLevels*, int, bool, bool, const float*, float*, int) {
   return 0;  // one lane: the caller's per-fragment filter is the same work
 }
 #else
@@ -59,19 +59,27 @@ HWY_INLINE hn::Vec<D> per_fragment(D d, const hn::TFromD<D>* four, int first_lan
 // (wrapped_t).
 HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool repeat_s,
                                  bool repeat_t, const float* st, int32_t* first, float* a, float* b,
-                                 unsigned& wrapped_s, unsigned& wrapped_t) {
+                                 hn::Vec<DF>& a_lanes, hn::Vec<DF>& b_lanes, unsigned& wrapped_s,
+                                 unsigned& wrapped_t) {
   const DF d;
   const DI di;
   alignas(16) float wf[kGroup], hf[kGroup];
   alignas(16) int32_t wi[kGroup], hi[kGroup];
-  bool pow2 = true;
+  bool pow2 = true, same = true;
   for (int q = 0; q < kGroup; ++q) {
     wi[q] = lv[q]->width;
     hi[q] = lv[q]->height;
     wf[q] = float(wi[q]);
     hf[q] = float(hi[q]);
     pow2 = pow2 && (wi[q] & (wi[q] - 1)) == 0 && (hi[q] & (hi[q] - 1)) == 0;
+    same = same && wi[q] == wi[0] && hi[q] == hi[0];
   }
+  // The level sizes per lane. When the group's quads share a level (the usual case) they are
+  // broadcast from registers: reading the four just-stored values back as one vector would
+  // stall on store forwarding.
+  const auto sizes_of = [&](auto dd, const auto* four, int lane0) {
+    return same ? hn::Set(dd, four[0]) : per_fragment(dd, four, lane0);
+  };
   const auto half = hn::Set(d, 0.5f);
   const auto one = hn::Set(di, 1), minus1 = hn::Set(di, -1);
   unsigned inside_bits = 0;
@@ -79,9 +87,9 @@ HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool rep
     const int lane0 = c * kLanes;
     hn::Vec<DF> s, t;
     hn::LoadInterleaved2(d, st + 2 * lane0, s, t);
-    const auto uu = hn::Sub(hn::Mul(s, per_fragment(d, wf, lane0)), half);
-    const auto vv = hn::Sub(hn::Mul(t, per_fragment(d, hf, lane0)), half);
-    const auto w = per_fragment(di, wi, lane0), h = per_fragment(di, hi, lane0);
+    const auto uu = hn::Sub(hn::Mul(s, sizes_of(d, wf, lane0)), half);
+    const auto vv = hn::Sub(hn::Mul(t, sizes_of(d, hf, lane0)), half);
+    const auto w = sizes_of(di, wi, lane0), h = sizes_of(di, hi, lane0);
     auto i0 = floor_to_int(uu), j0 = floor_to_int(vv);
     // The Repeat wrap of the first texel: a mask for power-of-two sides, else lane by lane.
     if ((repeat_s || repeat_t) && pow2) {
@@ -116,8 +124,12 @@ HWY_INLINE unsigned group_coords(const Rgba8Level* const (&lv)[kGroup], bool rep
     if (repeat_t) wrapped_t |= bits_of(last_t);
     // j0 · w + i0 < 2^28 inside the level; outside, the value is not used.
     hn::Store(hn::Add(hn::Mul(j0, w), i0), di, first + lane0);
-    hn::Store(hn::Sub(uu, hn::Floor(uu)), d, a + lane0);
-    hn::Store(hn::Sub(vv, hn::Floor(vv)), d, b + lane0);
+    a_lanes = hn::Sub(uu, hn::Floor(uu));
+    b_lanes = hn::Sub(vv, hn::Floor(vv));
+    if constexpr (kChunks > 1) {
+      hn::Store(a_lanes, d, a + lane0);
+      hn::Store(b_lanes, d, b + lane0);
+    }
   }
   return inside_bits;
 }
@@ -137,8 +149,8 @@ HWY_INLINE hn::Vec<D> unorm8_lanes(D d, hn::Vec<D16> v, const u8* copy_at_c) {
 // with weights a4[k], b4[k] (inside the level, or wrapping to column (row) 0 where bit k of
 // wrap_s (wrap_t) is set), into r.
 HWY_INLINE void filter_quad(const Rgba8Level& level, const int32_t* first, const float* a4,
-                            const float* b4, unsigned wrap_s, unsigned wrap_t,
-                            hn::Vec<DF> (&r)[kChunks]) {
+                            const float* b4, hn::Vec<DF> a_lanes, hn::Vec<DF> b_lanes, int q,
+                            unsigned wrap_s, unsigned wrap_t, hn::Vec<DF> (&r)[kChunks]) {
   // Fragment k's footprint as four u32 texels [t00 t10 t01 t11], then a 4×4 transpose into
   // one vector per texel position, each the RGBA bytes of fragments 0–3.
   const D16 d16;
@@ -181,7 +193,22 @@ HWY_INLINE void filter_quad(const Rgba8Level& level, const int32_t* first, const
   const DF d;
   const auto one = hn::Set(d, 1.f), k255 = hn::Set(d, 1.f / 255.f);
   for (int c = 0; c < kChunks; ++c) {
-    const auto wa = per_fragment(d, a4, c * kLanes), wb = per_fragment(d, b4, c * kLanes);
+    hn::Vec<DF> wa, wb;
+    if constexpr (kChunks == 1) {
+      // The group's weights are in registers (a_lanes: lane 4q + k); quad q's spread over
+      // their fragments' channels by one permute each.
+      alignas(64) static constexpr int32_t kQuadFragment[kGroup][16] = {
+          {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3},
+          {4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7},
+          {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
+          {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
+      const auto idx = hn::SetTableIndices(d, kQuadFragment[q]);
+      wa = hn::TableLookupLanes(a_lanes, idx);
+      wb = hn::TableLookupLanes(b_lanes, idx);
+    } else {
+      wa = per_fragment(d, a4, c * kLanes);
+      wb = per_fragment(d, b4, c * kLanes);
+    }
     const auto oma = hn::Sub(one, wa), omb = hn::Sub(one, wb);
     // c · (1/255), as Texture2D::fetch expands a unorm8 channel.
     hn::Vec<DF> tx[4];
@@ -213,7 +240,7 @@ HWY_INLINE void store_fragments(D d, hn::Vec<D> v, float* out) {
 }
 
 std::uint32_t BilinearQuadsRgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
-                                 const float* st, float* out) {
+                                 const float* st, float* out, int st_stride) {
   const DF d;
   std::uint32_t done = 0;
   for (int g = 0; g < n; g += kGroup) {
@@ -235,29 +262,39 @@ std::uint32_t BilinearQuadsRgba8(const QuadLevels* quads, int n, bool repeat_s, 
       lv0[q] = &l.level[0];
       lv1[q] = &l.level[l.count == 2 ? 1 : 0];
     }
-    const float* gst = st + 8 * g;
+    // The group's (s, t) pairs, packed (read in place when they are, and the group is whole).
+    const float* gst = st + std::ptrdiff_t(4 * g) * st_stride;
     alignas(64) float padded[8 * kGroup] = {};
-    if (m < kGroup) {
+    if (st_stride != 2) {
+      for (int j = 0; j < 4 * m; ++j) {
+        padded[2 * j] = gst[std::ptrdiff_t(j) * st_stride];
+        padded[2 * j + 1] = gst[std::ptrdiff_t(j) * st_stride + 1];
+      }
+      gst = padded;
+    } else if (m < kGroup) {
       std::memcpy(padded, gst, sizeof(float) * 8 * std::size_t(m));
       gst = padded;
     }
     alignas(64) int32_t first0[16], first1[16];
     alignas(64) float a0[16], b0[16], a1[16], b1[16];
     unsigned ws0 = 0, wt0 = 0, ws1 = 0, wt1 = 0;
-    const unsigned in0 = group_coords(lv0, repeat_s, repeat_t, gst, first0, a0, b0, ws0, wt0);
+    hn::Vec<DF> av0, bv0, av1 = hn::Zero(d), bv1 = hn::Zero(d);
+    const unsigned in0 =
+        group_coords(lv0, repeat_s, repeat_t, gst, first0, a0, b0, av0, bv0, ws0, wt0);
     const unsigned in1 =
-        two ? group_coords(lv1, repeat_s, repeat_t, gst, first1, a1, b1, ws1, wt1) : 0xffffu;
+        two ? group_coords(lv1, repeat_s, repeat_t, gst, first1, a1, b1, av1, bv1, ws1, wt1)
+            : 0xffffu;
     for (int q = 0; q < m; ++q) {
       const QuadLevels& l = gq[q];
       if (l.count == 0 || (in0 >> 4 * q & 0xfu) != 0xfu) continue;
       if (l.count == 2 && (in1 >> 4 * q & 0xfu) != 0xfu) continue;
       hn::Vec<DF> r[kChunks];
-      filter_quad(l.level[0], first0 + 4 * q, a0 + 4 * q, b0 + 4 * q, ws0 >> 4 * q & 0xfu,
-                  wt0 >> 4 * q & 0xfu, r);
+      filter_quad(l.level[0], first0 + 4 * q, a0 + 4 * q, b0 + 4 * q, av0, bv0, q,
+                  ws0 >> 4 * q & 0xfu, wt0 >> 4 * q & 0xfu, r);
       if (l.count == 2) {
         hn::Vec<DF> r1[kChunks];
-        filter_quad(l.level[1], first1 + 4 * q, a1 + 4 * q, b1 + 4 * q, ws1 >> 4 * q & 0xfu,
-                    wt1 >> 4 * q & 0xfu, r1);
+        filter_quad(l.level[1], first1 + 4 * q, a1 + 4 * q, b1 + 4 * q, av1, bv1, q,
+                    ws1 >> 4 * q & 0xfu, wt1 >> 4 * q & 0xfu, r1);
         // a · (1 - frac) + b · frac, as sample_lod blends two levels.
         const auto f = hn::Set(d, l.frac), omf = hn::Set(d, 1.f - l.frac);
         for (int c = 0; c < kChunks; ++c) r[c] = hn::Add(hn::Mul(r[c], omf), hn::Mul(r1[c], f));
@@ -279,8 +316,8 @@ namespace vc::pipeline::detail {
 HWY_EXPORT(BilinearQuadsRgba8);
 
 std::uint32_t bilinear_quads_rgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
-                                   const float* st, float* out) {
-  return HWY_DYNAMIC_DISPATCH(BilinearQuadsRgba8)(quads, n, repeat_s, repeat_t, st, out);
+                                   const float* st, float* out, int st_stride) {
+  return HWY_DYNAMIC_DISPATCH(BilinearQuadsRgba8)(quads, n, repeat_s, repeat_t, st, out, st_stride);
 }
 }  // namespace vc::pipeline::detail
 #endif

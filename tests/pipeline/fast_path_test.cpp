@@ -99,6 +99,49 @@ struct TexBatchProgram : TexProgram<kDiscard> {
   }
 };
 
+// TexBatchProgram with the coordinates read in place from the batch (sample_quads of a
+// QuadBatch and a member: 6 floats a fragment, so the strided read).
+template <bool kDiscard>
+struct TexInPlaceBatchProgram : TexProgram<kDiscard> {
+  using Varyings = typename TexProgram<kDiscard>::Varyings;
+  using Uniforms = TexUniforms;
+  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
+    Vec4 t[QuadBatch<Varyings>::kMaxQuads][4];
+    sample_quads(*u.texture, u.sampler, b, &Varyings::st, t);
+    for (int q = 0; q < b.count; ++q)
+      for (int k = 0; k < 4; ++k) {
+        b.colour[q][k] = b.quad[q][k].colour * t[q][k];
+        if (kDiscard && t[q][k].x < 0.1f) b.kept[q] &= ~(1u << k);
+      }
+  }
+};
+
+// Texture only, with st the only varying (2 floats: the packed layout, as the bench's and an
+// application's simplest textured program), and its batch entry sampling in place into the
+// batch's colours.
+struct StProgram {
+  using Uniforms = TexUniforms;
+  struct Varyings {
+    Vec2 st;
+  };
+  static constexpr bool may_discard = false;
+  static constexpr bool writes_depth = false;
+  Vec4 vertex(const TexVertex& v, Varyings& out, const Uniforms&) const {
+    out.st = v.st;
+    return v.position;
+  }
+  bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
+                Vec4& colour) const {
+    colour = sample(*u.texture, u.sampler, in.st, ctx.dx(&Varyings::st), ctx.dy(&Varyings::st));
+    return true;
+  }
+};
+struct StBatchProgram : StProgram {
+  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
+    sample_quads(*u.texture, u.sampler, b, &Varyings::st, b.colour);
+  }
+};
+
 // Gouraud shading: the colour is the varying, unchanged; with kSays it tells the rasteriser so
 // (colour_varying), which then writes the blocks of larger triangles without fragment().
 template <bool kSays>
@@ -338,6 +381,15 @@ TEST(FastPath, BatchProgramSameBytesAsReference) {
   expect_same_bytes_as_reference<TexProgram<false>, TexBatchProgram<false>>(41);
   expect_same_bytes_as_reference<CoordProgram, CoordBatchProgram>(51);
   expect_discarding_same_bytes<TexBatchProgram<true>>(discarding_quad_cases(), 1);
+}
+
+// The batch entry that reads st in place (sample_quads of a QuadBatch): the same bytes as the
+// same program through fragment(), with st alone (packed) and beside a colour (strided).
+TEST(FastPath, InPlaceSamplingBatchProgramSameBytesAsReference) {
+  static_assert(detail::has_fragment_quads<StBatchProgram>());
+  expect_same_bytes_as_reference<StProgram, StBatchProgram>(61);
+  expect_same_bytes_as_reference<TexProgram<false>, TexInPlaceBatchProgram<false>>(71);
+  expect_discarding_same_bytes<TexInPlaceBatchProgram<true>>(discarding_quad_cases(), 1);
 }
 
 TEST(FastPath, ColourVaryingProgramSameBytesAsReference) {

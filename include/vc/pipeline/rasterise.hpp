@@ -24,6 +24,7 @@
 #include <cstring>
 
 #include "vc/pipeline/detail/frame.hpp"
+#include "vc/pipeline/detail/interpolate_block.hpp"
 #include "vc/pipeline/detail/rasterise_block.hpp"
 #include "vc/pipeline/fragment_ops.hpp"
 #include "vc/pipeline/framebuffer.hpp"
@@ -648,7 +649,7 @@ class TileRasteriser {
     alignas(64) float colours[64 * 4];
     std::uint64_t written = 0;
     if constexpr (kBatchProgram) {
-      shade_block_batch(t, vv, bx, by, f, mask, colours, written);
+      if (shade_block_batch(t, vv, bx, by, f, mask, colours, written)) return;
     } else {
       for (int qy = 0; qy < 4; ++qy)
         for (int qx = 0; qx < 4; ++qx) {
@@ -709,30 +710,34 @@ class TileRasteriser {
 
   // The live quads of a SIMD block through a batch program's fragment_quads() in one call,
   // then as simd_block's per-quad loop: late tests, and the colours into the block's array
-  // (or written now on the generic path).
-  void shade_block_batch(const TriangleSetup& t, const float* vv, int bx, int by,
+  // (or written now on the generic path, or the whole block written from the batch).
+  // Returns true when it wrote the block's colours itself.
+  bool shade_block_batch(const TriangleSetup& t, const float* vv, int bx, int by,
                          const BlockFragments& f, std::uint64_t mask, float* colours,
                          std::uint64_t& written) const {
     constexpr int kMax = QuadBatch<V>::kMaxQuads;
     QuadBatch<V> b;
     // The varyings are built as floats and become V objects by the copy (V is trivially
     // copyable), which spares zero-initialising 64 V.
-    alignas(64) unsigned char storage[kMax * 4 * sizeof(V)];
+    alignas(64) float storage[kMax * 4 * (N > 0 ? N : 1)];
     int n = 0;
+    unsigned slots = 0;  // bit qy · 4 + qx: the quad is live
     for (int qy = 0; qy < 4; ++qy)
       for (int qx = 0; qx < 4; ++qx) {
         const int base = qy * 16 + qx * 2;
         const unsigned qm = unsigned(mask >> base & 3u) | unsigned(mask >> (base + 8) & 3u) << 2;
         if (!qm) continue;
-        interpolate_block_quad(vv, f, base, storage + std::size_t(n) * 4 * sizeof(V));
+        slots |= 1u << (qy * 4 + qx);
         b.covered[n] = qm;
         b.base[n] = static_cast<unsigned char>(base);
         b.kept[n] = 0xfu;
         ++n;
       }
+    // All live quads' varyings in one SIMD pass (interpolate_quad's operations, lane-wise).
+    if constexpr (N > 0) interpolate_block_quads(vv, N, f, slots, storage);
     math::Vec4 colour[kMax][4];
-    for (auto& quad : colour)
-      for (math::Vec4& c : quad) c = {0.f, 0.f, 0.f, 1.f};
+    for (int q = 0; q < n; ++q)
+      for (math::Vec4& c : colour[q]) c = {0.f, 0.f, 0.f, 1.f};
     b.count = n;
     b.front_facing = t.front;
     b.quad = reinterpret_cast<const V(*)[4]>(storage);
@@ -744,14 +749,19 @@ class TileRasteriser {
     j_.program.fragment_quads(b, j_.uniforms);
     const bool batch_colour = j_.colour_path != ColourPath::Generic;
     const Index origin = Index(by) * t_.width + bx;
+    if (kEarlyZ && batch_colour) {
+      // As simd_block's quad programs, every covered lane survives: the block's coverage is
+      // written, straight from the batch's colours (slots without a quad read quad 0's).
+      const float* quad_colour[kMax];
+      for (const float*& c : quad_colour) c = &colour[0][0].x;
+      for (int q = 0; q < n; ++q)
+        quad_colour[(b.base[q] >> 4) * 4 + (b.base[q] & 7) / 2] = &colour[q][0].x;
+      write_block_quads_rgba8(quad_colour, mask, t_.c8[0] + origin * 4, t_.width * 4,
+                              j_.colour_path == ColourPath::Rgba8SrcAlpha);
+      return true;
+    }
     for (int q = 0; q < n; ++q) {
       const int base = b.base[q];
-      if (kEarlyZ && batch_colour) {
-        // As simd_block's quad programs: both rows of the quad go in whole.
-        std::memcpy(colours + 4 * base, &colour[q][0], sizeof(float) * 8);
-        std::memcpy(colours + 4 * (base + 8), &colour[q][2], sizeof(float) * 8);
-        continue;
-      }
       unsigned alive = P::may_discard ? b.kept[q] & b.covered[q] : b.covered[q];
       alive = late_tests(alive, bx + (base & 7), by + (base >> 3), f.z + base, kBlockSize);
       for (int k = 0; k < 4; ++k)
@@ -759,6 +769,7 @@ class TileRasteriser {
           keep_colour(base + (k & 1) + (k >> 1) * kBlockSize, colour[q][k], origin, colours,
                       written);
     }
+    return false;
   }
 
   template <class I>

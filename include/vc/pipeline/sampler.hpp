@@ -4,6 +4,7 @@
 // the screen-space derivatives of the texture coordinates, LOD bias and clamp.
 
 #include "vc/math/vec.hpp"
+#include "vc/pipeline/program.hpp"
 #include "vc/pipeline/texture.hpp"
 
 namespace vc::pipeline {
@@ -61,5 +62,23 @@ void sample_quad(const Texture2D& texture, const Sampler& sampler, const math::V
 // entry for programs that shade a whole block's quads in one call (fragment_quads).
 void sample_quads(const Texture2D& texture, const Sampler& sampler, int count,
                   const math::Vec2 (*st)[4], math::Vec4 (*out)[4]);
+
+// sample_quads with fragment k of quad q's coordinates (s, t) at st[(4q + k) · stride]
+// (stride >= 2 floats): the coordinates read where they lie, e.g. in a batch's varyings.
+void sample_quads_strided(const Texture2D& texture, const Sampler& sampler, int count,
+                          const float* st, int stride, math::Vec4 (*out)[4]);
+
+// sample_quads of a batch's quads at their varying `st`, read in place from the batch (no copy
+// into an array first): out[q][k] is exactly sample(texture, sampler, b.quad[q][k].*st, dx, dy)
+// with the quad's coarse derivatives dx = quad[q][1].*st - quad[q][0].*st, dy likewise with
+// lane 2. The entry for fragment_quads programs; out may be b.colour.
+template <class V>
+void sample_quads(const Texture2D& texture, const Sampler& sampler, const QuadBatch<V>& b,
+                  math::Vec2 V::*st, math::Vec4 (*out)[4]) {
+  static_assert(sizeof(V) % sizeof(float) == 0);
+  if (b.count <= 0) return;
+  sample_quads_strided(texture, sampler, b.count, &(b.quad[0][0].*st).x,
+                       int(sizeof(V) / sizeof(float)), out);
+}
 
 }  // namespace vc::pipeline

@@ -59,6 +59,13 @@ void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, Block
 void write_block_rgba8(const float* colour, std::uint64_t mask, u8* dst, Index row_bytes,
                        bool blend_src_alpha);
 
+// write_block_rgba8 of colours held per 2×2 quad, as a batch program leaves them: the quad
+// slot s (0 <= s < 16) with lane 0 at block pixel (2 (s % 4), 2 (s / 4)) has the colours of
+// its lanes k (as QuadContext) at quad_colour[s][4 k .. 4 k + 3]. A slot without a pixel in
+// `mask` may point at any 16 readable floats.
+void write_block_quads_rgba8(const float* const* quad_colour, std::uint64_t mask, u8* dst,
+                             Index row_bytes, bool blend_src_alpha);
+
 // write_block_rgba8 of colours interpolated over the block, for programs whose fragment colour
 // is a varying unchanged (Gouraud shading): channel c of pixel k is
 // v0[c] + f.p1[k] · d1[c] + f.p2[k] · d2[c], as the rasteriser interpolates a varying, with

@@ -38,14 +38,15 @@ struct QuadLevels {
 inline constexpr int kMaxFilterQuads = 16;
 
 // Filters the quads q < n (n <= kMaxFilterQuads) bilinearly at the normalised coordinates of
-// their four fragments, st[8q .. 8q + 7] = s0, t0, s1, t1, s2, t2, s3, t3 (lanes as
-// QuadContext): out[16q + 4k + c] is channel c of fragment k of quad q. Under Repeat
+// their four fragments, fragment k of quad q at st[(4q + k) · st_stride] (s, then t; lanes as
+// QuadContext; st_stride >= 2, 2 for packed pairs): out[16q + 4k + c] is channel c of
+// fragment k of quad q. Under Repeat
 // (repeat_s, repeat_t) the footprint's first texel is wrapped first, as the scalar filter does.
 // Returns the quads done (bit q); a quad is left alone when its count is 0, when some
 // fragment's footprint is not inside its level (the caller filters it one fragment at a time
 // then), and on targets without 4-lane vectors. Quads are filtered four at a time, so that
 // their independent chains overlap.
 std::uint32_t bilinear_quads_rgba8(const QuadLevels* quads, int n, bool repeat_s, bool repeat_t,
-                                   const float* st, float* out);
+                                   const float* st, float* out, int st_stride = 2);
 
 }  // namespace vc::pipeline::detail
