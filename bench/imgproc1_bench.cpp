@@ -6,7 +6,8 @@
 // partly stays in the last-level cache between runs, so those can pass 100 %; the
 // "copy" row of each size is the same bytes copied row by row, for comparison. Ours and
 // the peer are timed in alternation, call by call.
-//   imgproc1_bench [--runs N] [--filter SUBSTRING]
+//   imgproc1_bench [--runs N] [--only SUBSTRING[,SUBSTRING...]] [--warm-ms MS]
+// (--filter: the same as --only; --warm-ms 0: one untimed call per timed call, as before)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -40,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 int g_runs = 7;
+double g_warm_ms = 0.5;  // untimed calls of a side before each timed one, at least one
 
 double median_ms(const std::function<void()>& f) {
   f();  // warm-up
@@ -74,11 +76,17 @@ Image<u8> picture(Index w, Index h, int ch) {
 // it finds the caches and the thread pool as a loop of its own calls leaves them: right
 // after the other side's call, its threads (OpenCV's TBB arena shares oneTBB's workers
 // with ours) were still busy or asleep, which cost a 50 µs threshold at two threads 60 %.
+// One untimed call is not enough for the shortest threaded rows: on two cores oneTBB has
+// one worker, shared by both arenas, and it needs a fraction of a millisecond to leave the
+// other side's arena; so the untimed calls go on until g_warm_ms have passed (a 50 µs
+// call gets about ten, a call of 0.5 ms or more one), for both sides alike.
 std::pair<double, double> median_pair_ms(const std::function<void()>& ours,
                                          const std::function<void()>& theirs) {
   std::vector<double> a, b;
   const auto timed = [](const std::function<void()>& f) {
-    f();
+    const auto w0 = Clock::now();
+    do f();
+    while (std::chrono::duration<double, std::milli>(Clock::now() - w0).count() < g_warm_ms);
     const auto t0 = Clock::now();
     f();
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -111,6 +119,17 @@ cv::Mat cv_matrix(const math::Mat3d& m, int rows) {
   return out;
 }
 
+// Whether `name` contains one of the comma-separated substrings of `filter` (empty: all).
+bool matches(const std::string& filter, const std::string& name) {
+  if (filter.empty()) return true;
+  for (std::size_t b = 0; b <= filter.size();) {
+    const std::size_t e = std::min(filter.find(',', b), filter.size());
+    if (e > b && name.find(filter.substr(b, e - b)) != std::string::npos) return true;
+    b = e + 1;
+  }
+  return false;
+}
+
 struct Case {
   std::string name;
   std::function<void()> ours, theirs;
@@ -123,9 +142,14 @@ int main(int argc, char** argv) {
   std::string filter;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--runs") g_runs = std::max(1, std::atoi(argv[i + 1]));
-    if (std::string(argv[i]) == "--filter") filter = argv[i + 1];
+    if (std::string(argv[i]) == "--filter" || std::string(argv[i]) == "--only")
+      filter = argv[i + 1];
+    if (std::string(argv[i]) == "--warm-ms") g_warm_ms = std::max(0.0, std::atof(argv[i + 1]));
   }
-  std::printf("imgproc1 benchmark: median of %d runs, ours vs OpenCV %s\n", g_runs, CV_VERSION);
+  std::printf(
+      "imgproc1 benchmark: median of %d runs (each after %.2f ms of untimed calls), ours vs OpenCV "
+      "%s\n",
+      g_runs, g_warm_ms, CV_VERSION);
   const double copy_gbs = stream_copy();
   std::printf("%-34s %-10s %3s %10s %10s %7s %9s %6s\n", "op", "image", "thr", "ours_ms", "cv_ms",
               "ratio", "ours_GB/s", "%copy");
@@ -294,7 +318,7 @@ int main(int argc, char** argv) {
            [&] { cv::cvtColor(s, cvout, cv::COLOR_RGB2Lab); }});
     }
     for (const auto& c : cases) {
-      if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;
+      if (!matches(filter, c.name)) continue;
       for (int t : {1, 2}) {
         set_threads(t);
         cv::setNumThreads(t);
