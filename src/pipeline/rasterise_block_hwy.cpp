@@ -39,6 +39,8 @@ HWY_INLINE hn::Mask<D> depth_passes(D d, V z, V stored) {
     return hn::FirstN(d, hn::Lanes(d));
 }
 
+#if HWY_TARGET == HWY_SCALAR
+// One lane: a row at a time, a pixel per vector.
 template <CompareFunc F>
 void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   const hn::CappedTag<double, kBlockSize> dd;
@@ -101,6 +103,83 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   }
   out.mask = mask;
 }
+#else
+// Two double vectors of edge values make one float vector of pixels (16 on AVX-512: two block
+// rows; 8 on AVX2: a row; 4 on SSE4): the float half of the work goes a whole float vector at
+// a time. Edge values are exact integers in double, so forming them pixel group by pixel
+// group gives the row loop's values.
+template <CompareFunc F>
+void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
+  const hn::CappedTag<double, kBlockSize> dd;
+  const hn::Rebind<float, decltype(dd)> dh;
+  const hn::Twice<decltype(dh)> df;
+  const int ld = int(hn::Lanes(dd));  // pixels per double vector
+  const int np = 2 * ld;              // pixels per float vector
+  const unsigned group_bits = (1u << np) - 1u;
+  const auto inv_area = hn::Set(df, b.inv_area);
+  const auto z0 = hn::Set(df, b.z0), dz1 = hn::Set(df, b.dz1), dz2 = hn::Set(df, b.dz2);
+  const auto z_lo = hn::Set(df, b.z_lo), z_hi = hn::Set(df, b.z_hi);
+  const auto iw0 = hn::Set(df, b.iw[0]), iw1 = hn::Set(df, b.iw[1]), iw2 = hn::Set(df, b.iw[2]);
+  const auto b0 = hn::Set(dd, b.bias[0]), b1 = hn::Set(dd, b.bias[1]), b2 = hn::Set(dd, b.bias[2]);
+  // The drawable pixels as a block mask.
+  const unsigned cols = ((2u << b.x_hi) - 1u) & ~((1u << b.x_lo) - 1u);
+  std::uint64_t live = 0;
+  for (int y = b.y_lo; y <= b.y_hi; ++y) live |= std::uint64_t(cols) << (y * kBlockSize);
+  // E_i at the ld pixels from block pixel kk (within one row).
+  const auto edge = [&](int i, int kk) {
+    const double row = b.e[i] + double(kk / kBlockSize) * b.step_y[i];
+    return hn::Add(hn::Set(dd, row),
+                   hn::Mul(hn::Iota(dd, double(kk % kBlockSize)), hn::Set(dd, b.step_x[i])));
+  };
+  std::uint64_t mask = 0;
+  for (int k = 0; k < 64; k += np) {
+    const auto e0l = edge(0, k), e1l = edge(1, k), e2l = edge(2, k);
+    const auto e0h = edge(0, k + ld), e1h = edge(1, k + ld), e2h = edge(2, k + ld);
+    const auto in_l = hn::And(hn::Ge(e0l, b0), hn::And(hn::Ge(e1l, b1), hn::Ge(e2l, b2)));
+    const auto in_h = hn::And(hn::Ge(e0h, b0), hn::And(hn::Ge(e1h, b1), hn::Ge(e2h, b2)));
+    std::uint8_t lo_bits = 0, hi_bits = 0;
+    hn::StoreMaskBits(dd, in_l, &lo_bits);
+    hn::StoreMaskBits(dd, in_h, &hi_bits);
+    unsigned bits =
+        (unsigned(lo_bits) | unsigned(hi_bits) << ld) & unsigned(live >> k) & group_bits;
+
+    const auto l0 =
+        hn::Mul(hn::Combine(df, hn::DemoteTo(dh, e0h), hn::DemoteTo(dh, e0l)), inv_area);
+    const auto l1 =
+        hn::Mul(hn::Combine(df, hn::DemoteTo(dh, e1h), hn::DemoteTo(dh, e1l)), inv_area);
+    const auto l2 =
+        hn::Mul(hn::Combine(df, hn::DemoteTo(dh, e2h), hn::DemoteTo(dh, e2l)), inv_area);
+    const auto zr = hn::Add(hn::Add(z0, hn::Mul(l1, dz1)), hn::Mul(l2, dz2));
+    // std::clamp(zr, z_lo, z_hi): zr < lo ? lo : (hi < zr ? hi : zr).
+    const auto z =
+        hn::IfThenElse(hn::Lt(zr, z_lo), z_lo, hn::IfThenElse(hn::Lt(z_hi, zr), z_hi, zr));
+    const auto q0 = hn::Mul(l0, iw0), q1 = hn::Mul(l1, iw1), q2 = hn::Mul(l2, iw2);
+    const auto s = hn::Add(hn::Add(q0, q1), q2);
+    hn::Store(z, df, out.z + k);
+    hn::Store(s, df, out.iw + k);
+    hn::Store(hn::Div(q1, s), df, out.p1 + k);
+    hn::Store(hn::Div(q2, s), df, out.p2 + k);
+
+    if (dt.depth && bits) {
+      const int kh = k + ld;
+      float* dl = dt.depth + (k / kBlockSize) * dt.stride + k % kBlockSize;
+      float* dhp = dt.depth + (kh / kBlockSize) * dt.stride + kh % kBlockSize;
+      const auto stored = hn::Combine(df, hn::LoadU(dh, dhp), hn::LoadU(dh, dl));
+      std::uint8_t pass[2] = {0, 0};
+      hn::StoreMaskBits(df, depth_passes<F>(df, z, stored), pass);
+      bits &= unsigned(pass[0]) | unsigned(pass[1]) << 8;
+      if (dt.write && bits) {
+        const std::uint8_t write[2] = {std::uint8_t(bits), std::uint8_t(bits >> 8)};
+        const auto d = hn::IfThenElse(hn::LoadMaskBits(df, write), z, stored);
+        hn::StoreU(hn::LowerHalf(dh, d), dh, dl);
+        hn::StoreU(hn::UpperHalf(dh, d), dh, dhp);
+      }
+    }
+    mask |= std::uint64_t(bits) << k;
+  }
+  out.mask = mask;
+}
+#endif
 
 void RasteriseBlock(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   switch (dt.depth ? dt.func : CompareFunc::Always) {
@@ -271,6 +350,56 @@ void WriteBlockQuadsRgba8(const float* const* quad_colour, std::uint64_t mask, u
 #endif
 }
 
+#if HWY_TARGET != HWY_SCALAR
+// The replace (no blend) half of WriteBlockInterpolatedRgba8, one channel per vector: a vector
+// holds one channel of up to 16 pixels (two block rows), so no weight is spread over lanes;
+// the four channels' unorm8 values are then packed into each pixel's RGBA word (R in the low
+// byte: the bytes' order in memory).
+HWY_INLINE void write_interpolated_replace(const BlockFragments& f, std::uint64_t mask,
+                                           const float* v0, const float* d1, const float* d2,
+                                           u8* dst, Index row_bytes) {
+  const hn::CappedTag<float, 2 * kBlockSize> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const int n = int(hn::Lanes(df));  // pixels per vector: 16, 8 or 4
+  hn::Vec<decltype(df)> a[4], b[4], c[4];
+  for (int ch = 0; ch < 4; ++ch) {
+    a[ch] = hn::Set(df, v0[ch]);
+    b[ch] = hn::Set(df, d1[ch]);
+    c[ch] = hn::Set(df, d2[ch]);
+  }
+  // Pixels `bits` of the n at block pixel k (row k / 8), from rgba.
+  const auto store = [&](auto d, hn::Vec<decltype(d)> rgba, unsigned bits, int k) {
+    u8* p = dst + (k / kBlockSize) * row_bytes + (k % kBlockSize) * 4;
+    if (bits == (1u << hn::Lanes(d)) - 1u) {
+      hn::StoreU(rgba, d, reinterpret_cast<std::uint32_t*>(p));
+    } else if (bits) {
+      const std::uint8_t b8 = std::uint8_t(bits);
+      hn::BlendedStore(rgba, hn::LoadMaskBits(d, &b8), d, reinterpret_cast<std::uint32_t*>(p));
+    }
+  };
+  for (int k = 0; k < 64; k += n) {
+    const unsigned bits = unsigned(mask >> k) & ((1u << n) - 1u);
+    if (!bits) continue;
+    const auto p1 = hn::Load(df, f.p1 + k), p2 = hn::Load(df, f.p2 + k);
+    hn::Vec<decltype(du)> u[4];
+    for (int ch = 0; ch < 4; ++ch) {
+      // v0 + p1 d1 + p2 d2, as the rasteriser interpolates a varying.
+      const auto v = hn::Add(hn::Add(a[ch], hn::Mul(p1, b[ch])), hn::Mul(p2, c[ch]));
+      u[ch] = hn::BitCast(du, unorm8(df, v));  // in [0, 255]
+    }
+    const auto rgba = hn::Or(hn::Or(u[0], hn::ShiftLeft<8>(u[1])),
+                             hn::Or(hn::ShiftLeft<16>(u[2]), hn::ShiftLeft<24>(u[3])));
+    if constexpr (hn::MaxLanes(decltype(df)()) == 2 * kBlockSize) {
+      const hn::Half<decltype(du)> dh;  // a block row each
+      store(dh, hn::LowerHalf(dh, rgba), bits & 0xffu, k);
+      store(dh, hn::UpperHalf(dh, rgba), bits >> kBlockSize, k + kBlockSize);
+    } else {
+      store(du, rgba, bits, k);
+    }
+  }
+}
+#endif
+
 void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, const float* v0,
                                  const float* d1, const float* d2, u8* dst, Index row_bytes,
                                  bool blend_src_alpha) {
@@ -280,6 +409,7 @@ void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, co
     for (int c = 0; c < 4; ++c) colour[4 * k + c] = v0[c] + f.p1[k] * d1[c] + f.p2[k] * d2[c];
   write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
 #else
+  if (!blend_src_alpha) return write_interpolated_replace(f, mask, v0, d1, d2, dst, row_bytes);
   // v0 + p1 d1 + p2 d2 per channel, as the rasteriser interpolates a varying: the vertex values
   // repeat every four lanes, each pixel's weights are spread over its four.
   const hn::CappedTag<float, 4 * kBlockSize> df;
