@@ -174,8 +174,15 @@ int main(int argc, char** argv) {
     Image<u16> src16(sz.w, sz.h, sz.ch), dst16(sz.w, sz.h, sz.ch);
     for (Index y = 0; y < sz.h; ++y)
       for (Index x = 0; x < sz.w * sz.ch; ++x) src16.row(y)[x] = u16(src.row(y)[x] * 257 + x % 257);
+    // 8-bit values in a u16 image (a u8 picture widened, as a 16-bit pipeline holds it): every
+    // block of values lies within 256 of each other, the look-up's register path.
+    Image<u16> src16n(sz.w, sz.h, sz.ch);
+    for (Index y = 0; y < sz.h; ++y)
+      for (Index x = 0; x < sz.w * sz.ch; ++x) src16n.row(y)[x] = u16(src.row(y)[x]);
     const cv::Mat s16(int(sz.h), int(sz.w), CV_16UC(sz.ch), src16.data(),
                       std::size_t(src16.cview().stride_bytes()));
+    const cv::Mat s16n(int(sz.h), int(sz.w), CV_16UC(sz.ch), src16n.data(),
+                       std::size_t(src16n.cview().stride_bytes()));
     cv::Mat d16(int(sz.h), int(sz.w), CV_16UC(sz.ch), dst16.data(),
                 std::size_t(dst16.cview().stride_bytes()));
     std::vector<u16> table16(65536);
@@ -216,6 +223,9 @@ int main(int argc, char** argv) {
         {"lut u16 (peer: u16 copyTo)",
          [&] { apply_lut(src16.cview(), dst16.view(), std::span<const u16>(table16)); },
          [&] { s16.copyTo(d16); }, 2 * px_bytes},
+        {"lut u16 8-bit values (peer: copyTo)",
+         [&] { apply_lut(src16n.cview(), dst16.view(), std::span<const u16>(table16)); },
+         [&] { s16n.copyTo(d16); }, 2 * px_bytes},
         {"negate", [&] { negate<u8>(src.cview(), dst.view()); }, [&] { cv::bitwise_not(s, d); },
          px_bytes},
         {"contrast gain 1.5 bias -20", [&] { contrast<u8>(src.cview(), dst.view(), 1.5, -20); },

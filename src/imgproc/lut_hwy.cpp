@@ -11,7 +11,8 @@
 // The u16 look-up (65536 entries, 128 KiB: far too large for registers) is a scalar loop on
 // every target, in blocks of 1024 elements; on AVX-512 (AVX3, AVX3_DL) a block whose values
 // all lie within 256 of each other (measured first, exactly: its minimum and maximum) looks
-// them up in the 256 entries from its minimum on, held in eight registers, by vpermt2w.
+// them up in the 64, 128 or 256 entries from its minimum on, held in two, four or eight
+// registers, by one, two or four vpermt2w a vector.
 #ifndef HWY_WANT_AVX3_DL
 #define HWY_WANT_AVX3_DL
 #endif
@@ -160,10 +161,11 @@ HWY_INLINE void min_max_lanes(__m512i lo, __m512i hi, unsigned* mn, unsigned* mx
          0xFFFFu);
 }
 
-// Whether all n elements of s (n >= 1) lie within [lo, lo + 255]; then *lo is their minimum.
-// Gives up after the first vector when that one alone spans more (the usual case for data
-// that uses the whole range), so the test costs little where it fails.
-HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo) {
+// Whether all n elements of s (n >= 1) lie within 256 of each other; then *lo is their
+// minimum and *span their maximum minus it. Gives up after the first vector when that one
+// alone spans more (the usual case for data that uses the whole range), so the test costs
+// little where it fails.
+HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo, unsigned* span) {
   __m512i vmin = _mm512_set1_epi16(-1), vmax = _mm512_setzero_si512();
   unsigned mn = 0, mx = 0;
   for (Index i = 0; i < n; i += 32) {
@@ -178,45 +180,61 @@ HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo) {
   }
   min_max_lanes(vmin, vmax, &mn, &mx);
   *lo = mn;
+  *span = mx - mn;
   return mx - mn <= 255;
 }
 
-// tab[base + k], k in 0..255: eight registers of 32 entries.
-struct Table256x16 {
-  __m512i q[8];
-};
-
-// The entries of idx (each in 0..255): vpermt2w picks from a 64-entry pair of registers by
-// the low six bits; bits 6 and 7 choose among the four pairs.
-HWY_INLINE __m512i lookup16(const Table256x16& t, __m512i idx) {
-  const __m512i a = _mm512_permutex2var_epi16(t.q[0], idx, t.q[1]);
-  const __m512i b = _mm512_permutex2var_epi16(t.q[2], idx, t.q[3]);
-  const __m512i c = _mm512_permutex2var_epi16(t.q[4], idx, t.q[5]);
-  const __m512i e = _mm512_permutex2var_epi16(t.q[6], idx, t.q[7]);
-  const __mmask32 bit6 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(64));
-  const __mmask32 bit7 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(128));
-  return _mm512_mask_blend_epi16(bit7, _mm512_mask_blend_epi16(bit6, a, b),
-                                 _mm512_mask_blend_epi16(bit6, c, e));
+// The entries of idx (each below 64 · kPairs) in q[0 .. 2 · kPairs - 1], 32 entries a
+// register: vpermt2w picks from a pair of registers (64 entries) by the low six bits; bit 6
+// chooses between two pairs, bit 7 between two of those.
+template <int kPairs>
+HWY_INLINE __m512i lookup16(const __m512i* q, __m512i idx) {
+  const __m512i a = _mm512_permutex2var_epi16(q[0], idx, q[1]);
+  if constexpr (kPairs == 1) {
+    return a;
+  } else {
+    const __mmask32 bit6 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(64));
+    const __m512i ab = _mm512_mask_blend_epi16(bit6, a, _mm512_permutex2var_epi16(q[2], idx, q[3]));
+    if constexpr (kPairs == 2) {
+      return ab;
+    } else {
+      const __m512i c = _mm512_permutex2var_epi16(q[4], idx, q[5]);
+      const __m512i e = _mm512_permutex2var_epi16(q[6], idx, q[7]);
+      const __mmask32 bit7 = _mm512_test_epi16_mask(idx, _mm512_set1_epi16(128));
+      return _mm512_mask_blend_epi16(bit7, ab, _mm512_mask_blend_epi16(bit6, c, e));
+    }
+  }
 }
 
-// One block: the register look-up when its values are narrow, else the scalar loop. Each
-// vector is loaded before it is stored (s may be d).
-HWY_INLINE void LutU16Block(const u16* s, u16* d, Index n, const u16* tab) {
-  unsigned lo = 0;
-  if (!narrow_range(s, n, &lo)) return LutU16Scalar(s, d, n, tab);
-  // 256 entries from `base` on, within the table; they cover [lo, lo + 255] ∩ 0..65535.
-  const unsigned base = std::min(lo, 65536u - 256u);
-  Table256x16 t;
-  for (int k = 0; k < 8; ++k) t.q[k] = _mm512_loadu_si512(tab + base + 32 * k);
+// d[i] = tab[s[i]] for a block whose values all lie in [lo, lo + 64 · kPairs): the
+// 64 · kPairs entries from `base` on (within the table; they cover that range ∩ 0..65535)
+// held in registers. Each vector is loaded before it is stored (s may be d).
+template <int kPairs>
+HWY_INLINE void LutU16Registers(const u16* s, u16* d, Index n, const u16* tab, unsigned lo) {
+  constexpr unsigned kEntries = 64 * kPairs;
+  const unsigned base = std::min(lo, 65536u - kEntries);
+  __m512i q[2 * kPairs];
+  for (int k = 0; k < 2 * kPairs; ++k) q[k] = _mm512_loadu_si512(tab + base + 32 * k);
   const __m512i vbase = _mm512_set1_epi16(short(base));
   Index i = 0;
   for (; i + 32 <= n; i += 32)
-    _mm512_storeu_si512(d + i, lookup16(t, _mm512_sub_epi16(_mm512_loadu_si512(s + i), vbase)));
+    _mm512_storeu_si512(d + i,
+                        lookup16<kPairs>(q, _mm512_sub_epi16(_mm512_loadu_si512(s + i), vbase)));
   if (i < n) {
     const __mmask32 m = first_n16(n - i);
     const __m512i idx = _mm512_sub_epi16(_mm512_maskz_loadu_epi16(m, s + i), vbase);
-    _mm512_mask_storeu_epi16(d + i, m, lookup16(t, idx));
+    _mm512_mask_storeu_epi16(d + i, m, lookup16<kPairs>(q, idx));
   }
+}
+
+// One block: the register look-up with as few registers as its values' spread allows, else
+// the scalar loop.
+HWY_INLINE void LutU16Block(const u16* s, u16* d, Index n, const u16* tab) {
+  unsigned lo = 0, span = 0;
+  if (!narrow_range(s, n, &lo, &span)) return LutU16Scalar(s, d, n, tab);
+  if (span < 64) return LutU16Registers<1>(s, d, n, tab, lo);
+  if (span < 128) return LutU16Registers<2>(s, d, n, tab, lo);
+  LutU16Registers<4>(s, d, n, tab, lo);
 }
 
 #else

@@ -255,12 +255,12 @@ Image<u16> narrow_image(Index w, Index h, int ch, unsigned base, unsigned range,
 }  // namespace imgproc_test::lut_simd_test
 
 // The u16 look-up's register path (AVX-512: a block of values within 256 of each other is
-// looked up by vpermt2w in the 256 entries from its minimum on) held to the reference on
-// every target: ranges of 1..257 values (256 is the widest the registers hold, 257 must
-// fall back), bases at 0, mid-range and at the top of the table (where the 256 entries
-// start below the block's minimum), blocks made wide by one outlier, contiguous images
-// (blocks across rows), odd widths and strided sub-views, 1–4 channels, in place, at 1 and
-// 2 threads.
+// looked up by vpermt2w in the 64, 128 or 256 entries from its minimum on) held to the
+// reference on every target: ranges of 1..257 values (each side of 64, 128 and 256, the
+// widths of the three register tables; 257 must fall back), bases at 0, mid-range and at
+// the top of the table (where the entries start below the block's minimum), blocks made wide by one
+// outlier, contiguous images (blocks across rows), odd widths and strided sub-views, 1–4 channels,
+// in place, at 1 and 2 threads.
 TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
   using imgproc_test::lut_simd_test::narrow_image;
   std::mt19937 rng(75);
@@ -275,7 +275,7 @@ TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
   };
   std::vector<Case> cases;
   for (unsigned base : {0u, 1000u, 65279u, 65300u, 65535u - 255u, 65535u})
-    for (unsigned range : {1u, 2u, 63u, 64u, 65u, 128u, 255u, 256u, 257u}) {
+    for (unsigned range : {1u, 2u, 63u, 64u, 65u, 128u, 129u, 255u, 256u, 257u}) {
       cases.push_back({512, 6, 1, base, range, 0});  // contiguous: blocks span rows
       cases.push_back({333, 5, 3, base, range, 0});  // padded rows, odd width
     }
