@@ -209,8 +209,10 @@ template <class D, class V>
 HWY_INLINE auto unorm8(D d, V c) {
   const hn::Rebind<std::int32_t, D> di;
   const auto zero = hn::Zero(d), one = hn::Set(d, 1.f);
-  const auto x = hn::IfThenElse(hn::Gt(c, zero), c, zero);
-  const auto y = hn::IfThenElse(hn::Lt(x, one), x, one);
+  // x86's max(a, b) is a > b ? a : b and min(a, b) a < b ? a : b, NaN or not (the second operand
+  // when either is NaN): exactly the two conditionals, in one instruction each.
+  const auto x = hn::Max(c, zero);  // c > 0 ? c : 0
+  const auto y = hn::Min(x, one);   // x < 1 ? x : 1
   return hn::ConvertTo(di, hn::Add(hn::Mul(y, hn::Set(d, 255.f)), hn::Set(d, 0.5f)));
 }
 
