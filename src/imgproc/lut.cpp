@@ -36,7 +36,8 @@ void lut_fast(ImageView<const u16> src, ImageView<u16> dst, std::span<const u16>
   if (table.size() == kEntries<u16>) {
     // One table for every channel: the shared row driver (one long row when contiguous). Its
     // large-destination flag turns on the source prefetch; the stores stay ordinary
-    // (streaming them out of a buffer measured no faster).
+    // (streaming them out of an L1 buffer measured 1.3–1.45× slower at 4096²: ordinary
+    // stores leave part of the destination in the last-level cache between calls).
     detail::for_each_span_streamed<u16>(src, dst,
                                         [tab](const u16* s, u16* d, Index len, bool large) {
                                           detail::lut_u16_row(s, d, len, tab, large);
