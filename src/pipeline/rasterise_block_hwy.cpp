@@ -238,22 +238,6 @@ inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8
 }
 
 #if HWY_TARGET != HWY_SCALAR
-// w[i] in lanes 4i .. 4i + 3 (a value per pixel, spread over its channels), reading only the
-// pixels the vector holds.
-template <class D>
-HWY_INLINE hn::Vec<D> per_pixel(D d, const float* w) {
-  if constexpr (hn::MaxLanes(D()) == 16) {
-    alignas(64) static constexpr std::int32_t kPixelOf[16] = {0, 0, 0, 0, 1, 1, 1, 1,
-                                                              2, 2, 2, 2, 3, 3, 3, 3};
-    return hn::TableLookupLanes(hn::LoadDup128(d, w), hn::SetTableIndices(d, kPixelOf));
-  } else if constexpr (hn::MaxLanes(D()) == 8) {
-    const hn::Half<D> dh;
-    return hn::Combine(d, hn::Set(dh, w[1]), hn::Set(dh, w[0]));
-  } else {
-    return hn::Set(d, w[0]);
-  }
-}
-
 // The block's colours, a vector of whole pixels (four float lanes each) at a time, to RGBA8:
 // colour_at(y, x) gives the vector of pixels x .. x + px - 1 of row y.
 template <class ColourAt>
@@ -353,15 +337,21 @@ void WriteBlockQuadsRgba8(const float* const* quad_colour, std::uint64_t mask, u
 }
 
 #if HWY_TARGET != HWY_SCALAR
-// The replace (no blend) half of WriteBlockInterpolatedRgba8, one channel per vector: a vector
-// holds one channel of up to 16 pixels (two block rows), so no weight is spread over lanes;
-// the four channels' unorm8 values are then packed into each pixel's RGBA word (R in the low
-// byte: the bytes' order in memory).
-HWY_INLINE void write_interpolated_replace(const BlockFragments& f, std::uint64_t mask,
-                                           const float* v0, const float* d1, const float* d2,
-                                           u8* dst, Index row_bytes) {
+// WriteBlockInterpolatedRgba8 one channel per vector: a vector holds one channel of up to 16
+// pixels (two block rows), so no weight or alpha is spread over lanes; the four channels'
+// unorm8 values are then packed into each pixel's RGBA word (R in the low byte: the bytes'
+// order in memory). With kBlend the stored words are unpacked the same way and blended as
+// write_rows does (SrcAlpha, OneMinusSrcAlpha, Add).
+template <bool kBlend>
+HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, const float* v0,
+                                   const float* d1, const float* d2, u8* dst, Index row_bytes) {
   const hn::CappedTag<float, 2 * kBlockSize> df;
   const hn::RebindToUnsigned<decltype(df)> du;
+  const hn::RebindToSigned<decltype(df)> di;
+  const hn::Half<decltype(du)> duh;
+  const hn::Half<decltype(di)> dih;
+  const hn::Rebind<double, decltype(dih)> dd;
+  const hn::Rebind<float, decltype(dd)> dfh;
   const int n = int(hn::Lanes(df));  // pixels per vector: 16, 8 or 4
   hn::Vec<decltype(df)> a[4], b[4], c[4];
   for (int ch = 0; ch < 4; ++ch) {
@@ -369,32 +359,61 @@ HWY_INLINE void write_interpolated_replace(const BlockFragments& f, std::uint64_
     b[ch] = hn::Set(df, d1[ch]);
     c[ch] = hn::Set(df, d2[ch]);
   }
-  // Pixels `bits` of the n at block pixel k (row k / 8), from rgba.
+  const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
+  const auto low_byte = hn::Set(du, 0xffu);
+  const auto inv255 = hn::Set(dd, 1.0 / 255.0);
+  // The words of the n pixels at block pixel k (two rows when n is 16).
+  const auto row_at = [&](int k) {
+    return reinterpret_cast<std::uint32_t*>(dst + (k / kBlockSize) * row_bytes +
+                                            (k % kBlockSize) * 4);
+  };
+  const auto load_words = [&](int k) {
+    if constexpr (hn::MaxLanes(decltype(df)()) == 2 * kBlockSize)
+      return hn::Combine(du, hn::LoadU(duh, row_at(k + kBlockSize)), hn::LoadU(duh, row_at(k)));
+    else
+      return hn::LoadU(du, row_at(k));
+  };
+  // Pixels `bits` of those at block pixel k, from rgba.
   const auto store = [&](auto d, hn::Vec<decltype(d)> rgba, unsigned bits, int k) {
-    u8* p = dst + (k / kBlockSize) * row_bytes + (k % kBlockSize) * 4;
     if (bits == (1u << hn::Lanes(d)) - 1u) {
-      hn::StoreU(rgba, d, reinterpret_cast<std::uint32_t*>(p));
+      hn::StoreU(rgba, d, row_at(k));
     } else if (bits) {
       const std::uint8_t b8 = std::uint8_t(bits);
-      hn::BlendedStore(rgba, hn::LoadMaskBits(d, &b8), d, reinterpret_cast<std::uint32_t*>(p));
+      hn::BlendedStore(rgba, hn::LoadMaskBits(d, &b8), d, row_at(k));
     }
   };
   for (int k = 0; k < 64; k += n) {
     const unsigned bits = unsigned(mask >> k) & ((1u << n) - 1u);
     if (!bits) continue;
     const auto p1 = hn::Load(df, f.p1 + k), p2 = hn::Load(df, f.p2 + k);
-    hn::Vec<decltype(du)> u[4];
-    for (int ch = 0; ch < 4; ++ch) {
-      // v0 + p1 d1 + p2 d2, as the rasteriser interpolates a varying.
-      const auto v = hn::Add(hn::Add(a[ch], hn::Mul(p1, b[ch])), hn::Mul(p2, c[ch]));
-      u[ch] = hn::BitCast(du, unorm8(df, v));  // in [0, 255]
+    hn::Vec<decltype(df)> v[4];
+    for (int ch = 0; ch < 4; ++ch)  // v0 + p1 d1 + p2 d2, as the rasteriser interpolates
+      v[ch] = hn::Add(hn::Add(a[ch], hn::Mul(p1, b[ch])), hn::Mul(p2, c[ch]));
+    if constexpr (kBlend) {
+      // math::clamp(v, 0, 1) = min(max(v, 0), 1), max(p, q) = p < q ? q : p, min(p, q) =
+      // q < p ? q : p: x86's max(0, v) and min(1, m) (the second operand when either is NaN).
+      hn::Vec<decltype(df)> src[4];
+      for (int ch = 0; ch < 4; ++ch) src[ch] = hn::Min(one, hn::Max(zero, v[ch]));
+      const auto fs = src[3], fd = hn::Sub(one, fs);
+      const auto words = load_words(k);
+      for (int ch = 0; ch < 4; ++ch) {
+        // The stored byte c as float(c · (1/255.0)), as write_rows reads it.
+        const auto bytes = hn::BitCast(di, hn::And(hn::ShiftRightSame(words, 8 * ch), low_byte));
+        const auto lo =
+            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::LowerHalf(dih, bytes)), inv255));
+        const auto hi =
+            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::UpperHalf(dih, bytes)), inv255));
+        const auto stored = hn::Combine(df, hi, lo);
+        v[ch] = hn::Add(hn::Mul(src[ch], fs), hn::Mul(stored, fd));
+      }
     }
+    hn::Vec<decltype(du)> u[4];
+    for (int ch = 0; ch < 4; ++ch) u[ch] = hn::BitCast(du, unorm8(df, v[ch]));  // in [0, 255]
     const auto rgba = hn::Or(hn::Or(u[0], hn::ShiftLeft<8>(u[1])),
                              hn::Or(hn::ShiftLeft<16>(u[2]), hn::ShiftLeft<24>(u[3])));
     if constexpr (hn::MaxLanes(decltype(df)()) == 2 * kBlockSize) {
-      const hn::Half<decltype(du)> dh;  // a block row each
-      store(dh, hn::LowerHalf(dh, rgba), bits & 0xffu, k);
-      store(dh, hn::UpperHalf(dh, rgba), bits >> kBlockSize, k + kBlockSize);
+      store(duh, hn::LowerHalf(duh, rgba), bits & 0xffu, k);  // a block row each
+      store(duh, hn::UpperHalf(duh, rgba), bits >> kBlockSize, k + kBlockSize);
     } else {
       store(du, rgba, bits, k);
     }
@@ -411,18 +430,10 @@ void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, co
     for (int c = 0; c < 4; ++c) colour[4 * k + c] = v0[c] + f.p1[k] * d1[c] + f.p2[k] * d2[c];
   write_block_rgba8_scalar(colour, mask, dst, row_bytes, blend_src_alpha);
 #else
-  if (!blend_src_alpha) return write_interpolated_replace(f, mask, v0, d1, d2, dst, row_bytes);
-  // v0 + p1 d1 + p2 d2 per channel, as the rasteriser interpolates a varying: the vertex values
-  // repeat every four lanes, each pixel's weights are spread over its four.
-  const hn::CappedTag<float, 4 * kBlockSize> df;
-  const auto a = hn::LoadDup128(df, v0), b = hn::LoadDup128(df, d1), c = hn::LoadDup128(df, d2);
-  write_rows(
-      [&](auto d, int y, int x) {
-        const int k = y * kBlockSize + x;
-        const auto p1 = per_pixel(d, f.p1 + k), p2 = per_pixel(d, f.p2 + k);
-        return hn::Add(hn::Add(a, hn::Mul(p1, b)), hn::Mul(p2, c));
-      },
-      mask, dst, row_bytes, blend_src_alpha);
+  if (blend_src_alpha)
+    write_interpolated<true>(f, mask, v0, d1, d2, dst, row_bytes);
+  else
+    write_interpolated<false>(f, mask, v0, d1, d2, dst, row_bytes);
 #endif
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -116,6 +117,37 @@ TEST(BlockWrite, InterpolatedReplaceMatchesScalarUnorm8) {
       std::vector<u8> got = pattern();
       vc::pipeline::detail::write_block_interpolated_rgba8(f, mask, v0, d1, d2, got.data(),
                                                            kRowBytes, false);
+      EXPECT_EQ(got, expected(mask, want));
+    }
+  });
+}
+
+TEST(BlockWrite, InterpolatedBlendMatchesScalarBlend) {
+  // As above, blended over the stored pattern with SrcAlpha, OneMinusSrcAlpha, Add as
+  // rasterise.hpp's write_colour_fast: the source clamped to [0, 1] (NaN stays NaN there, and
+  // unorm8 makes it 0), the stored byte as c / 255.
+  const std::vector<float> v = specials();
+  BlockFragments f;
+  for (int k = 0; k < 64; ++k) {
+    f.p1[k] = v[std::size_t(k * 5 % 256)];
+    f.p2[k] = v[std::size_t(k * 7 % 256)];
+  }
+  const float v0[4] = {0.f, 0.25f, -0.f, 0.5f}, d1[4] = {1.f, -1.f, 0.5f, 0.5f},
+              d2[4] = {0.f, 0.5f, 0.75f, 0.f};
+  const std::vector<u8> before = pattern();
+  const auto want = [&](int k, int c) {
+    const auto clamp01 = [](float x) { return std::min(std::max(x, 0.f), 1.f); };
+    const auto src = [&](int ch) { return clamp01(v0[ch] + f.p1[k] * d1[ch] + f.p2[k] * d2[ch]); };
+    const float fs = src(3);
+    const float stored = float(before[std::size_t((k / 8) * kRowBytes + (k % 8) * 4 + c)]) / 255.f;
+    return unorm8_branchless(src(c) * fs + stored * (1.f - fs));
+  };
+  vc::test::for_each_target([&] {
+    for (const std::uint64_t mask : kMasks) {
+      SCOPED_TRACE(testing::Message() << "mask " << std::hex << mask);
+      std::vector<u8> got = before;
+      vc::pipeline::detail::write_block_interpolated_rgba8(f, mask, v0, d1, d2, got.data(),
+                                                           kRowBytes, true);
       EXPECT_EQ(got, expected(mask, want));
     }
   });
