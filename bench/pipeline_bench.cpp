@@ -5,6 +5,7 @@
 // (llvmpipe's single-threaded mode) against our 1 thread, LP_NUM_THREADS=2 against our 2.
 //
 //   pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]
+//   (--scene NAME: the scenes whose name starts with NAME, e.g. "textured" for both textured ones)
 //
 // Each figure is the median over N frames (default 5) after one warm-up frame. A Mesa frame
 // is glClear + draw + glFinish (which includes OSMesa's copy of the colour buffer); ours is
@@ -445,17 +446,19 @@ int main(int argc, char** argv) {
   // The scenes' names, without building them here (see mesa_in_child).
   const std::vector<std::string> names = {"triangles",         "small triangles",    "fill",
                                           "textured bilinear", "textured trilinear", "blend"};
+  // --scene NAME selects the scenes whose name starts with NAME ("textured": both).
+  const auto selected = [&](const std::string& name) { return name.rfind(only, 0) == 0; };
   // Mesa first (see mesa_in_child): llvmpipe at 1 and 2 threads, softpipe at 1, per scene.
   std::vector<std::array<double, 3>> mesa(scenes.size(), {0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    if ((!only.empty() && names[i] != only) || ours_only) continue;
+    if (!selected(names[i]) || ours_only) continue;
     mesa[i][0] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "0");
     mesa[i][1] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "2");
     if (softpipe)
       mesa[i][2] = mesa_in_child(scenes[i], tex, std::max(1, frames / 2), "softpipe", "0");
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    if (!only.empty() && names[i] != only) continue;
+    if (!selected(names[i])) continue;
     const Scene s = scenes[i]();
     for (int t : {1, 2}) {
       const double ours = run_ours(s, tex, t, frames);
