@@ -41,7 +41,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 int g_runs = 7;
-double g_warm_ms = 0.5;  // untimed calls of a side before each timed one, at least one
+double g_warm_ms = 0.5;  // untimed calls of a side before each timed one at 2+ threads
 
 double median_ms(const std::function<void()>& f) {
   f();  // warm-up
@@ -79,14 +79,17 @@ Image<u8> picture(Index w, Index h, int ch) {
 // One untimed call is not enough for the shortest threaded rows: on two cores oneTBB has
 // one worker, shared by both arenas, and it needs a fraction of a millisecond to leave the
 // other side's arena; so the untimed calls go on until g_warm_ms have passed (a 50 µs
-// call gets about ten, a call of 0.5 ms or more one), for both sides alike.
+// call gets about ten, a call of 0.5 ms or more one), for both sides alike, at two threads
+// or more. One thread has no worker to wait for and keeps the one untimed call (more of them
+// made OpenCV's one-thread threshold bimodal, 0.05 or 0.08–0.10 ms at 1080p).
 std::pair<double, double> median_pair_ms(const std::function<void()>& ours,
                                          const std::function<void()>& theirs) {
   std::vector<double> a, b;
-  const auto timed = [](const std::function<void()>& f) {
+  const double warm_ms = threads() > 1 ? g_warm_ms : 0.0;
+  const auto timed = [warm_ms](const std::function<void()>& f) {
     const auto w0 = Clock::now();
     do f();
-    while (std::chrono::duration<double, std::milli>(Clock::now() - w0).count() < g_warm_ms);
+    while (std::chrono::duration<double, std::milli>(Clock::now() - w0).count() < warm_ms);
     const auto t0 = Clock::now();
     f();
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -147,7 +150,8 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--warm-ms") g_warm_ms = std::max(0.0, std::atof(argv[i + 1]));
   }
   std::printf(
-      "imgproc1 benchmark: median of %d runs (each after %.2f ms of untimed calls), ours vs OpenCV "
+      "imgproc1 benchmark: median of %d runs (each after %.2f ms of untimed calls at 2+ threads), "
+      "ours vs OpenCV "
       "%s\n",
       g_runs, g_warm_ms, CV_VERSION);
   const double copy_gbs = stream_copy();
