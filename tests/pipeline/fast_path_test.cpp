@@ -80,17 +80,23 @@ struct TexQuadProgram : TexProgram<kDiscard> {
 
 // The same program shading a block's live quads in one call (fragment_quads, sample_quads),
 // using the batch's positions and depths too: the fast rasteriser calls it, the reference
-// calls fragment() per lane.
-template <bool kDiscard>
+// calls fragment() per lane. With kInPlace the coordinates are read in place from the batch
+// (sample_quads of a QuadBatch and a member: 6 floats a fragment, so the strided read), else
+// copied into an array first.
+template <bool kDiscard, bool kInPlace = false>
 struct TexBatchProgram : TexProgram<kDiscard> {
   using Varyings = typename TexProgram<kDiscard>::Varyings;
   using Uniforms = TexUniforms;
   void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
-    Vec2 st[QuadBatch<Varyings>::kMaxQuads][4];
-    for (int q = 0; q < b.count; ++q)
-      for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
     Vec4 t[QuadBatch<Varyings>::kMaxQuads][4];
-    sample_quads(*u.texture, u.sampler, b.count, st, t);
+    if constexpr (kInPlace) {
+      sample_quads(*u.texture, u.sampler, b, &Varyings::st, t);
+    } else {
+      Vec2 st[QuadBatch<Varyings>::kMaxQuads][4];
+      for (int q = 0; q < b.count; ++q)
+        for (int k = 0; k < 4; ++k) st[q][k] = b.quad[q][k].st;
+      sample_quads(*u.texture, u.sampler, b.count, st, t);
+    }
     for (int q = 0; q < b.count; ++q)
       for (int k = 0; k < 4; ++k) {
         b.colour[q][k] = b.quad[q][k].colour * t[q][k];
@@ -98,23 +104,8 @@ struct TexBatchProgram : TexProgram<kDiscard> {
       }
   }
 };
-
-// TexBatchProgram with the coordinates read in place from the batch (sample_quads of a
-// QuadBatch and a member: 6 floats a fragment, so the strided read).
 template <bool kDiscard>
-struct TexInPlaceBatchProgram : TexProgram<kDiscard> {
-  using Varyings = typename TexProgram<kDiscard>::Varyings;
-  using Uniforms = TexUniforms;
-  void fragment_quads(QuadBatch<Varyings>& b, const Uniforms& u) const {
-    Vec4 t[QuadBatch<Varyings>::kMaxQuads][4];
-    sample_quads(*u.texture, u.sampler, b, &Varyings::st, t);
-    for (int q = 0; q < b.count; ++q)
-      for (int k = 0; k < 4; ++k) {
-        b.colour[q][k] = b.quad[q][k].colour * t[q][k];
-        if (kDiscard && t[q][k].x < 0.1f) b.kept[q] &= ~(1u << k);
-      }
-  }
-};
+using TexInPlaceBatchProgram = TexBatchProgram<kDiscard, true>;
 
 // Texture only, with st the only varying (2 floats: the packed layout, as the bench's and an
 // application's simplest textured program), and its batch entry sampling in place into the
