@@ -12,7 +12,8 @@
 // every target, in blocks of 1024 elements; on AVX-512 (AVX3, AVX3_DL) a block whose values
 // all lie within 256 of each other (measured first, exactly: its minimum and maximum) looks
 // them up in the 64, 128 or 256 entries from its minimum on, held in two, four or eight
-// registers, by one, two or four vpermt2w a vector.
+// registers, by one, two or four vpermt2w a vector; a wider block whose first vector spans
+// less than 64 (smooth data) goes vector by vector, each narrow one from two table loads.
 #ifndef HWY_WANT_AVX3_DL
 #define HWY_WANT_AVX3_DL
 #endif
@@ -165,7 +166,8 @@ HWY_INLINE void min_max_lanes(__m512i lo, __m512i hi, unsigned* mn, unsigned* mx
 // minimum and *span their maximum minus it. Gives up after the first vector when that one
 // alone spans more (the usual case for data that uses the whole range), so the test costs
 // little where it fails.
-HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo, unsigned* span) {
+// *first: the first vector's maximum minus its minimum.
+HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo, unsigned* span, unsigned* first) {
   __m512i vmin = _mm512_set1_epi16(-1), vmax = _mm512_setzero_si512();
   unsigned mn = 0, mx = 0;
   for (Index i = 0; i < n; i += 32) {
@@ -175,6 +177,7 @@ HWY_INLINE bool narrow_range(const u16* s, Index n, unsigned* lo, unsigned* span
     vmax = _mm512_mask_max_epu16(vmax, m, vmax, v);
     if (i == 0) {
       min_max_lanes(vmin, vmax, &mn, &mx);
+      *first = mx - mn;
       if (mx - mn > 255) return false;
     }
   }
@@ -227,11 +230,34 @@ HWY_INLINE void LutU16Registers(const u16* s, u16* d, Index n, const u16* tab, u
   }
 }
 
-// One block: the register look-up with as few registers as its values' spread allows, else
-// the scalar loop.
+// d[i] = tab[s[i]] vector by vector, for a block too wide as a whole whose first vector is
+// narrow (smooth data: a ramp across the block, little noise): a vector whose 32 values lie
+// within 64 of each other is looked up in the 64 entries from its minimum on, two table
+// loads instead of 32; any other vector by the scalar loop.
+HWY_INLINE void LutU16Vectors(const u16* s, u16* d, Index n, const u16* tab) {
+  for (Index i = 0; i < n; i += 32) {
+    const __mmask32 m = first_n16(n - i);
+    const __m512i v = _mm512_maskz_loadu_epi16(m, s + i);
+    unsigned mn = 0, mx = 0;
+    min_max_lanes(_mm512_mask_mov_epi16(_mm512_set1_epi16(-1), m, v), v, &mn, &mx);
+    if (mx - mn >= 64) {
+      LutU16Scalar(s + i, d + i, std::min<Index>(32, n - i), tab);
+      continue;
+    }
+    const unsigned base = std::min(mn, 65536u - 64u);
+    const __m512i idx = _mm512_sub_epi16(v, _mm512_set1_epi16(short(base)));
+    const __m512i r = _mm512_permutex2var_epi16(_mm512_loadu_si512(tab + base), idx,
+                                                _mm512_loadu_si512(tab + base + 32));
+    _mm512_mask_storeu_epi16(d + i, m, r);
+  }
+}
+
+// One block: the register look-up with as few registers as its values' spread allows; else,
+// when its first vector is narrow, vector by vector; else the scalar loop.
 HWY_INLINE void LutU16Block(const u16* s, u16* d, Index n, const u16* tab) {
-  unsigned lo = 0, span = 0;
-  if (!narrow_range(s, n, &lo, &span)) return LutU16Scalar(s, d, n, tab);
+  unsigned lo = 0, span = 0, first = 0;
+  if (!narrow_range(s, n, &lo, &span, &first))
+    return first < 64 ? LutU16Vectors(s, d, n, tab) : LutU16Scalar(s, d, n, tab);
   if (span < 64) return LutU16Registers<1>(s, d, n, tab, lo);
   if (span < 128) return LutU16Registers<2>(s, d, n, tab, lo);
   LutU16Registers<4>(s, d, n, tab, lo);

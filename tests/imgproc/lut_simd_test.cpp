@@ -252,6 +252,20 @@ Image<u16> narrow_image(Index w, Index h, int ch, unsigned base, unsigned range,
   return img;
 }
 
+// A ramp: element i of row y is base + (i · slope + y · 5) mod 2000 + a random value below
+// `noise`, clipped to 65535: blocks of 1024 span far more than 256, single vectors of 32
+// less than 64 where slope · 31 + noise < 64 (and not across the ramp's wrap).
+Image<u16> ramp_image(Index w, Index h, int ch, unsigned base, unsigned slope, unsigned noise,
+                      unsigned seed) {
+  std::mt19937 rng(seed);
+  Image<u16> img(w, h, ch);
+  for (Index y = 0; y < h; ++y)
+    for (Index i = 0; i < w * ch; ++i)
+      img.row(y)[i] = u16(std::min<unsigned>(
+          65535u, base + unsigned(i * slope + unsigned(y) * 5) % 2000 + unsigned(rng() % noise)));
+  return img;
+}
+
 }  // namespace imgproc_test::lut_simd_test
 
 // The u16 look-up's register path (AVX-512: a block of values within 256 of each other is
@@ -304,6 +318,46 @@ TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
           EXPECT_TRUE(same_pixels<u16>(in_place.cview(), whole.cview())) << "in place";
         }
       }
+    });
+  });
+}
+
+// The u16 look-up's vector-by-vector path (AVX-512: in a block too wide as a whole, a vector
+// of 32 values within 64 of each other is looked up in the 64 entries from its minimum on)
+// held to the reference on every target: ramps whose vectors span less than 64, exactly
+// about 64 and more (slopes 1–3, noise up to 40), ramps reaching the top of the table (the
+// entries start below the vector's minimum there), odd widths (masked last vectors),
+// strided sub-views, 1–4 channels, in place, at 1 and 2 threads.
+TEST(LutU16, SmoothRampsEqualReferenceOnEveryTarget) {
+  using imgproc_test::lut_simd_test::ramp_image;
+  std::mt19937 rng(77);
+  std::vector<u16> table(65536);
+  for (auto& v : table) v = u16(rng());
+  const std::span<const u16> tab(table);
+  unsigned seed = 78;
+  for_each_target([&] {
+    for_each_thread_count([&] {
+      for (unsigned base : {0u, 30000u, 63600u})
+        for (unsigned slope : {1u, 2u, 3u})
+          for (unsigned noise : {1u, 20u, 33u, 40u})
+            for (int ch : {1, 3}) {
+              const Index w = ch == 1 ? 1536 : 517;
+              const Image<u16> img = ramp_image(w, 4, ch, base, slope, noise, seed++);
+              for (auto v : {img.cview(), img.cview().sub({1, 1, w - 2, 3})}) {
+                Image<u16> got(v.width(), v.height(), v.channels());
+                Image<u16> want(v.width(), v.height(), v.channels());
+                apply_lut(v, got.view(), tab);
+                apply_lut_reference<u16>(v, want.view(), tab);
+                EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
+                    << v.width() << "x" << v.height() << "x" << v.channels() << " base " << base
+                    << " slope " << slope << " noise " << noise;
+              }
+              Image<u16> in_place = img.clone();
+              apply_lut(in_place.cview(), in_place.view(), tab);
+              Image<u16> want(img.width(), img.height(), img.channels());
+              apply_lut_reference<u16>(img.cview(), want.view(), tab);
+              EXPECT_TRUE(same_pixels<u16>(in_place.cview(), want.cview())) << "in place";
+            }
     });
   });
 }
