@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "imgproc/lut_kernels.hpp"
@@ -206,6 +207,21 @@ TEST(LutSimd, StretchEqualsDefinitionOnEveryTarget) {
 // takes the source-prefetching loop in 1 MiB chunks, a smaller one and a strided sub-view
 // the plain loop; every element is its table entry, at 1 and 2 threads, 1–4 channels, odd
 // widths, and one table for all channels or one per channel.
+namespace imgproc_test::lut_simd_test {
+
+// apply_lut of the view equals apply_lut_reference.
+void expect_u16_lut_equals_reference(ImageView<const u16> v, std::span<const u16> tab,
+                                     const std::string& what) {
+  Image<u16> got(v.width(), v.height(), v.channels());
+  Image<u16> want(v.width(), v.height(), v.channels());
+  apply_lut(v, got.view(), tab);
+  apply_lut_reference<u16>(v, want.view(), tab);
+  EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
+      << v.width() << "x" << v.height() << "x" << v.channels() << " " << what;
+}
+
+}  // namespace imgproc_test::lut_simd_test
+
 TEST(LutU16, EqualsReferenceSmallLargeAndStrided) {
   std::vector<Image<u16>> images;
   images.push_back(random_image<u16>(4096, 2049, 1, 71));  // 16 MiB + 8 KiB: prefetching
@@ -224,12 +240,8 @@ TEST(LutU16, EqualsReferenceSmallLargeAndStrided) {
         for (bool shared : {true, false}) {
           const std::span<const u16> table(shared ? one.data() : per_channel.data(),
                                            shared ? 65536 : 65536 * std::size_t(v.channels()));
-          Image<u16> got(v.width(), v.height(), v.channels());
-          Image<u16> want(v.width(), v.height(), v.channels());
-          apply_lut(v, got.view(), table);
-          apply_lut_reference<u16>(v, want.view(), table);
-          EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
-              << v.width() << "x" << v.height() << "x" << v.channels() << " shared " << shared;
+          imgproc_test::lut_simd_test::expect_u16_lut_equals_reference(
+              v, table, shared ? "shared" : "per channel");
         }
     }
   });
@@ -266,21 +278,40 @@ Image<u16> ramp_image(Index w, Index h, int ch, unsigned base, unsigned slope, u
   return img;
 }
 
+std::vector<u16> random_table16(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<u16> table(65536);
+  for (auto& v : table) v = u16(rng());
+  return table;
+}
+
+// apply_lut equals apply_lut_reference on the whole image and on a strided sub-view of it,
+// and in place on the whole image.
+void expect_u16_lut_exact(const Image<u16>& img, std::span<const u16> tab,
+                          const std::string& what) {
+  std::vector<ImageView<const u16>> views = {img.cview()};
+  if (img.width() > 2 && img.height() > 1)
+    views.push_back(img.cview().sub({1, 1, img.width() - 2, img.height() - 1}));
+  for (auto v : views) expect_u16_lut_equals_reference(v, tab, what);
+  Image<u16> in_place = img.clone();
+  apply_lut(in_place.cview(), in_place.view(), tab);
+  Image<u16> want(img.width(), img.height(), img.channels());
+  apply_lut_reference<u16>(img.cview(), want.view(), tab);
+  EXPECT_TRUE(same_pixels<u16>(in_place.cview(), want.cview())) << "in place " << what;
+}
+
 }  // namespace imgproc_test::lut_simd_test
 
 // The u16 look-up's register path (AVX-512: a block of values within 256 of each other is
 // looked up by vpermt2w in the 64, 128 or 256 entries from its minimum on) held to the
 // reference on every target: ranges of 1..257 values (each side of 64, 128 and 256, the
 // widths of the three register tables; 257 must fall back), bases at 0, mid-range and at
-// the top of the table (where the entries start below the block's minimum), blocks made wide by one
-// outlier, contiguous images (blocks across rows), odd widths and strided sub-views, 1–4 channels,
-// in place, at 1 and 2 threads.
+// the top of the table (where the entries start below the block's minimum), blocks made
+// wide by one outlier, contiguous images (blocks across rows), odd widths and strided
+// sub-views, 1–4 channels, in place, at 1 and 2 threads.
 TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
-  using imgproc_test::lut_simd_test::narrow_image;
-  std::mt19937 rng(75);
-  std::vector<u16> table(65536);
-  for (auto& v : table) v = u16(rng());
-  const std::span<const u16> tab(table);
+  using namespace imgproc_test::lut_simd_test;
+  const std::vector<u16> table = random_table16(75);
   struct Case {
     Index w, h;
     int ch;
@@ -299,25 +330,11 @@ TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
   unsigned seed = 76;
   for_each_target([&] {
     for_each_thread_count([&] {
-      for (const Case& c : cases) {
-        const Image<u16> img = narrow_image(c.w, c.h, c.ch, c.base, c.range, c.outliers, seed++);
-        std::vector<ImageView<const u16>> views = {img.cview()};
-        if (c.w > 2 && c.h > 2) views.push_back(img.cview().sub({1, 1, c.w - 2, c.h - 2}));
-        for (auto v : views) {
-          Image<u16> got(v.width(), v.height(), v.channels());
-          Image<u16> want(v.width(), v.height(), v.channels());
-          apply_lut(v, got.view(), tab);
-          apply_lut_reference<u16>(v, want.view(), tab);
-          EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
-              << v.width() << "x" << v.height() << "x" << v.channels() << " base " << c.base
-              << " range " << c.range << " outliers " << c.outliers;
-          Image<u16> in_place = img.clone();
-          apply_lut(in_place.cview(), in_place.view(), tab);
-          Image<u16> whole(img.width(), img.height(), img.channels());
-          apply_lut_reference<u16>(img.cview(), whole.view(), tab);
-          EXPECT_TRUE(same_pixels<u16>(in_place.cview(), whole.cview())) << "in place";
-        }
-      }
+      for (const Case& c : cases)
+        expect_u16_lut_exact(
+            narrow_image(c.w, c.h, c.ch, c.base, c.range, c.outliers, seed++), table,
+            "base " + std::to_string(c.base) + " range " + std::to_string(c.range) + " outliers " +
+                std::to_string(c.outliers));
     });
   });
 }
@@ -329,35 +346,19 @@ TEST(LutU16, NarrowRangesEqualReferenceOnEveryTarget) {
 // entries start below the vector's minimum there), odd widths (masked last vectors),
 // strided sub-views, 1–4 channels, in place, at 1 and 2 threads.
 TEST(LutU16, SmoothRampsEqualReferenceOnEveryTarget) {
-  using imgproc_test::lut_simd_test::ramp_image;
-  std::mt19937 rng(77);
-  std::vector<u16> table(65536);
-  for (auto& v : table) v = u16(rng());
-  const std::span<const u16> tab(table);
+  using namespace imgproc_test::lut_simd_test;
+  const std::vector<u16> table = random_table16(77);
   unsigned seed = 78;
   for_each_target([&] {
     for_each_thread_count([&] {
       for (unsigned base : {0u, 30000u, 63600u})
         for (unsigned slope : {1u, 2u, 3u})
           for (unsigned noise : {1u, 20u, 33u, 40u})
-            for (int ch : {1, 3}) {
-              const Index w = ch == 1 ? 1536 : 517;
-              const Image<u16> img = ramp_image(w, 4, ch, base, slope, noise, seed++);
-              for (auto v : {img.cview(), img.cview().sub({1, 1, w - 2, 3})}) {
-                Image<u16> got(v.width(), v.height(), v.channels());
-                Image<u16> want(v.width(), v.height(), v.channels());
-                apply_lut(v, got.view(), tab);
-                apply_lut_reference<u16>(v, want.view(), tab);
-                EXPECT_TRUE(same_pixels<u16>(got.cview(), want.cview()))
-                    << v.width() << "x" << v.height() << "x" << v.channels() << " base " << base
-                    << " slope " << slope << " noise " << noise;
-              }
-              Image<u16> in_place = img.clone();
-              apply_lut(in_place.cview(), in_place.view(), tab);
-              Image<u16> want(img.width(), img.height(), img.channels());
-              apply_lut_reference<u16>(img.cview(), want.view(), tab);
-              EXPECT_TRUE(same_pixels<u16>(in_place.cview(), want.cview())) << "in place";
-            }
+            for (int ch : {1, 3})
+              expect_u16_lut_exact(
+                  ramp_image(ch == 1 ? 1536 : 517, 4, ch, base, slope, noise, seed++), table,
+                  "base " + std::to_string(base) + " slope " + std::to_string(slope) + " noise " +
+                      std::to_string(noise));
     });
   });
 }
