@@ -5,7 +5,8 @@
 // read + written) and that as % of the STREAM copy. The 4096² image (16 MiB in, 16 MiB out)
 // partly stays in the last-level cache between runs, so those can pass 100 %; the
 // "copy" row of each size is the same bytes copied row by row, for comparison. Ours and
-// the peer are timed in alternation, call by call.
+// the peer are timed in alternation, call by call; rows of short calls take more pairs
+// (median_pair_ms).
 //   imgproc1_bench [--runs N] [--only SUBSTRING[,SUBSTRING...]] [--warm-ms MS]
 // (--filter: the same as --only; --warm-ms 0: one untimed call per timed call, as before)
 #include <algorithm>
@@ -41,7 +42,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 int g_runs = 7;
-double g_warm_ms = 0.5;  // untimed calls of a side before each timed one at 2+ threads
+constexpr int kMaxRunsFactor = 15;  // at most this many times N pairs for short rows
+double g_warm_ms = 0.5;             // untimed calls of a side before each timed one at 2+ threads
 
 double median_ms(const std::function<void()>& f) {
   f();  // warm-up
@@ -94,7 +96,13 @@ std::pair<double, double> median_pair_ms(const std::function<void()>& ours,
     f();
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
-  for (int i = 0; i < g_runs; ++i) {
+  // Short rows take more pairs: N runs of single calls of 0.05–0.2 ms moved a 1080p row's
+  // ratio by 0.8–1.5 run to run on this shared host. A row whose first pair took t ms (the
+  // slower side) takes N × clamp(2 / t, 1, 15) pairs, so a call of 2 ms or more keeps N.
+  a.push_back(timed(ours));
+  b.push_back(timed(theirs));
+  const int pairs = g_runs * std::clamp(int(2.0 / std::max({a[0], b[0], 1e-3})), 1, kMaxRunsFactor);
+  for (int i = 1; i < pairs; ++i) {
     a.push_back(timed(ours));
     b.push_back(timed(theirs));
   }
@@ -150,10 +158,9 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--warm-ms") g_warm_ms = std::max(0.0, std::atof(argv[i + 1]));
   }
   std::printf(
-      "imgproc1 benchmark: median of %d runs (each after %.2f ms of untimed calls at 2+ threads), "
-      "ours vs OpenCV "
-      "%s\n",
-      g_runs, g_warm_ms, CV_VERSION);
+      "imgproc1 benchmark: median of %d runs (rows under 2 ms: up to %d × as many), each after "
+      "%.2f ms of untimed calls at 2+ threads; ours vs OpenCV %s\n",
+      g_runs, kMaxRunsFactor, g_warm_ms, CV_VERSION);
   const double copy_gbs = stream_copy();
   std::printf("%-34s %-10s %3s %10s %10s %7s %9s %6s\n", "op", "image", "thr", "ours_ms", "cv_ms",
               "ratio", "ours_GB/s", "%copy");
