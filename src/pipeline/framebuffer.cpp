@@ -1,9 +1,38 @@
 #include "vc/pipeline/framebuffer.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
+#include "vc/core/parallel.hpp"
+
 namespace vc::pipeline {
+
+namespace {
+
+// Sets `bytes` bytes at dst to copies of the 64-byte `block`, the last one cut short: whole
+// 64-byte copies become vector stores, and chunks of 256 KiB (multiples of 64, so every chunk
+// starts a copy) go to the threads, which add bandwidth to a memory-bound fill. A clear's
+// bytes do not depend on the thread count.
+void fill_blocks(void* dst, std::size_t bytes, const unsigned char (&block)[64]) {
+  constexpr std::size_t kChunk = std::size_t(1) << 18;
+  unsigned char* d = static_cast<unsigned char*>(dst);
+  parallel_for(0, Index((bytes + kChunk - 1) / kChunk), 1, [&](Index b, Index e) {
+    for (Index c = b; c < e; ++c) {
+      const std::size_t lo = std::size_t(c) * kChunk, hi = std::min(bytes, lo + kChunk);
+      std::size_t i = lo;
+      for (; i + 64 <= hi; i += 64) std::memcpy(d + i, block, 64);
+      std::memcpy(d + i, block, hi - i);
+    }
+  });
+}
+
+// The 64-byte block of copies of the `size`-byte value at v (size divides 64).
+void repeat_into(unsigned char (&block)[64], const void* v, std::size_t size) {
+  for (std::size_t i = 0; i < 64; i += size) std::memcpy(block + i, v, size);
+}
+
+}  // namespace
 
 Framebuffer::Framebuffer(const FramebufferDesc& desc) {
   constexpr const char* op = "Framebuffer";
@@ -33,14 +62,16 @@ void Framebuffer::clear_colour(int attachment, std::array<float, 4> rgba) {
   check_arg(attachment >= 0 && attachment < colour_count(), "Framebuffer::clear_colour",
             "attachment", "no such colour attachment");
   Colour& c = colour_[std::size_t(attachment)];
+  unsigned char block[64];
   if (c.format == ColourFormat::RGBA8) {
     const u8 v[4] = {unorm8_from_float(rgba[0]), unorm8_from_float(rgba[1]),
                      unorm8_from_float(rgba[2]), unorm8_from_float(rgba[3])};
-    for (std::size_t i = 0; i < c.c8.size(); i += 4) std::copy(v, v + 4, c.c8.data() + i);
+    repeat_into(block, v, sizeof v);
+    fill_blocks(c.c8.data(), c.c8.size(), block);
   } else {
     for (float& x : rgba) x = std::clamp(x, 0.f, 1.f);  // GL clamps clear colours too
-    for (std::size_t i = 0; i < c.c32.size(); i += 4)
-      std::copy(rgba.begin(), rgba.end(), c.c32.data() + i);
+    repeat_into(block, rgba.data(), sizeof(float) * 4);
+    fill_blocks(c.c32.data(), c.c32.size() * sizeof(float), block);
   }
 }
 
@@ -51,7 +82,9 @@ void Framebuffer::clear_colour(std::array<float, 4> rgba) {
 void Framebuffer::clear_depth(float z) {
   check_arg(has_depth(), "Framebuffer::clear_depth", "framebuffer", "has no depth buffer");
   z = z != z ? 0.f : std::clamp(z, 0.f, 1.f);
-  std::fill(depth_.begin(), depth_.end(), z);
+  unsigned char block[64];
+  repeat_into(block, &z, sizeof z);
+  fill_blocks(depth_.data(), depth_.size() * sizeof(float), block);
 }
 
 void Framebuffer::clear_stencil(u8 s) {

@@ -45,7 +45,8 @@
 //     void fragment_quads(QuadBatch<Varyings>& batch, const Uniforms& u) const;
 //
 // setting batch.colour[q][k] for every lane, and batch.kept[q] (preset to 0xf) when it
-// discards. The fast rasteriser prefers it to fragment_quad for the blocks of larger
+// discards. sample_quads(texture, sampler, batch, &Varyings::st, batch.colour) samples the
+// batch's quads at their varying st read in place (sampler.hpp). The fast rasteriser prefers it to fragment_quad for the blocks of larger
 // triangles (a quad of a small triangle comes as a batch of one when the program has no
 // fragment_quad); per lane it must compute what fragment() computes.
 

@@ -735,7 +735,10 @@ class TileRasteriser {
       }
     // All live quads' varyings in one SIMD pass (interpolate_quad's operations, lane-wise).
     if constexpr (N > 0) interpolate_block_quads(vv, N, f, slots, storage);
-    math::Vec4 colour[kMax][4];
+    // The colours likewise: the quads in use are preset, the rest never touched (a Vec4 array
+    // would zero all 64 first).
+    alignas(64) unsigned char colour_storage[kMax * 4 * sizeof(math::Vec4)];
+    auto* colour = reinterpret_cast<math::Vec4(*)[4]>(colour_storage);
     for (int q = 0; q < n; ++q)
       for (math::Vec4& c : colour[q]) c = {0.f, 0.f, 0.f, 1.f};
     b.count = n;
