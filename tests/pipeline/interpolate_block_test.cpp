@@ -52,7 +52,9 @@ TEST(InterpolateBlock, SameBitsAsScalarForEveryCountAndMask) {
         // One float past the end, to see that nothing beyond the live quads is written.
         std::vector<float> got(want.size() + 1, -7.f);
         vc::pipeline::detail::interpolate_block_quads(vv.data(), n, f, quads, got.data());
-        ASSERT_EQ(std::memcmp(got.data(), want.data(), want.size() * sizeof(float)), 0);
+        // (memcmp of an empty vector's data() would pass it a null pointer.)
+        ASSERT_TRUE(want.empty() ||
+                    std::memcmp(got.data(), want.data(), want.size() * sizeof(float)) == 0);
         ASSERT_EQ(got.back(), -7.f);
       }
     }
