@@ -3,6 +3,8 @@
 // Ours runs at 1 and 2 threads (vc::set_threads); Mesa runs in a child process per setting
 // because llvmpipe reads LP_NUM_THREADS once, when its screen is created: LP_NUM_THREADS=0
 // (llvmpipe's single-threaded mode) against our 1 thread, LP_NUM_THREADS=2 against our 2.
+// Each scene is drawn by Mesa and then by us at the same thread count, one right after the
+// other (MesaServer).
 //
 //   pipeline_bench [--frames N] [--softpipe] [--scene NAME] [--ours-only]
 //   (--scene NAME: the scenes whose name starts with NAME, e.g. "textured" for both textured ones)
@@ -14,6 +16,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +28,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -386,31 +390,67 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
   return ms;
 }
 
-// Runs run_mesa in a fresh child with the given environment; returns ms or -1. The child
-// builds its own scene: a child inherits this process's heap copy-on-write, and Mesa's
-// allocations landing on pages we freed cost a page copy each (it made llvmpipe up to 4×
-// slower once we had drawn), so every Mesa run happens before we draw anything.
-double mesa_in_child(const std::function<Scene()>& make, const Texture2D& tex, int frames,
-                     const char* driver, const char* lp_threads) {
-  int fd[2];
-  if (pipe(fd) != 0) return -1;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    setenv("GALLIUM_DRIVER", driver, 1);
-    setenv("LP_NUM_THREADS", lp_threads, 1);
-    const double ms = run_mesa(make(), tex, frames);
-    if (write(fd[1], &ms, sizeof ms) != sizeof ms) _exit(1);
-    _exit(0);
+// A child process with one Mesa driver and thread setting, forked before we draw anything:
+// a child inherits this process's heap copy-on-write, and Mesa's allocations landing on
+// pages we had freed cost a page copy each (it made llvmpipe up to 4x slower once we had
+// drawn). It builds and renders scene i when asked and answers ms per frame, so Mesa's and
+// our figure of a scene are taken one right after the other: this VM's slow spells (one
+// core at times runs about 1.5x slower for seconds) then fall on both sides alike, where
+// timing all of Mesa first and all of ours after let a spell land on one side only.
+class MesaServer {
+ public:
+  MesaServer(const std::vector<std::function<Scene()>>& scenes, const Texture2D& tex, int frames,
+             const char* driver, const char* lp_threads) {
+    int down[2], up[2];
+    if (pipe(down) != 0) return;
+    if (pipe(up) != 0) {
+      close(down[0]), close(down[1]);
+      return;
+    }
+    pid_ = fork();
+    if (pid_ == 0) {
+      close(down[1]), close(up[0]);
+      setenv("GALLIUM_DRIVER", driver, 1);
+      setenv("LP_NUM_THREADS", lp_threads, 1);
+      int i = 0;
+      while (read(down[0], &i, sizeof i) == sizeof i && i >= 0) {
+        const double ms = run_mesa(scenes[std::size_t(i)](), tex, frames);
+        if (write(up[1], &ms, sizeof ms) != sizeof ms) break;
+      }
+      _exit(0);
+    }
+    close(down[0]), close(up[1]);
+    if (pid_ < 0) {
+      close(down[1]), close(up[0]);
+      return;
+    }
+    to_ = down[1], from_ = up[0];
   }
-  close(fd[1]);
-  double ms = -1;
-  if (read(fd[0], &ms, sizeof ms) != sizeof ms) ms = -1;
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return ms;
-}
+  MesaServer(const MesaServer&) = delete;
+  MesaServer& operator=(const MesaServer&) = delete;
+  ~MesaServer() {
+    if (pid_ <= 0) return;
+    // -1 asks the child to leave (end of file alone would not come: the children forked
+    // after it hold copies of its pipe's write end).
+    const int stop = -1;
+    if (write(to_, &stop, sizeof stop) != sizeof stop) kill(pid_, SIGTERM);
+    close(to_), close(from_);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+
+  // Ms per frame of scene i, or -1 when the child is not there.
+  double run(int i) {
+    double ms = -1;
+    if (pid_ <= 0 || write(to_, &i, sizeof i) != sizeof i) return -1;
+    if (read(from_, &ms, sizeof ms) != sizeof ms) return -1;
+    return ms;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+};
 
 }  // namespace
 
@@ -443,28 +483,31 @@ int main(int argc, char** argv) {
                                                 [] { return quads_scene("blend", false, true); }};
   std::printf("%-20s %7s %10s %12s %8s%s\n", "scene", "threads", "ours ms", "llvmpipe ms", "ratio",
               softpipe ? "  softpipe ms   ratio" : "");
-  // The scenes' names, without building them here (see mesa_in_child).
+  // The scenes' names, without building them here (see MesaServer).
   const std::vector<std::string> names = {"triangles",         "small triangles",    "fill",
                                           "textured bilinear", "textured trilinear", "blend"};
   // --scene NAME selects the scenes whose name starts with NAME ("textured": both).
   const auto selected = [&](const std::string& name) { return name.rfind(only, 0) == 0; };
-  // Mesa first (see mesa_in_child): llvmpipe at 1 and 2 threads, softpipe at 1, per scene.
-  std::vector<std::array<double, 3>> mesa(scenes.size(), {0.0, 0.0, 0.0});
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    if (!selected(names[i]) || ours_only) continue;
-    mesa[i][0] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "0");
-    mesa[i][1] = mesa_in_child(scenes[i], tex, frames, "llvmpipe", "2");
+  // The Mesa children, before we draw anything (see MesaServer): llvmpipe at 1 and 2 threads,
+  // softpipe at 1.
+  std::vector<std::unique_ptr<MesaServer>> mesa;
+  if (!ours_only) {
+    mesa.push_back(std::make_unique<MesaServer>(scenes, tex, frames, "llvmpipe", "0"));
+    mesa.push_back(std::make_unique<MesaServer>(scenes, tex, frames, "llvmpipe", "2"));
     if (softpipe)
-      mesa[i][2] = mesa_in_child(scenes[i], tex, std::max(1, frames / 2), "softpipe", "0");
+      mesa.push_back(
+          std::make_unique<MesaServer>(scenes, tex, std::max(1, frames / 2), "softpipe", "0"));
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (!selected(names[i])) continue;
     const Scene s = scenes[i]();
     for (int t : {1, 2}) {
+      // Mesa's run of the scene right before ours at the same thread count.
+      const double lp = ours_only ? 0.0 : mesa[t == 1 ? 0 : 1]->run(int(i));
+      const double sp = softpipe && !ours_only && t == 1 ? mesa[2]->run(int(i)) : 0.0;
       const double ours = run_ours(s, tex, t, frames);
-      const double lp = mesa[i][t == 1 ? 0 : 1];
       std::printf("%-20s %7d %10.2f %12.2f %8.2f", s.name.c_str(), t, ours, lp, ours / lp);
-      if (softpipe && t == 1) std::printf("  %11.2f %7.2f", mesa[i][2], ours / mesa[i][2]);
+      if (softpipe && t == 1) std::printf("  %11.2f %7.2f", sp, ours / sp);
       std::printf("\n");
       std::fflush(stdout);
     }
