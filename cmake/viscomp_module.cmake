@@ -28,9 +28,10 @@ function(vc_module name)
   set(VC_MODULES ${VC_MODULES} vc_${name} CACHE INTERNAL "")
 endfunction()
 
-# vc_test(MODULE LIBS...) makes test executable test_MODULE from tests/MODULE/*.cpp.
+# vc_test(MODULE LIBS...) makes test executable test_MODULE from tests/MODULE/**/*.cpp (a
+# module's tests may sit in a folder per chapter, as its sources do).
 function(vc_test name)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(NOT srcs)
     return()
   endif()

@@ -10,6 +10,7 @@ std::string_view to_string(Depth d) {
     case Depth::U16: return "u16";
     case Depth::S16: return "s16";
     case Depth::F32: return "f32";
+    case Depth::S32: return "s32";
   }
   return "?";
 }

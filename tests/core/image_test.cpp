@@ -83,3 +83,21 @@ TEST(AnyImage, HoldsDepthAndShape) {
   EXPECT_EQ(a.channels(), 1);
   EXPECT_TRUE(a.holds<u16>());
 }
+
+TEST(Image, S32LabelImages) {
+  static_assert(depth_of<s32>() == Depth::S32 && depth_bytes(Depth::S32) == 4);
+  EXPECT_EQ(to_string(Depth::S32), "s32");
+  Image<s32> labels = Image<s32>::zeros(70, 3, 1);
+  EXPECT_EQ(labels.stride_bytes(), 320);  // 280 bytes padded to 64
+  fill(labels.view().sub({5, 1, 10, 1}), 70000.0);
+  EXPECT_EQ(labels.at(5, 1), 70000);
+  EXPECT_EQ(labels.at(4, 1), 0);
+  // Exact conversions between integer types at scale 1; saturated to the smaller type.
+  const Image<u16> wide = convert_to<u16, s32>(labels.view());
+  EXPECT_EQ(wide.at(5, 1), 65535);
+  const Image<s32> back = convert_to<s32, u16>(wide.view());
+  EXPECT_EQ(back.at(5, 1), 65535);
+  Image<s32> copied(70, 3, 1);
+  copy<s32>(labels.view(), copied.view());
+  EXPECT_EQ(copied.at(14, 1), 70000);
+}

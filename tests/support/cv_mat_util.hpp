@@ -17,6 +17,8 @@ constexpr int cv_depth() {
     return CV_16U;
   else if constexpr (std::is_same_v<T, s16>)
     return CV_16S;
+  else if constexpr (std::is_same_v<T, s32>)
+    return CV_32S;
   else
     return CV_32F;
 }

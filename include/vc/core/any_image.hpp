@@ -1,6 +1,8 @@
 #pragma once
 // AnyImage: an Image whose element type is known only at run time, for file I/O and the
 // CLI. Algorithms take typed views; visit() hands the typed image to a generic lambda.
+// It holds the depths of image files (u8, u16, s16, f32): label images (s32) are the
+// results of algorithms, shown or saved through a conversion (label_colours, convert).
 
 #include <variant>
 

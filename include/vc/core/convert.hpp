@@ -6,7 +6,9 @@
 // may be the same memory only when S and D are the same type.
 //
 // u8 -> f32 and f32 -> u8 have SIMD kernels (Highway dynamic dispatch, convert_hwy.cpp) that
-// give the same bytes as the scalar reference convert_reference().
+// give the same bytes as the scalar reference convert_reference(). s32 (label images)
+// converts exactly between integer types at scale 1 and offset 0; with a scale or offset, or
+// to f32, it goes through float and is exact only for |values| <= 2^24.
 
 #include "vc/core/image.hpp"
 

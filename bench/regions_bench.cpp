@@ -1,0 +1,166 @@
+// viscomp vs OpenCV 4.6 for blobs and morphology: each operation on the same u8 picture at
+// 1920×1080 and 4096×4096 (and one odd size), at 1 and 2 threads (vc::set_threads /
+// cv::setNumThreads). Ours and OpenCV's calls alternate, each timed call after an untimed one
+// of the same side; medians of the runs, the first call of each side, and the ratio ours/peer.
+// A program, not a test. Run alone on a quiet machine:
+//   regions_bench [--runs N] [--only SUBSTRING] [--size 1080|4096|999] [--threads 1|2]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vc/core/parallel.hpp"
+#include "vc/imgproc/connected_components.hpp"
+#include "vc/imgproc/in_range.hpp"
+#include "vc/imgproc/moments.hpp"
+
+using namespace vc;
+using namespace vc::imgproc;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double time_ms(const std::function<void()>& fn) {
+  const auto t0 = Clock::now();
+  fn();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// A picture with structure (a gradient, discs, bars) plus noise, deterministic; as
+// imgproc2_bench's.
+Image<u8> picture(Index w, Index h) {
+  Image<u8> img(w, h, 1);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> noise(-12, 12);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x) {
+      int v = int(60 + 120 * x / w);
+      const Index cx = x % 256 - 128, cy = y % 256 - 128;
+      if (cx * cx + cy * cy < 60 * 60) v = 220;
+      if ((x / 16 + y / 64) % 7 == 0) v = 30;
+      v += noise(rng);
+      img.at(x, y) = u8(std::clamp(v, 0, 255));
+    }
+  return img;
+}
+
+Image<u8> binary_noise(Index w, Index h, double p) {
+  Image<u8> img(w, h, 1);
+  std::mt19937 rng(9);
+  std::bernoulli_distribution on(p);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x) img.at(x, y) = on(rng) ? 255 : 0;
+  return img;
+}
+
+cv::Mat mat(const Image<u8>& img) {
+  return cv::Mat(int(img.height()), int(img.width()), CV_8UC1, const_cast<u8*>(img.data()),
+                 std::size_t(img.stride_bytes()));
+}
+
+struct Row {
+  std::string name;
+  std::function<void()> ours, peer;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 9, only_size = 0, only_threads = 0;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf(
+          "regions_bench [--runs N] [--only SUBSTRING] [--size 1080|4096|999] "
+          "[--threads 1|2]\n");
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc) only_size = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) only_threads = std::atoi(argv[++i]);
+  }
+  std::printf("%-34s %-10s %3s %9s %9s %6s %10s %10s\n", "operation", "size", "thr", "ours_ms",
+              "opencv_ms", "ratio", "1st_ours", "1st_opencv");
+  const std::vector<std::pair<Index, Index>> sizes = {{1920, 1080}, {4096, 4096}, {999, 777}};
+  for (auto [w, h] : sizes) {
+    if (only_size != 0 && only_size != int(h) && only_size != int(w)) continue;
+    const Image<u8> grey = picture(w, h);
+    Image<u8> bin(w, h, 1);
+    for (Index y = 0; y < h; ++y)
+      for (Index x = 0; x < w; ++x) bin.at(x, y) = grey.at(x, y) > 128 ? 255 : 0;
+    const Image<u8> noise = binary_noise(w, h, 0.5);
+    const cv::Mat mgrey = mat(grey), mbin = mat(bin), mnoise = mat(noise);
+    Image<s32> labels(w, h, 1);
+    std::vector<ComponentStats> stats;
+    Image<u8> mask(w, h, 1);
+    cv::Mat cl, cs, cc, cmask;
+    const double lo = 100, hi = 180;
+    std::vector<Row> rows = {
+        {"connectedComponentsWithStats 8",
+         [&] {
+           (void)connected_components<s32>(bin.view(), labels.view(), Connectivity::Eight, &stats);
+         },
+         [&] { cv::connectedComponentsWithStats(mbin, cl, cs, cc, 8, CV_32S); }},
+        {"connectedComponentsWithStats 4",
+         [&] {
+           (void)connected_components<s32>(bin.view(), labels.view(), Connectivity::Four, &stats);
+         },
+         [&] { cv::connectedComponentsWithStats(mbin, cl, cs, cc, 4, CV_32S); }},
+        {"connectedComponents 8",
+         [&] { (void)connected_components<s32>(bin.view(), labels.view(), Connectivity::Eight); },
+         [&] { cv::connectedComponents(mbin, cl, 8, CV_32S); }},
+        {"CCwithStats 8, 50% noise",
+         [&] {
+           (void)connected_components<s32>(noise.view(), labels.view(), Connectivity::Eight,
+                                           &stats);
+         },
+         [&] { cv::connectedComponentsWithStats(mnoise, cl, cs, cc, 8, CV_32S); }},
+        {"CCwithStats 4, 50% noise",
+         [&] {
+           (void)connected_components<s32>(noise.view(), labels.view(), Connectivity::Four, &stats);
+         },
+         [&] { cv::connectedComponentsWithStats(mnoise, cl, cs, cc, 4, CV_32S); }},
+        {"inRange grey 100..180",
+         [&] { in_range<u8>(grey.view(), mask.view(), std::span(&lo, 1), std::span(&hi, 1)); },
+         [&] { cv::inRange(mgrey, cv::Scalar(100), cv::Scalar(180), cmask); }},
+        {"moments grey", [&] { (void)moments<u8>(grey.view()); },
+         [&] { (void)cv::moments(mgrey); }},
+        {"moments binary", [&] { (void)moments<u8>(bin.view(), true); },
+         [&] { (void)cv::moments(mbin, true); }},
+    };
+    for (int t : {1, 2}) {
+      if (only_threads != 0 && only_threads != t) continue;
+      set_threads(t);
+      cv::setNumThreads(t);
+      for (const Row& r : rows) {
+        if (!only.empty() && r.name.find(only) == std::string::npos) continue;
+        const double first_ours = time_ms(r.ours), first_peer = time_ms(r.peer);
+        std::vector<double> a, b;
+        for (int i = 0; i < runs; ++i) {
+          r.ours();
+          a.push_back(time_ms(r.ours));
+          r.peer();
+          b.push_back(time_ms(r.peer));
+        }
+        const double ma = median(a), mb = median(b);
+        std::printf("%-34s %4lldx%-5lld %3d %9.3f %9.3f %6.2f %10.3f %10.3f\n", r.name.c_str(),
+                    (long long)w, (long long)h, t, ma, mb, ma / mb, first_ours, first_peer);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
