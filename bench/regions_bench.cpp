@@ -19,6 +19,7 @@
 #include "vc/imgproc/connected_components.hpp"
 #include "vc/imgproc/in_range.hpp"
 #include "vc/imgproc/moments.hpp"
+#include "vc/imgproc/morphology.hpp"
 
 using namespace vc;
 using namespace vc::imgproc;
@@ -106,8 +107,23 @@ int main(int argc, char** argv) {
     Image<s32> labels(w, h, 1);
     std::vector<ComponentStats> stats;
     Image<u8> mask(w, h, 1);
-    cv::Mat cl, cs, cc, cmask;
+    cv::Mat cl, cs, cc, cmask, cdst;
     const double lo = 100, hi = 180;
+    Image<u8> dst(w, h, 1);
+    Image<f32> greyf(w, h, 1), dstf(w, h, 1);
+    for (Index y = 0; y < h; ++y)
+      for (Index x = 0; x < w; ++x) greyf.at(x, y) = float(grey.at(x, y)) / 255.f;
+    const cv::Mat mgreyf(int(h), int(w), CV_32FC1, greyf.data(), std::size_t(greyf.stride_bytes()));
+    const StructuringElement r3 = structuring_element(MorphShape::Rect, 3, 3);
+    const StructuringElement r21 = structuring_element(MorphShape::Rect, 21, 21);
+    const StructuringElement r51 = structuring_element(MorphShape::Rect, 51, 51);
+    const StructuringElement e7 = structuring_element(MorphShape::Ellipse, 7, 7);
+    const StructuringElement e21 = structuring_element(MorphShape::Ellipse, 21, 21);
+    const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+    const cv::Mat k21 = cv::getStructuringElement(cv::MORPH_RECT, {21, 21});
+    const cv::Mat k51 = cv::getStructuringElement(cv::MORPH_RECT, {51, 51});
+    const cv::Mat ke7 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7});
+    const cv::Mat ke21 = cv::getStructuringElement(cv::MORPH_ELLIPSE, {21, 21});
     std::vector<Row> rows = {
         {"connectedComponentsWithStats 8",
          [&] {
@@ -136,6 +152,26 @@ int main(int argc, char** argv) {
         {"inRange grey 100..180",
          [&] { in_range<u8>(grey.view(), mask.view(), std::span(&lo, 1), std::span(&hi, 1)); },
          [&] { cv::inRange(mgrey, cv::Scalar(100), cv::Scalar(180), cmask); }},
+        {"erode 3x3", [&] { erode<u8>(grey.view(), dst.view(), r3); },
+         [&] { cv::erode(mgrey, cdst, k3); }},
+        {"dilate 3x3", [&] { dilate<u8>(grey.view(), dst.view(), r3); },
+         [&] { cv::dilate(mgrey, cdst, k3); }},
+        {"erode 21x21", [&] { erode<u8>(grey.view(), dst.view(), r21); },
+         [&] { cv::erode(mgrey, cdst, k21); }},
+        {"dilate 21x21", [&] { dilate<u8>(grey.view(), dst.view(), r21); },
+         [&] { cv::dilate(mgrey, cdst, k21); }},
+        {"erode 51x51", [&] { erode<u8>(grey.view(), dst.view(), r51); },
+         [&] { cv::erode(mgrey, cdst, k51); }},
+        {"erode ellipse 7x7", [&] { erode<u8>(grey.view(), dst.view(), e7); },
+         [&] { cv::erode(mgrey, cdst, ke7); }},
+        {"erode ellipse 21x21", [&] { erode<u8>(grey.view(), dst.view(), e21); },
+         [&] { cv::erode(mgrey, cdst, ke21); }},
+        {"open 3x3", [&] { morphology<u8>(grey.view(), dst.view(), MorphOp::Open, r3); },
+         [&] { cv::morphologyEx(mgrey, cdst, cv::MORPH_OPEN, k3); }},
+        {"close 21x21", [&] { morphology<u8>(grey.view(), dst.view(), MorphOp::Close, r21); },
+         [&] { cv::morphologyEx(mgrey, cdst, cv::MORPH_CLOSE, k21); }},
+        {"erode 3x3 f32", [&] { erode<f32>(greyf.view(), dstf.view(), r3); },
+         [&] { cv::erode(mgreyf, cdst, k3); }},
         {"moments grey", [&] { (void)moments<u8>(grey.view()); },
          [&] { (void)cv::moments(mgrey); }},
         {"moments binary", [&] { (void)moments<u8>(bin.view(), true); },

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The blob and morphology subcommands (label): results on small images whose answers are
+# The blob and morphology subcommands (label, morph): results on small images whose answers are
 # known, the CSV's exact header, a pipe from threshold, and failures with exit 1 (bad input) or
 # 2 (bad usage), one line on stderr and no output written.
 #   bash regions.sh /path/to/viscomp /path/to/tests/data
@@ -34,7 +34,55 @@ expect_grep '^blobs: 4$' "$T/out"
 expect_grep '^blobs: 3$' "$T/err"
 [ -s "$T/pipe.png" ] || fail "pipe wrote nothing"
 
+# morph: a 3 × 3 square eroded by a 3 × 3 rectangle leaves its centre (mean 255/25 = 10.2);
+# opened it is whole again; dilated by a cross from a text file, it loses only the corners of
+# the 5 × 5 (21 pixels: mean 214.2); hit-or-miss, iterations.
+cat > "$T/sq.pgm" <<'PGM'
+P2
+5 5
+255
+0 0 0 0 0
+0 255 255 255 0
+0 255 255 255 0
+0 255 255 255 0
+0 0 0 0 0
+PGM
+expect_exit 0 morph "$T/sq.pgm" "$T/e.png" --op erode
+expect_exit 0 info "$T/e.png"
+expect_grep 'max=255 mean=10\.2' "$T/out"
+expect_exit 0 morph "$T/sq.pgm" "$T/o.png" --op open --shape rect --size 3x3
+expect_exit 0 info "$T/o.png"
+expect_grep 'mean=91\.8' "$T/out"
+expect_exit 0 morph "$T/sq.pgm" "$T/d.png" --op dilate --border replicate --iterations 2
+expect_exit 0 info "$T/d.png"
+expect_grep 'min=255' "$T/out"
+printf '.#.\n###\n.#.\n' > "$T/cross.txt"
+expect_exit 0 morph "$T/sq.pgm" "$T/c.png" --op dilate --shape "$T/cross.txt"
+expect_exit 0 info "$T/c.png"
+expect_grep 'mean=214\.2' "$T/out"
+printf 'ooo\no1o\nooo\n' > "$T/lone.txt"
+expect_exit 0 morph "$T/blobs.pgm" "$T/h.png" --op hitmiss --shape "$T/lone.txt"
+for op in close gradient tophat blackhat boundary; do
+  expect_exit 0 morph "$T/sq.pgm" "$T/x.png" --op "$op" --shape ellipse --size 5x3 --anchor 1,1
+done
+expect_exit 0 morph "$T/sq.pgm" "$T/x.png" --op erode --shape disk --size 5x5 --border-value 0
+
 # Bad usage (exit 2) and bad input (exit 1), nothing written.
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png"
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op melt
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op erode --border sideways
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op erode --border wrap --border-value 3
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op erode --shape disk --size 4x4
+expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op erode --size 0x3
+expect_one_error_line
+expect_exit 1 morph "$T/sq.pgm" "$T/bad.png" --op erode --size 5000x3
+expect_one_error_line
+expect_exit 1 morph "$T/sq.pgm" "$T/bad.png" --op erode --anchor 5,0
+expect_exit 1 morph "$T/sq.pgm" "$T/bad.png" --op erode --shape "$T/missing.txt"
+printf '1 2\n' > "$T/bad.txt"
+expect_exit 1 morph "$T/sq.pgm" "$T/bad.png" --op erode --shape "$T/bad.txt"
+expect_grep 'bad.txt' "$T/err"
+expect_exit 1 morph "$T/sq.pgm" "$T/bad.png" --op erode --iterations 1000000
 expect_exit 2 label "$T/blobs.pgm" "$T/bad.png" --connectivity 6
 expect_exit 2 label "$T/blobs.pgm" - --csv
 expect_exit 2 label "$T/blobs.pgm"

@@ -40,3 +40,12 @@ add_executable(fuzz_scene ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp
 target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_scene PRIVATE vc::io vc::shapes nlohmann_json::nlohmann_json)
+
+# Structuring-element text (viscomp morph --shape FILE): the parser's source alone, so that the
+# SIMD kernels of vc_imgproc need not be built with the fuzzer's instrumentation.
+add_executable(fuzz_element ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_element.cpp
+  ${PROJECT_SOURCE_DIR}/src/imgproc/morphology/structuring_element.cpp)
+target_include_directories(fuzz_element PRIVATE ${PROJECT_SOURCE_DIR}/src/imgproc ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(fuzz_element PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_element PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_element PRIVATE vc::core vc::raster)
