@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The blob and morphology subcommands (label, morph): results on small images whose answers are
+# The blob and morphology subcommands (label, blobs, morph): results on small images whose answers are
 # known, the CSV's exact header, a pipe from threshold, and failures with exit 1 (bad input) or
 # 2 (bad usage), one line on stderr and no output written.
 #   bash regions.sh /path/to/viscomp /path/to/tests/data
@@ -67,7 +67,32 @@ for op in close gradient tophat blackhat boundary; do
 done
 expect_exit 0 morph "$T/sq.pgm" "$T/x.png" --op erode --shape disk --size 5x5 --border-value 0
 
+# blobs: a ring of 8 pixels around a one-pixel hole and a lone pixel (7 × 5 = 35 pixels).
+cat > "$T/ring.pgm" <<'PGM'
+P2
+7 5
+255
+0 0 0 0 0 0 0
+0 255 255 255 0 0 0
+0 255 0 255 0 255 0
+0 255 255 255 0 0 0
+0 0 0 0 0 0 0
+PGM
+expect_exit 0 blobs "$T/ring.pgm" -o "$T/b.png" --min-area 2
+expect_exit 0 info "$T/b.png"
+expect_grep 'mean=58\.286' "$T/out"
+expect_exit 0 blobs "$T/ring.pgm" -o "$T/b.png" --min-area 2 --fill-holes
+expect_exit 0 info "$T/b.png"
+expect_grep 'mean=65\.571' "$T/out"
+expect_exit 0 blobs "$T/ring.pgm" -o "$T/b.png" --max-area 1
+expect_exit 0 info "$T/b.png"
+expect_grep 'mean=7\.286' "$T/out"
+
 # Bad usage (exit 2) and bad input (exit 1), nothing written.
+expect_exit 2 blobs "$T/ring.pgm" -o "$T/bad.png" --min-area 2 --max-area 1
+expect_exit 2 blobs "$T/ring.pgm"
+expect_exit 1 blobs "$T/missing.pgm" -o "$T/bad.png"
+expect_one_error_line
 expect_exit 2 morph "$T/sq.pgm" "$T/bad.png"
 expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op melt
 expect_exit 2 morph "$T/sq.pgm" "$T/bad.png" --op erode --border sideways
