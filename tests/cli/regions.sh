@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The blob and morphology subcommands (label, blobs, morph): results on small images whose answers are
+# The blob and morphology subcommands (label, blobs, floodfill, morph): results on small images whose answers are
 # known, the CSV's exact header, a pipe from threshold, and failures with exit 1 (bad input) or
 # 2 (bad usage), one line on stderr and no output written.
 #   bash regions.sh /path/to/viscomp /path/to/tests/data
@@ -88,7 +88,22 @@ expect_exit 0 blobs "$T/ring.pgm" -o "$T/b.png" --max-area 1
 expect_exit 0 info "$T/b.png"
 expect_grep 'mean=7\.286' "$T/out"
 
+# floodfill: from the ring's hole, only the hole (4-connected, range 0); from the outside with
+# 8-connectivity the background around the ring (25 pixels); fixed range 255 takes everything.
+expect_exit 0 floodfill "$T/ring.pgm" "$T/f.png" --seed 2,2 --value 100
+expect_grep '^area: 1 rect: 2,2,1,1$' "$T/out"
+expect_exit 0 floodfill "$T/ring.pgm" "$T/f.png" --seed 0,0 --connectivity 8
+expect_grep '^area: 25 rect: 0,0,7,5$' "$T/out"
+expect_exit 0 floodfill "$T/ring.pgm" "$T/f.png" --seed 0,0 --high 255 --fixed
+expect_grep '^area: 35 rect: 0,0,7,5$' "$T/out"
+
 # Bad usage (exit 2) and bad input (exit 1), nothing written.
+expect_exit 1 floodfill "$T/ring.pgm" "$T/bad.png" --seed 7,0
+expect_one_error_line
+expect_exit 2 floodfill "$T/ring.pgm" "$T/bad.png" --seed 1.5,0
+expect_exit 2 floodfill "$T/ring.pgm" "$T/bad.png" --seed 1,1 --value 1,2,3,4,5
+expect_exit 2 floodfill "$T/ring.pgm" "$T/bad.png" --seed 1,1 --low -1
+expect_exit 1 floodfill "$T/ring.pgm" "$T/bad.png" --seed 1,1 --value 1,2
 expect_exit 2 blobs "$T/ring.pgm" -o "$T/bad.png" --min-area 2 --max-area 1
 expect_exit 2 blobs "$T/ring.pgm"
 expect_exit 1 blobs "$T/missing.pgm" -o "$T/bad.png"
