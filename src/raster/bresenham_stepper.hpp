@@ -61,4 +61,25 @@ void bresenham_steps(const BresenhamSetup& s, Index k0, Index k1, F&& fn) {
   }
 }
 
+// The 4-connected line (cv::LINE_4): major + minor + 1 pixels from s.start, each step moving
+// along one axis only. With e the error of the current pixel scaled by 2 major (e = 0 at the
+// start), a step moves along the short axis when e < 0 (the exact line is then more than half
+// a pixel ahead on it), adding 2 major, and otherwise along the long axis, subtracting 2 minor.
+template <class F>
+void bresenham4_steps(const BresenhamSetup& s, F&& fn) {
+  Index e = 0;
+  Point p = s.start;
+  for (Index k = s.major + s.minor;; --k) {
+    fn(p);
+    if (k == 0) break;
+    if (e < 0) {
+      p.x += s.minor_step.x, p.y += s.minor_step.y;
+      e += 2 * s.major;
+    } else {
+      p.x += s.major_step.x, p.y += s.major_step.y;
+      e -= 2 * s.minor;
+    }
+  }
+}
+
 }  // namespace vc::raster::detail
