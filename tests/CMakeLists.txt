@@ -3,6 +3,8 @@ include(GoogleTest)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(glm REQUIRED)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
+# freeglut: its bitmap and stroke font tables are exported data symbols the font tests read.
+pkg_check_modules(FREEGLUT REQUIRED IMPORTED_TARGET glut)
 
 # One test executable per module: tests/<module>/*.cpp. Oracle tests link the peer they
 # compare against (OpenCV, GLM, OSMesa).
@@ -21,7 +23,7 @@ set_source_files_properties(pipeline/interpolation_test.cpp pipeline/osmesa_orac
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 vc_test(core vc::core ${OpenCV_LIBS})
 vc_test(math vc::math glm::glm)
-vc_test(raster vc::raster ${OpenCV_LIBS})
+vc_test(raster vc::raster ${OpenCV_LIBS} PkgConfig::FREEGLUT)
 vc_test(mesh vc::mesh)
 vc_test(io vc::io ${OpenCV_LIBS})
 vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS})
@@ -35,6 +37,11 @@ foreach(t core raster imgproc io)
     target_include_directories(test_${t} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   endif()
 endforeach()
+
+# The committed font tables are what scripts/gen-fonts.py makes from the installed Debian font
+# packages (deps/debian.txt).
+add_test(NAME raster.font_data_is_current
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_font_data.sh ${PROJECT_SOURCE_DIR})
 
 # The CLI: shell tests in tests/cli/*.sh run against the built viscomp.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
