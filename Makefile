@@ -20,7 +20,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# The gallery needs only the library, the CLI and the examples: the tests and benchmarks are
+# built by `make test` and `make bench`.
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target viscomp examples
+	@scripts/run-examples.sh $(BUILD) out/examples
 	$(VISCOMP) demo --out out
 	@echo "Gallery: out/index.html"
 

@@ -1,13 +1,13 @@
 // The 3D viewing pipeline of the course (N230–238), one stage at a time, for one vertex:
 // modelling M, viewing V = look_at(E, C, V), projection P, clip test, perspective division,
 // viewport transform, and the same answer in one call from project(). Then the 2D
-// window-to-viewport map of N272–274.
-//
-//   build/<dir>/examples/math_viewing
+// window-to-viewport map of N272–274. The picture: a unit cube through the same matrices,
+// its edges drawn at their window positions, the traced vertex circled.
 
 #include <cstdio>
 #include <numbers>
 
+#include "example_support.hpp"
 #include "vc/math/math.hpp"
 
 using namespace vc::math;
@@ -16,7 +16,8 @@ static void print(const char* stage, const Vec4& v) {
   std::printf("  %-28s (%9.4f, %9.4f, %9.4f, %9.4f)\n", stage, v.x, v.y, v.z, v.w);
 }
 
-int main() {
+int main(int argc, char** argv) {
+  const example::Output out = example::output(argc, argv);
   const float deg = std::numbers::pi_v<float> / 180;           // the API takes radians
   Mat4 model = translate(Vec3(1, 0, 0)) * rotate_y(30 * deg);  // rotate, then translate
   CameraFrame<float> cam = camera_frame(Vec3(4, 3, 6), Vec3(0, 0, 0), Vec3(0, 1, 0));
@@ -55,5 +56,30 @@ int main() {
     Vec2 s = transform_point(mview, w);
     std::printf("  (%5.2f, %5.2f) -> (%6.1f, %6.1f)\n", w.x, w.y, s.x, s.y);
   }
-  return 0;
+
+  // The cube [0, 1]^3 through the same model, view, projection and viewport. Window y grows
+  // upwards as in GL; an image row grows downwards, hence 480 - y.
+  vc::Image<vc::u8> picture(640, 480, 3);
+  vc::fill(picture.view(), 255.0);
+  auto to_pixel = [&](const Vec3& corner) {
+    const Vec3 w = project(corner, view * model, proj, viewport);
+    return vc::raster::PointF{w.x, 480 - w.y};
+  };
+  for (int a = 0; a < 8; ++a)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int b = a | bit;
+      if (b == a) continue;
+      const Vec3 pa(float(a & 1), float(a >> 1 & 1), float(a >> 2 & 1));
+      const Vec3 pb(float(b & 1), float(b >> 1 & 1), float(b >> 2 & 1));
+      vc::raster::draw_line_aa(picture.view(), to_pixel(pa), to_pixel(pb), {30, 60, 160});
+    }
+  const vc::raster::PointF traced = to_pixel(object.xyz());
+  vc::raster::draw_circle(picture.view(), {vc::Index(traced.x), vc::Index(traced.y)}, 6,
+                          {220, 30, 30});
+  out.save("math_viewing", vc::AnyImage(std::move(picture)), "The viewing pipeline (vc::math)",
+           "a unit cube through modelling, look-at viewing, perspective projection and the "
+           "viewport; the vertex traced stage by stage circled in red");
+  // project() in one call agrees with the stages done by hand.
+  const bool agree = std::abs(p.x - window.x) < 1e-3f && std::abs(p.y - window.y) < 1e-3f;
+  return agree ? 0 : 1;
 }

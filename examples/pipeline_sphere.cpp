@@ -1,12 +1,12 @@
 // A lit, textured sphere with vc::pipeline: a C++ program type (vertex and fragment shader,
 // and the optional whole-quad fragment shader), a mip-mapped texture and a trilinear sampler,
-// depth test, back-face culling. Writes
-// pipeline_sphere.png (or the path given as the first argument).
+// depth test, back-face culling.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
+#include "example_support.hpp"
 #include "vc/io/image_io.hpp"
 #include "vc/math/mat.hpp"
 #include "vc/pipeline/draw.hpp"
@@ -67,7 +67,7 @@ struct TexturedLambert {
 };
 
 int main(int argc, char** argv) {
-  const char* out = argc > 1 ? argv[1] : "pipeline_sphere.png";
+  const example::Output out = example::output(argc, argv);
   // Geometry: a UV sphere.
   std::vector<Vertex> v;
   std::vector<std::uint32_t> idx;
@@ -119,7 +119,10 @@ int main(int argc, char** argv) {
   u.sampler.mipmap = MipmapMode::Linear;
   draw_indexed(fb, state, TexturedLambert{}, std::span<const Vertex>(v),
                std::span<const std::uint32_t>(idx), u);
-  io::write_image(out, AnyImage(fb.read_colour_u8()));
-  std::printf("wrote %s\n", out);
-  return 0;
+  const Image<u8> frame = fb.read_colour_u8();
+  out.save("pipeline_sphere", AnyImage(frame.clone()), "The programmable pipeline",
+           "a C++ vertex and fragment shader: a Lambert-lit sphere with a mip-mapped checker "
+           "texture, trilinear filtering, depth test and back-face culling");
+  // The sphere covers the centre of the frame: not the clear colour there.
+  return frame.at(256, 256, 3) == 255 && frame.at(256, 256, 0) != 26 ? 0 : 1;
 }

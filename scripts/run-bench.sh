@@ -13,9 +13,13 @@ if [ ${#benches[@]} -eq 0 ]; then
   exit 1
 fi
 rc=0
+i=0
 for b in "${benches[@]}"; do
   [ -x "$b" ] || continue
+  i=$((i + 1))
   echo "=== $(basename "$b")"
+  # Which program of how many, on the terminal only (the tables on stdout stay clean).
+  [ -t 2 ] && printf 'run-bench.sh: [%d/%d] %s\n' "$i" "${#benches[@]}" "$(basename "$b")" >&2
   "$b" "$@" || { echo "run-bench.sh: $(basename "$b") failed" >&2; rc=1; }
   echo
 done

@@ -17,7 +17,7 @@ struct BlurOptions {
 };
 
 const bool registered = register_command(
-    {"blur", "Smooth an image: box, Gaussian, median or bilateral filter",
+    {"blur", Chapter::Filters, "Smooth an image: box, Gaussian, median or bilateral filter",
      "viscomp blur in.png out.png --gaussian 2   |  --box 5  |  --median 3  |  --bilateral 9,75,75",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<BlurOptions>();

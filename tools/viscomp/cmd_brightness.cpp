@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   double add = 0;
 };
 const bool registered = register_command(
-    {"brightness", "Add B to every pixel, clipped to the range",
+    {"brightness", Chapter::Point, "Add B to every pixel, clipped to the range",
      "viscomp brightness in.png out.png --add 40", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

@@ -17,7 +17,7 @@ struct CannyCliOptions {
 };
 
 const bool registered = register_command(
-    {"canny", "Canny edge detector (Sobel, NMS, hysteresis) as OpenCV's cv::Canny",
+    {"canny", Chapter::Edges, "Canny edge detector (Sobel, NMS, hysteresis) as OpenCV's cv::Canny",
      "viscomp canny in.png edges.png --low 50 --high 150", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<CannyCliOptions>();
        app.add_option("IN", o->in, "Input image, 8-bit ('-' for stdin)")->required();

@@ -9,7 +9,8 @@ struct Options : ip1::IoOptions {
   int tiles = 8;
 };
 const bool registered = register_command(
-    {"clahe", "Contrast-limited adaptive histogram equalisation (Zuiderveld 1994), 8-bit",
+    {"clahe", Chapter::Point,
+     "Contrast-limited adaptive histogram equalisation (Zuiderveld 1994), 8-bit",
      "viscomp clahe in.png out.png --clip 2 --tiles 8", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

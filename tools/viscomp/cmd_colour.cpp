@@ -8,7 +8,8 @@ struct Options : ip1::IoOptions {
   std::string to, from = "rgb";
 };
 const bool registered = register_command(
-    {"colour", "Convert between RGB and HSV, HLS, YCrCb, CIE L*a*b*, XYZ or grey (OpenCV's ranges)",
+    {"colour", Chapter::Colour,
+     "Convert between RGB and HSV, HLS, YCrCb, CIE L*a*b*, XYZ or grey (OpenCV's ranges)",
      "viscomp colour in.png hsv.png --to hsv   |   viscomp colour hsv.png back.png --from hsv --to "
      "rgb",
      [](CLI::App& app) -> Runner {

@@ -16,7 +16,8 @@ struct CompareOptions {
 };
 
 const bool registered = register_command(
-    {"compare", "Print MSE, PSNR (dB) and SSIM between two images of the same size and type",
+    {"compare", Chapter::Files,
+     "Print MSE, PSNR (dB) and SSIM between two images of the same size and type",
      "viscomp compare original.png noisy.png", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<CompareOptions>();
        app.add_option("A", o->a, "First image ('-' for stdin)")->required();

@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   double gain = 1, bias = 0;
 };
 const bool registered = register_command(
-    {"contrast", "Scale every pixel by K and add B, clipped to the range",
+    {"contrast", Chapter::Point, "Scale every pixel by K and add B, clipped to the range",
      "viscomp contrast in.png out.png --gain 1.5 --bias -20", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

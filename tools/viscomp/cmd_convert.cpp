@@ -50,7 +50,8 @@ AnyImage to_depth(AnyImage image, int bits) {
 }
 
 const bool registered = register_command(
-    {"convert", "Convert an image between formats (PNG, JPEG, PNM, BMP), bit depths and to grey",
+    {"convert", Chapter::Files,
+     "Convert an image between formats (PNG, JPEG, PNM, BMP), bit depths and to grey",
      "viscomp convert photo.png photo.jpg --quality 90 --grey", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<ConvertOptions>();
        app.add_option("IN", o->in, "Input image ('-' for stdin)")->required();

@@ -18,7 +18,8 @@ struct ConvolveOptions {
 };
 
 const bool registered = register_command(
-    {"convolve", "Convolve (or correlate) with a kernel given as rows 'a,b,c;d,e,f;...'",
+    {"convolve", Chapter::Filters,
+     "Convolve (or correlate) with a kernel given as rows 'a,b,c;d,e,f;...'",
      "viscomp convolve in.png out.png --kernel \"1,2,1;2,4,2;1,2,1\" --normalise",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<ConvolveOptions>();

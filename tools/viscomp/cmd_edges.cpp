@@ -37,7 +37,8 @@ Image<T> to_output(const Image<f32>& v, bool binary, double t) {
 }
 
 const bool registered = register_command(
-    {"edges", "Gradients and edges: Roberts, Prewitt, Sobel, Scharr, Laplacian, LoG, DoG",
+    {"edges", Chapter::Edges,
+     "Gradients and edges: Roberts, Prewitt, Sobel, Scharr, Laplacian, LoG, DoG",
      "viscomp edges in.png out.png --op sobel --magnitude --threshold 100",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<EdgesOptions>();

@@ -5,7 +5,7 @@
 namespace vc::cli::cmd_equalize {
 namespace {
 const bool registered = register_command(
-    {"equalize", "Histogram equalisation of each channel (as cv::equalizeHist)",
+    {"equalize", Chapter::Point, "Histogram equalisation of each channel (as cv::equalizeHist)",
      "viscomp equalize in.png out.png", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<ip1::IoOptions>();
        ip1::add_io(app, *o);

@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   bool horizontal = false, vertical = false, both = false;
 };
 const bool registered = register_command(
-    {"flip", "Mirror left-right (--horizontal), top-bottom (--vertical) or both",
+    {"flip", Chapter::Geometry, "Mirror left-right (--horizontal), top-bottom (--vertical) or both",
      "viscomp flip in.png out.png --horizontal", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

@@ -8,8 +8,8 @@ struct Options : ip1::IoOptions {
   double gamma = 1;
 };
 const bool registered = register_command(
-    {"gamma", "Gamma correction: I' = max (I / max)^G", "viscomp gamma in.png out.png --gamma 0.5",
-     [](CLI::App& app) -> Runner {
+    {"gamma", Chapter::Point, "Gamma correction: I' = max (I / max)^G",
+     "viscomp gamma in.png out.png --gamma 0.5", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);
        app.add_option("--gamma", o->gamma, "G > 0 (< 1 brightens shadows)")->required();

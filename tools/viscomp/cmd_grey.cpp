@@ -6,7 +6,8 @@
 namespace vc::cli::cmd_grey {
 namespace {
 const bool registered = register_command(
-    {"grey", "RGB(A) to grey: Y = 0.299 R + 0.587 G + 0.114 B (BT.601, as cv::cvtColor)",
+    {"grey", Chapter::Colour,
+     "RGB(A) to grey: Y = 0.299 R + 0.587 G + 0.114 B (BT.601, as cv::cvtColor)",
      "viscomp grey photo.jpg - | viscomp threshold - mask.png --otsu", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<ip1::IoOptions>();
        ip1::add_io(app, *o);

@@ -13,7 +13,8 @@ struct Options : ip1::IoOptions {
   std::string size = "512x256";
 };
 const bool registered = register_command(
-    {"histogram", "Histogram per channel: a plot (OUT) or the counts as CSV (--csv)",
+    {"histogram", Chapter::Point,
+     "Histogram per channel: a plot (OUT) or the counts as CSV (--csv)",
      "viscomp histogram in.png hist.png --bins 64 --cumulative   |   viscomp histogram in.png "
      "--csv",
      [](CLI::App& app) -> Runner {

@@ -41,7 +41,8 @@ std::string describe(const std::string& path) {
 }
 
 const bool registered = register_command(
-    {"info", "Print format, size, channels, bit depth and per-channel min/max/mean of images",
+    {"info", Chapter::Files,
+     "Print format, size, channels, bit depth and per-channel min/max/mean of images",
      "viscomp info photo.jpg scan.png   (one block per file; '-' reads stdin)",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<InfoOptions>();

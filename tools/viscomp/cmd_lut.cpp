@@ -9,7 +9,7 @@ struct Options : ip1::IoOptions {
   std::string table;
 };
 const bool registered = register_command(
-    {"lut", "Map every value through a look-up table read from a text file",
+    {"lut", Chapter::Point, "Map every value through a look-up table read from a text file",
      "viscomp lut in.png out.png --table curve.txt   (256 integers 0..255, comma/space separated)",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();

@@ -45,7 +45,8 @@ Image<u8> draw_boxes(ImageView<const u8> img, const std::vector<imgproc::Match>&
 }
 
 const bool registered = register_command(
-    {"match", "Template matching (OpenCV's six methods and SAD); prints 'x y score' per match",
+    {"match", Chapter::Features,
+     "Template matching (OpenCV's six methods and SAD); prints 'x y score' per match",
      "viscomp match scene.png part.png --method ccoeff-normed --top 3 --draw boxes.png",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<MatchOptions>();

@@ -64,7 +64,8 @@ std::string info(const std::string& path) {
 }
 
 const bool registered = register_command(
-    {"mesh", "Mesh files: info (counts, bounds, manifoldness), convert (to OBJ), strip",
+    {"mesh", Chapter::Meshes,
+     "Mesh files: info (counts, bounds, manifoldness), convert (to OBJ), strip",
      "viscomp mesh info model.obj   |   viscomp mesh convert in.ply out.obj   |   viscomp mesh "
      "strip shape:teapot",
      [](CLI::App& app) -> Runner {

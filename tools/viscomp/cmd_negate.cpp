@@ -5,8 +5,8 @@
 namespace vc::cli::cmd_negate {
 namespace {
 const bool registered =
-    register_command({"negate", "Invert every pixel: I' = max - I", "viscomp negate in.png out.png",
-                      [](CLI::App& app) -> Runner {
+    register_command({"negate", Chapter::Point, "Invert every pixel: I' = max - I",
+                      "viscomp negate in.png out.png", [](CLI::App& app) -> Runner {
                         auto o = std::make_shared<ip1::IoOptions>();
                         ip1::add_io(app, *o);
                         return [o] {

@@ -17,7 +17,7 @@ struct NoiseOptions {
 };
 
 const bool registered = register_command(
-    {"noise", "Add salt-and-pepper or Gaussian noise from a seed",
+    {"noise", Chapter::Filters, "Add salt-and-pepper or Gaussian noise from a seed",
      "viscomp noise in.png out.png --gaussian 10 --seed 42   |   --salt-pepper 0.05 --seed 1",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<NoiseOptions>();

@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   int levels = 2;
 };
 const bool registered =
-    register_command({"quantise", "Quantise each channel to N evenly spaced levels",
+    register_command({"quantise", Chapter::Point, "Quantise each channel to N evenly spaced levels",
                       "viscomp quantise in.png out.png --levels 4", [](CLI::App& app) -> Runner {
                         auto o = std::make_shared<Options>();
                         ip1::add_io(app, *o);

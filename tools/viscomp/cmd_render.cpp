@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "progress.hpp"
 #include "vc/core/error.hpp"
 #include "vc/io/mesh_io.hpp"
 #include "vc/scene/renderer.hpp"
@@ -142,7 +143,7 @@ void apply_options(const RenderArgs& o, const CLI::App& app, scene::Scene& s,
 }
 
 const bool registered = register_command(
-    {"render",
+    {"render", Chapter::Rendering,
      "Render a mesh file (OBJ, PLY, STL), a built-in shape or a scene file (JSON, see "
      "docs/scene.md) with fixed-function OpenGL 1.x lighting",
      "viscomp render teapot -o teapot.png --shading phong --specular 1,1,1 --shininess 40",
@@ -188,6 +189,8 @@ const bool registered = register_command(
        CLI::App* parsed = &app;
        return [o, parsed, light_opt, colour_opt] {
          apply_common_options(o->common);
+         Progress progress("render", !o->common.quiet);
+         progress.stage("reading " + o->model);
          scene::Scene sc;
          scene::RenderOptions ro;
          if (is_scene_file(o->model)) {
@@ -215,9 +218,13 @@ const bool registered = register_command(
            }
          }
          scene::Renderer r(sc, ro);
+         progress.stage(fmt::format("drawing {} triangles at {}x{}, {} sample{}",
+                                    r.triangle_count(), ro.width, ro.height, ro.samples,
+                                    ro.samples == 1 ? "" : "s"));
          run_timed(
              "render", o->common, [&] { r.draw(); },
              fmt::format("triangles={}", r.triangle_count()));
+         progress.stage("writing " + o->out);
          write_output(o->out, AnyImage(r.colour()));
          if (!o->depth_out.empty()) write_output(o->depth_out, AnyImage(r.depth_picture()));
        };

@@ -9,7 +9,8 @@ struct Options : ip1::IoOptions {
   double scale = 0;
 };
 const bool registered = register_command(
-    {"resize", "Resize by reverse mapping (as cv::resize): nearest, linear, cubic, lanczos, area",
+    {"resize", Chapter::Geometry,
+     "Resize by reverse mapping (as cv::resize): nearest, linear, cubic, lanczos, area",
      "viscomp resize in.png out.png --scale 0.5 --interp area", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

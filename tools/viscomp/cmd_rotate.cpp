@@ -10,7 +10,8 @@ struct Options : ip1::IoOptions {
   bool expand = false;
 };
 const bool registered = register_command(
-    {"rotate", "Rotate counter-clockwise by DEG degrees about a point (reverse mapping)",
+    {"rotate", Chapter::Geometry,
+     "Rotate counter-clockwise by DEG degrees about a point (reverse mapping)",
      "viscomp rotate in.png out.png --angle 30 --expand --interp cubic",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();

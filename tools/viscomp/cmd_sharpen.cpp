@@ -14,7 +14,7 @@ struct SharpenOptions {
 };
 
 const bool registered = register_command(
-    {"sharpen", "Unsharp mask: I + amount · (I - Gaussian_sigma(I))",
+    {"sharpen", Chapter::Filters, "Unsharp mask: I + amount · (I - Gaussian_sigma(I))",
      "viscomp sharpen in.png out.png --amount 1.5 --sigma 2", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<SharpenOptions>();
        app.add_option("IN", o->in, "Input image ('-' for stdin)")->required();

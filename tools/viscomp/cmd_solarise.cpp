@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   double threshold = NAN;
 };
 const bool registered = register_command(
-    {"solarise", "Invert the pixels above T (default: half the range)",
+    {"solarise", Chapter::Point, "Invert the pixels above T (default: half the range)",
      "viscomp solarise in.png out.png --threshold 128", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

@@ -8,7 +8,7 @@ struct Options : ip1::IoOptions {
   double percentile = 0;
 };
 const bool registered = register_command(
-    {"stretch",
+    {"stretch", Chapter::Point,
      "Stretch each channel linearly so its min..max (or P..100-P percentiles) fill "
      "the range",
      "viscomp stretch in.png out.png --percentile 1", [](CLI::App& app) -> Runner {

@@ -16,7 +16,7 @@ struct Options : ip1::IoOptions {
   int block = 11;
 };
 const bool registered = register_command(
-    {"threshold", "Threshold: fixed, p-tile, Otsu, triangle or adaptive; prints T",
+    {"threshold", Chapter::Point, "Threshold: fixed, p-tile, Otsu, triangle or adaptive; prints T",
      "viscomp grey in.png - | viscomp threshold - mask.png --otsu", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();
        ip1::add_io(app, *o);

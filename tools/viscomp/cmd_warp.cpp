@@ -10,7 +10,8 @@ struct Options : ip1::IoOptions {
   std::string affine, perspective, size, interp = "linear", border = "constant";
 };
 const bool registered = register_command(
-    {"warp", "Affine or perspective warp by a forward 2×3 / 3×3 matrix (reverse mapping)",
+    {"warp", Chapter::Geometry,
+     "Affine or perspective warp by a forward 2×3 / 3×3 matrix (reverse mapping)",
      "viscomp warp in.png out.png --affine 1,0.2,0,0,1,0   |   --perspective 1,0,0,0,1,0,0.001,0,1",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<Options>();

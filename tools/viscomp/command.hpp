@@ -5,7 +5,8 @@
 // A subcommand lives in its own file and registers itself at start-up:
 //
 //   static const bool registered = vc::cli::register_command({
-//       "negate", "Invert every pixel: I' = max - I", "viscomp negate in.png out.png",
+//       "negate", Chapter::Point, "Invert every pixel: I' = max - I",
+//       "viscomp negate in.png out.png",
 //       [](CLI::App& app) {
 //         auto o = std::make_shared<Options>();
 //         app.add_option("IN", o->in)->required(); ...
@@ -31,15 +32,37 @@ namespace vc::cli {
 
 using Runner = std::function<void()>;
 
+// The chapter a subcommand belongs to: `viscomp --help` lists the chapters in this order and
+// the commands of each alphabetically.
+enum class Chapter {
+  Files,
+  Point,
+  Colour,
+  Geometry,
+  Filters,
+  Edges,
+  Features,
+  Regions,
+  Cameras,
+  Rendering,
+  Meshes,
+  Gallery,
+};
+const char* chapter_title(Chapter chapter);
+
 struct CommandSpec {
   std::string name;
+  Chapter chapter;
   std::string summary;
   std::string example;  // shown at the end of the subcommand's --help
   std::function<Runner(CLI::App&)> setup;
 };
 
 bool register_command(CommandSpec spec);
-const std::vector<CommandSpec>& registered_commands();
+// Every registered command, sorted by chapter and then by name.
+std::vector<CommandSpec> registered_commands();
+// The registered names nearest to a mistyped one (edit distance, then prefix), best first.
+std::vector<std::string> nearest_commands(const std::string& name);
 
 // Bad usage found after parsing (exit 2), e.g. two options that exclude each other.
 struct UsageError : std::runtime_error {
@@ -48,8 +71,9 @@ struct UsageError : std::runtime_error {
 
 // --threads N and --bench N, shared by every processing subcommand.
 struct CommonOptions {
-  int threads = 0;  // 0: VC_THREADS or all hardware threads
-  int bench = 0;    // 0: run once; N: one warm-up, then N timed runs
+  int threads = 0;     // 0: VC_THREADS or all hardware threads
+  int bench = 0;       // 0: run once; N: one warm-up, then N timed runs
+  bool quiet = false;  // no progress line on the terminal (progress.hpp)
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
 // Sets the thread count from the options (call first in a runner).

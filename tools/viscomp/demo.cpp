@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "progress.hpp"
 #include "vc/core/error.hpp"
 
 namespace vc::cli {
@@ -45,7 +46,7 @@ std::string html_escape(const std::string& s) {
 }
 
 struct Figure {
-  std::string title, file, caption;
+  std::string title, file, caption, command;
   Index width = 0, height = 0;
   int channels = 0;
   Depth depth = Depth::U8;
@@ -57,12 +58,17 @@ struct SectionResult {
   std::string error;  // non-empty when the section failed part-way
 };
 
+// The command that makes a section's pictures without a subcommand of their own.
+std::string demo_command(const std::string& section) {
+  return "viscomp demo --only '" + section + "'";
+}
+
 class FileGallery final : public DemoGallery {
  public:
   explicit FileGallery(std::string out_dir) : out_(std::move(out_dir)) {}
 
   void add(const std::string& title, const std::string& file, const AnyImage& image,
-           const std::string& caption) override {
+           const std::string& caption, const std::string& command) override {
     // Pictures stay inside the output folder: a plain file name, no folders.
     check_arg(!file.empty() && file.find('/') == std::string::npos &&
                   file.find('\\') == std::string::npos && file != "." && file != ".." &&
@@ -71,8 +77,9 @@ class FileGallery final : public DemoGallery {
     io::WriteOptions o;
     if (!io::format_from_extension(file)) o.format = io::ImageFormat::Png;
     io::write_image((std::filesystem::path(out_) / file).string(), image, o);
-    current->figures.push_back(
-        {title, file, caption, image.width(), image.height(), image.channels(), image.depth()});
+    current->figures.push_back({title, file, caption,
+                                command.empty() ? demo_command(current->title) : command,
+                                image.width(), image.height(), image.channels(), image.depth()});
   }
   const std::string& out_dir() const override { return out_; }
 
@@ -81,6 +88,11 @@ class FileGallery final : public DemoGallery {
  private:
   std::string out_;
 };
+
+void write_text(const std::string& dir, const std::string& file, const std::string& text) {
+  io::write_file_atomic((std::filesystem::path(dir) / file).string(),
+                        std::as_bytes(std::span<const char>(text.data(), text.size())));
+}
 
 void write_index(const std::string& dir, const std::vector<SectionResult>& sections) {
   std::string html = R"(<!DOCTYPE html>
@@ -94,6 +106,8 @@ figure { margin: 0; max-width: 34em; }
 figure img { max-width: 100%; image-rendering: pixelated; border: 1px solid #ddd; }
 figcaption { font-size: .9em; margin-top: .3em; }
 figcaption .size { color: #777; }
+figcaption code { display: block; margin-top: .3em; padding: .3em .5em; background: #f4f4f4;
+  font-size: .85em; white-space: pre-wrap; word-break: break-all; user-select: all; }
 .error { color: #a00; }
 </style></head><body>
 <h1>viscomp demo gallery</h1>
@@ -110,17 +124,56 @@ figcaption .size { color: #777; }
     for (const Figure& f : s.figures) {
       html += fmt::format(
           "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption><b>{1}</b>{2}"
-          " <span class=\"size\">({3}&times;{4}, {5} channel{6}, {7})</span></figcaption>"
-          "</figure>\n",
+          " <span class=\"size\">({3}&times;{4}, {5} channel{6}, {7})</span>"
+          "<code>{8}</code></figcaption></figure>\n",
           html_escape(f.file), html_escape(f.title),
           f.caption.empty() ? "" : ". " + html_escape(f.caption), f.width, f.height, f.channels,
-          f.channels == 1 ? "" : "s", to_string(f.depth));
+          f.channels == 1 ? "" : "s", to_string(f.depth), html_escape(f.command));
     }
     html += "</div>\n";
   }
   html += "</body></html>\n";
-  io::write_file_atomic((std::filesystem::path(dir) / "index.html").string(),
-                        std::as_bytes(std::span<const char>(html.data(), html.size())));
+  write_text(dir, "index.html", html);
+  // Every picture's file and command, a line each, for tests/cli/gallery_commands.sh.
+  std::string commands;
+  for (const SectionResult& s : sections)
+    for (const Figure& f : s.figures) commands += f.file + "\t" + f.command + "\n";
+  write_text(dir, "commands.txt", commands);
+}
+
+// The example programs' pictures (examples/, run by `make demo` into <out>/examples before the
+// gallery is written): NAME.png with NAME.txt holding its title, caption and command, a line
+// each.
+SectionResult example_section(const std::string& out_dir) {
+  SectionResult section{"Examples: one small program per topic (examples/)", {}, {}};
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / "examples";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return section;
+  std::vector<std::filesystem::path> pictures;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".png") pictures.push_back(e.path());
+  std::sort(pictures.begin(), pictures.end());
+  for (const auto& p : pictures) {
+    std::ifstream text(std::filesystem::path(p).replace_extension(".txt"));
+    Figure f;
+    std::getline(text, f.title);
+    std::getline(text, f.caption);
+    std::getline(text, f.command);
+    if (f.title.empty()) f.title = p.stem().string();
+    f.file = "examples/" + p.filename().string();
+    try {
+      const AnyImage img = io::read_image(p.string());
+      f.width = img.width();
+      f.height = img.height();
+      f.channels = img.channels();
+      f.depth = img.depth();
+    } catch (const Error& e) {
+      section.error = e.what();
+      continue;
+    }
+    section.figures.push_back(std::move(f));
+  }
+  return section;
 }
 
 struct DemoOptions {
@@ -131,7 +184,7 @@ struct DemoOptions {
 };
 
 const bool demo_registered = register_command(
-    {"demo", "Write the demo gallery: every section's pictures and an index.html",
+    {"demo", Chapter::Gallery, "Write the demo gallery: every section's pictures and an index.html",
      "viscomp demo --out out && xdg-open out/index.html", [](CLI::App& app) -> Runner {
        auto o = std::make_shared<DemoOptions>();
        app.add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
@@ -152,8 +205,12 @@ const bool demo_registered = register_command(
          FileGallery gallery(o->out);
          std::vector<SectionResult> results;
          int failures = 0;
+         Progress progress("demo", !o->common.quiet);
+         long long done = 0;
          for (const auto& s : sections) {
            if (!o->only.empty() && s.title.find(o->only) == std::string::npos) continue;
+           progress.stage(s.title);
+           progress.step(++done, (long long)sections.size());
            results.push_back({s.title, {}, {}});
            gallery.current = &results.back();
            // A failing section is reported and the others still run, so one bug does not
@@ -166,6 +223,13 @@ const bool demo_registered = register_command(
              ++failures;
            }
            gallery.current = nullptr;
+         }
+         progress.finish();
+         SectionResult examples = example_section(o->out);
+         if (examples.title.find(o->only) != std::string::npos &&
+             (!examples.figures.empty() || !examples.error.empty())) {
+           if (!examples.error.empty()) ++failures;
+           results.push_back(std::move(examples));
          }
          write_index(o->out, results);
          std::size_t pictures = 0;

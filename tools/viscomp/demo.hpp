@@ -4,11 +4,15 @@
 //
 //   static const bool registered = vc::cli::register_demo_section(
 //       {"Image processing: thresholds", 40, [](vc::cli::DemoGallery& g) {
-//          g.add("Otsu threshold of the test card", "otsu.png", image, "T = 117");
+//          g.add("Otsu threshold of the test card", "otsu.png", image, "T = 117",
+//                "viscomp threshold ip1_grey.png otsu.png --otsu");
 //        }});
 //
 // `order` sorts the sections in the page; add() writes the image as PNG into the output
-// folder and records it for out/index.html.
+// folder and records it for out/index.html with its caption and the command that makes it.
+// A command runs in the gallery folder on pictures the gallery holds (core_test_card.png, …)
+// and writes exactly the picture shown (tests/cli/gallery_commands.sh runs every one); a
+// figure without one is made by `viscomp demo --only '<section title>'`.
 
 #include <functional>
 #include <string>
@@ -23,7 +27,7 @@ class DemoGallery {
   virtual ~DemoGallery() = default;
   // Writes image to <out>/<file> (PNG unless the extension says otherwise) and lists it.
   virtual void add(const std::string& title, const std::string& file, const AnyImage& image,
-                   const std::string& caption = {}) = 0;
+                   const std::string& caption = {}, const std::string& command = {}) = 0;
   virtual const std::string& out_dir() const = 0;
 };
 

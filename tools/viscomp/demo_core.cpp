@@ -62,7 +62,9 @@ void core_pictures(DemoGallery& g) {
   const char* names[3] = {"red", "green", "blue"};
   for (int c = 0; c < 3; ++c)
     g.add(fmt::format("Channel {} ({})", c, names[c]), fmt::format("core_channel_{}.png", c),
-          channel(card, c), "one channel of the test card as grey");
+          channel(card, c), "one channel of the test card as grey",
+          fmt::format("viscomp channel core_test_card.png core_channel_{}.png --pick {}", c,
+                      names[c][0]));
 }
 
 void line_pictures(DemoGallery& g) {

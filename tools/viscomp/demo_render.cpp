@@ -112,29 +112,50 @@ Image<u8> tessellated_polygon() {
 }
 #endif
 
+// The `viscomp render` options that draw teapot_scene() as options() renders it.
+std::string render_flags(const char* diffuse, const char* shading, const char* size = "320x240",
+                         bool cull = false) {
+  return fmt::format(
+      "--size {} --background 0.12,0.12,0.15 --diffuse {} --specular 0.8,0.8,0.8 --shininess 24 "
+      "--light 2,3,4,0 --light -3,1,-1,0 --light-colour 0.25,0.3,0.45 --shading {}{} --samples 4",
+      size, diffuse, shading, cull ? "" : " --no-cull");
+}
+
 const bool registered = register_demo_section(
     {"Rendering: fixed-function OpenGL (vc::gl)", 60, [](DemoGallery& g) {
-       const mesh::PolygonMesh teapot = shapes::solid_teapot(1.f, 10);
+       // The CLI's built-in teapot, so that each picture's command draws the same mesh.
+       const mesh::PolygonMesh teapot = shapes::solid_by_name("teapot");
        const math::Vec4 copper(0.75f, 0.45f, 0.2f, 1.f);
        const scene::Scene pot = teapot_scene(teapot, copper);
        scene::Scene wire_pot = teapot_scene(teapot, math::Vec4(0.9f, 0.9f, 0.8f, 1.f));
        scene::RenderOptions wire = options(gl::ShadeModel::Smooth);
        wire.wireframe = true;
        wire.lighting = false;
+       const std::string copper_rgb = "0.75,0.45,0.2";
        g.add("Teapot, wireframe (glPolygonMode GL_LINE)", "render_teapot_wire.png",
              AnyImage(draw(wire_pot, wire)),
-             fmt::format("{} triangles", scene::gl_mesh(teapot, false).triangle_count()));
+             fmt::format("{} triangles", scene::gl_mesh(teapot, false).triangle_count()),
+             "viscomp render teapot -o render_teapot_wire.png " +
+                 render_flags("0.9,0.9,0.8", "gouraud") + " --wireframe --no-lighting");
        g.add("Teapot, flat shading (GL_FLAT, face normals)", "render_teapot_flat.png",
-             AnyImage(draw(pot, options(gl::ShadeModel::Flat))), "one lit colour per triangle");
+             AnyImage(draw(pot, options(gl::ShadeModel::Flat))), "one lit colour per triangle",
+             "viscomp render teapot -o render_teapot_flat.png " +
+                 render_flags(copper_rgb.c_str(), "flat"));
        g.add("Teapot, Gouraud shading (GL_SMOOTH)", "render_teapot_gouraud.png",
              AnyImage(draw(pot, options(gl::ShadeModel::Smooth))),
-             "GL 1.x lighting per vertex, colours interpolated");
+             "GL 1.x lighting per vertex, colours interpolated",
+             "viscomp render teapot -o render_teapot_gouraud.png " +
+                 render_flags(copper_rgb.c_str(), "gouraud"));
        g.add("Teapot, Phong shading (per pixel)", "render_teapot_phong.png",
              AnyImage(draw(pot, options(gl::ShadeModel::Phong))),
-             "the same lighting equation per fragment, reflection-vector highlights");
+             "the same lighting equation per fragment, reflection-vector highlights",
+             "viscomp render teapot -o render_teapot_phong.png " +
+                 render_flags(copper_rgb.c_str(), "phong"));
        g.add("Teapot, depth buffer", "render_teapot_depth.png",
              AnyImage(draw(pot, options(gl::ShadeModel::Smooth), true)),
-             "window z, nearest black, background white");
+             "window z, nearest black, background white",
+             "viscomp render teapot -o teapot.png --depth-out render_teapot_depth.png " +
+                 render_flags(copper_rgb.c_str(), "gouraud"));
        const char* names[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
        for (const char* n : names) {
          const scene::Scene solid =
@@ -142,15 +163,17 @@ const bool registered = register_demo_section(
          scene::RenderOptions o = options(gl::ShadeModel::Flat, 200, 200);
          o.cull = true;
          g.add(fmt::format("Platonic solid: {}", n), fmt::format("render_{}.png", n),
-               AnyImage(draw(solid, o)), "flat shaded, two lights");
+               AnyImage(draw(solid, o)), "flat shaded, two lights",
+               fmt::format("viscomp render {0} -o render_{0}.png {1}", n,
+                           render_flags("0.35,0.6,0.9", "flat", "200x200", true)));
        }
        {
          const scene::SceneFile f = scene::parse_scene(kStillLife, "still_life.json", ".");
          io::write_file_atomic(g.out_dir() + "/still_life.json",
                                std::as_bytes(std::span(std::string_view(kStillLife))));
          g.add("A scene file: four objects, two lights (vc::scene)", "render_still_life.png",
-               AnyImage(draw(f.scene, f.options)),
-               "still_life.json: viscomp render still_life.json -o still_life.png");
+               AnyImage(draw(f.scene, f.options)), "still_life.json, written beside the gallery",
+               "viscomp render still_life.json -o render_still_life.png");
        }
 #ifdef VC_DEMO_HAS_TESSELLATOR
        g.add("Concave polygon with a hole, tessellated (vc::glu)", "render_tessellated.png",

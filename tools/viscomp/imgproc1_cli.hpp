@@ -117,7 +117,7 @@ bool register_warp_command(const char* name, const char* summary, const char* ex
     std::string interp = "linear", border = "constant";
   };
   return register_command(
-      {name, summary, example, [=](CLI::App& app) -> Runner {
+      {name, Chapter::Geometry, summary, example, [=](CLI::App& app) -> Runner {
          auto o = std::make_shared<Options>();
          add_io(app, *o);
          app.add_option(a.flag, o->a, a.help)->required(a.required);

@@ -2,6 +2,7 @@
 // that registers itself (command.hpp); this file parses and maps failures to exit codes.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "command.hpp"
@@ -14,9 +15,29 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Run 'viscomp <command> --help' for a command's options and an example.");
 
+  const std::vector<vc::cli::CommandSpec> commands = vc::cli::registered_commands();
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string typed = argv[1];
+    const bool known = std::any_of(commands.begin(), commands.end(),
+                                   [&](const auto& spec) { return spec.name == typed; });
+    if (!known) {
+      std::cerr << "viscomp: unknown command '" << typed << "'";
+      const std::vector<std::string> near = vc::cli::nearest_commands(typed);
+      for (std::size_t i = 0; i < near.size(); ++i)
+        std::cerr << (i == 0                 ? "; did you mean '"
+                      : i + 1 == near.size() ? "' or '"
+                                             : "', '")
+                  << near[i];
+      std::cerr << (near.empty() ? "" : "'?")
+                << "\nRun 'viscomp --help' for the list of commands.\n";
+      return 2;
+    }
+  }
+
   std::vector<std::pair<CLI::App*, vc::cli::Runner>> runners;
-  for (const auto& spec : vc::cli::registered_commands()) {
+  for (const auto& spec : commands) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
+    sub->group(vc::cli::chapter_title(spec.chapter));
     if (!spec.example.empty()) sub->footer("Example:\n  " + spec.example);
     runners.emplace_back(sub, spec.setup(*sub));
   }
