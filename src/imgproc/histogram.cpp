@@ -2,6 +2,8 @@
 // and the plot.
 #include "vc/imgproc/histogram.hpp"
 
+#include "vc/raster/chart.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -246,60 +248,57 @@ Histogram cumulative(const Histogram& h) {
 
 Image<u8> plot_histogram(const Histogram& h, const HistogramPlotOptions& o) {
   check_arg(h.bins >= 1 && h.channels() >= 1, "plot_histogram", "h", "histogram is empty");
-  check_arg(o.width >= 64 && o.height >= 64 && o.width <= 8192 && o.height <= 8192,
-            "plot_histogram", "size", "must be within 64..8192 pixels each way");
-  Image<u8> img(o.width, o.height, 3);
-  for (Index y = 0; y < o.height; ++y) std::fill_n(img.row(y), o.width * 3, u8(255));
-  const Index margin = o.axes ? 24 : 0;
-  const Index x0 = margin, x1 = o.width - 4, ytop = 4, ybot = o.height - 1 - margin;
-  const Index pw = x1 - x0, ph = ybot - ytop;
   const int nch = std::min(h.channels(), 3);
-  static constexpr u8 kColours[3][3] = {{200, 0, 0}, {0, 160, 0}, {0, 0, 220}};
+  static constexpr double kColours[3][3] = {{220, 30, 30}, {30, 170, 30}, {40, 60, 230}};
+  const double width = (h.hi - h.lo) / h.bins;
   std::uint64_t peak = 1;
   for (int c = 0; c < nch; ++c)
     for (auto v : h.counts[std::size_t(c)]) peak = std::max(peak, v);
-  auto bin_at = [&](Index px) { return std::min<Index>(h.bins - 1, px * h.bins / pw); };
+  static constexpr const char* kNames[3] = {"red", "green", "blue"};
+  std::vector<raster::ChartSeries> series;
   for (int c = 0; c < nch; ++c) {
     const auto& cnt = h.counts[std::size_t(c)];
-    for (Index px = 0; px < pw; ++px) {
-      const Index top = ybot - Index(double(cnt[std::size_t(bin_at(px))]) / double(peak) * ph);
-      for (Index y = std::max(top, ytop); y <= ybot; ++y) {
-        u8* p = img.row(y) + (x0 + px) * 3;
-        for (int k = 0; k < 3; ++k) {
-          const u8 col = nch == 1 ? 96 : kColours[c][k];
-          // Multiply blending so overlapping channels stay visible.
-          p[k] = u8(int(p[k]) * (nch == 1 ? col : (255 + col) / 2) / 255);
-        }
-      }
-    }
-    if (o.cumulative) {
-      std::vector<double> cdf(cnt.size());
+    raster::ChartSeries bars;
+    bars.style = raster::SeriesStyle::Bars;
+    bars.bar_width = width;
+    bars.colour = nch == 1 ? raster::Colour{90, 90, 90, 255}
+                           : raster::Colour{kColours[c][0], kColours[c][1], kColours[c][2], 110};
+    if (nch > 1) bars.name = kNames[c];
+    for (int i = 0; i < h.bins; ++i)
+      if (cnt[std::size_t(i)])
+        bars.points.push_back({h.lo + (i + 0.5) * width, double(cnt[std::size_t(i)])});
+    if (bars.points.empty()) bars.points.push_back({h.lo + 0.5 * width, 0.0});
+    series.push_back(std::move(bars));
+  }
+  if (o.cumulative) {
+    for (int c = 0; c < nch; ++c) {
+      const auto& cnt = h.counts[std::size_t(c)];
+      double total = 0;
+      for (auto v : cnt) total += double(v);
+      raster::ChartSeries cdf;
+      cdf.style = raster::SeriesStyle::Line;
+      cdf.colour = nch == 1 ? raster::Colour{0, 0, 0, 255}
+                            : raster::Colour{kColours[c][0] / 2, kColours[c][1] / 2,
+                                             kColours[c][2] / 2, 255};
+      cdf.name = nch == 1 ? "cumulative (100 % at the top bar)" : "";
       double acc = 0;
-      for (std::size_t i = 0; i < cnt.size(); ++i) cdf[i] = acc += double(cnt[i]);
-      const double total = std::max(acc, 1.0);
-      Index prev = -1;
-      for (Index px = 0; px < pw; ++px) {
-        const Index y = ybot - Index(cdf[std::size_t(bin_at(px))] / total * ph);
-        const Index a = prev < 0 ? y : std::min(prev, y), b = prev < 0 ? y : std::max(prev, y);
-        for (Index yy = a; yy <= b; ++yy) {
-          u8* p = img.row(std::clamp(yy, ytop, ybot)) + (x0 + px) * 3;
-          for (int k = 0; k < 3; ++k) p[k] = nch == 1 ? 0 : u8(kColours[c][k] / 2);
-        }
-        prev = y;
+      cdf.points.push_back({h.lo, 0.0});
+      for (int i = 0; i < h.bins; ++i) {
+        acc += double(cnt[std::size_t(i)]);
+        cdf.points.push_back({h.lo + (i + 1) * width, acc / std::max(total, 1.0) * double(peak)});
       }
+      series.push_back(std::move(cdf));
     }
   }
-  if (o.axes) {
-    for (Index x = x0; x <= x1; ++x) std::fill_n(img.row(ybot + 1) + x * 3, 3, u8(0));
-    for (Index y = ytop; y <= ybot + 1; ++y) std::fill_n(img.row(y) + (x0 - 1) * 3, 3, u8(0));
-    for (int t = 0; t <= 4; ++t) {
-      const Index x = x0 + std::min<Index>(pw - 1, t * pw / 4);
-      for (Index y = ybot + 1; y < ybot + 8; ++y) std::fill_n(img.row(y) + x * 3, 3, u8(0));
-      const Index y = ybot - t * ph / 4;
-      for (Index xx = x0 - 8; xx < x0; ++xx) std::fill_n(img.row(y) + xx * 3, 3, u8(0));
-    }
-  }
-  return img;
+  raster::ChartOptions co;
+  co.size = {o.width, o.height};
+  co.title = o.title;
+  co.x_label = "value";
+  co.y_label = "pixels";
+  co.x_min = h.lo;
+  co.x_max = h.hi;
+  co.y_min = 0;
+  return raster::draw_chart(series, co);
 }
 
 #define VC_INSTANTIATE_HIST(T)                                              \

@@ -131,10 +131,25 @@ TEST(Histogram, PlotHasBarsWhereCountsAre) {
   auto p = plot_histogram(h, o);
   EXPECT_EQ(p.channels(), 3);
   EXPECT_EQ(p.width(), 512);
-  // Bin 10 is drawn near x = 24 + 10 × 484/256: a full-height bar (dark); bin 128 is empty.
-  const Index bar_x = 24 + 10 * 484 / 256 + 1, empty_x = 24 + 128 * 484 / 256;
-  EXPECT_LT(p.at(bar_x, 100, 0), 128);
-  EXPECT_EQ(p.at(empty_x, 100, 0), 255);
+  // A grey picture's bars are (90, 90, 90): they stand only near values 10 and 240, i.e. about
+  // 4 % and 94 % of the way across the plot, and both are the full height.
+  std::vector<Index> columns;
+  for (Index x = 0; x < p.width(); ++x)
+    for (Index y = 0; y < p.height(); ++y)
+      if (p.at(x, y, 0) == 90 && p.at(x, y, 1) == 90 && p.at(x, y, 2) == 90) {
+        columns.push_back(x);
+        break;
+      }
+  ASSERT_GE(columns.size(), 2u);
+  EXPECT_LT(columns.front(), p.width() / 5);
+  EXPECT_GT(columns.back(), p.width() * 4 / 5);
+  for (Index x : columns) EXPECT_TRUE(x < p.width() / 5 || x > p.width() * 4 / 5) << x;
+  auto height_at = [&](Index x) {
+    Index n = 0;
+    for (Index y = 0; y < p.height(); ++y) n += p.at(x, y, 0) == 90;
+    return n;
+  };
+  EXPECT_EQ(height_at(columns.front()), height_at(columns.back()));
 }
 
 TEST(Equalize, EqualsOpenCvEqualizeHist) {

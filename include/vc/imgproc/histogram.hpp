@@ -7,6 +7,7 @@
 // [lo, hi) are not counted.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "vc/core/image.hpp"
@@ -33,13 +34,15 @@ Histogram histogram_reference(ImageView<const T> src, int bins, double lo = 0, d
 Histogram cumulative(const Histogram& h);
 
 struct HistogramPlotOptions {
-  Index width = 512;  // picture size in pixels (>= 64 × 64, <= 8192 × 8192)
-  Index height = 256;
-  bool cumulative = true;  // overlay the normalised cumulative curve of each channel
-  bool axes = true;        // axes with ticks at 0, 25, 50, 75, 100 % of the range
+  Index width = 512;  // picture size in pixels (>= 160 × 160, <= 8192 × 8192)
+  Index height = 320;
+  bool cumulative = true;  // overlay each channel's cumulative curve, scaled to the plot
+  std::string title;       // above the plot; none when empty
 };
-// A picture of the histogram: RGB u8, white background, one channel drawn in grey, three or
-// four as red, green and blue bars blended; bar heights scaled to the largest bin.
+// A chart of the histogram (vc::raster::draw_chart): RGB u8, one bar per bin over the value
+// range on x, counts on y with labelled ticks; one channel in grey, three or four as
+// translucent red, green and blue bars (alpha is not drawn); the cumulative curves scaled so
+// that 100 % reaches the tallest bar.
 Image<u8> plot_histogram(const Histogram& h, const HistogramPlotOptions& options = {});
 
 }  // namespace vc::imgproc
