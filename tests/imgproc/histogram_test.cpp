@@ -131,11 +131,12 @@ TEST(Histogram, PlotHasBarsWhereCountsAre) {
   auto p = plot_histogram(h, o);
   EXPECT_EQ(p.channels(), 3);
   EXPECT_EQ(p.width(), 512);
-  // A grey picture's bars are (90, 90, 90): they stand only near values 10 and 240, i.e. about
-  // 4 % and 94 % of the way across the plot, and both are the full height.
+  // A grey picture's bars are (90, 90, 90): in the middle rows of the picture (clear of the
+  // labels above and below) they stand only near values 10 and 240, about 4 % and 94 % of the
+  // way across the plot, and both reach the same height.
   std::vector<Index> columns;
   for (Index x = 0; x < p.width(); ++x)
-    for (Index y = 0; y < p.height(); ++y)
+    for (Index y = p.height() / 4; y < p.height() * 3 / 4; ++y)
       if (p.at(x, y, 0) == 90 && p.at(x, y, 1) == 90 && p.at(x, y, 2) == 90) {
         columns.push_back(x);
         break;
