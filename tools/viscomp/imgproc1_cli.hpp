@@ -50,9 +50,8 @@ void run_image_command(const std::string& name, const IoOptions& o, F&& fn) {
   write_output(o.out, result);
 }
 
-// "a,b,c" -> exactly n finite numbers, or UsageError naming the option.
-inline std::vector<double> parse_list(const std::string& text, std::size_t n,
-                                      const std::string& option) {
+// "a,b,c" -> the finite numbers, or UsageError naming the option.
+inline std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -68,6 +67,13 @@ inline std::vector<double> parse_list(const std::string& text, std::size_t n,
       throw UsageError(option + ": '" + item + "' is not a finite number");
     v.push_back(x);
   }
+  return v;
+}
+
+// "a,b,c" -> exactly n finite numbers, or UsageError naming the option.
+inline std::vector<double> parse_list(const std::string& text, std::size_t n,
+                                      const std::string& option) {
+  const std::vector<double> v = parse_numbers(text, option);
   if (v.size() != n)
     throw UsageError(option + " wants " + std::to_string(n) + " comma-separated numbers, got " +
                      std::to_string(v.size()));
