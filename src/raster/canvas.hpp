@@ -27,9 +27,7 @@ class Canvas {
   }
 
   void set(Index x, Index y) const {
-    if (!contains(x, y)) return;
-    T* px = image_.row(y) + x * channels_;
-    for (int c = 0; c < channels_; ++c) px[c] = value_[c];
+    if (contains(x, y)) put(image_.row(y) + x * channels_);
   }
 
   // Pixels x0..x1 (both included) of row y, clipped to the image.
@@ -39,13 +37,19 @@ class Canvas {
     x1 = std::min<Index>(x1, image_.width() - 1);
     if (x0 > x1) return;
     T* px = image_.row(y) + x0 * channels_;
-    const Index n = x1 - x0 + 1;
+    const Index n = (x1 - x0 + 1) * channels_;
     if (channels_ == 1) {
       std::fill(px, px + n, value_[0]);
       return;
     }
-    for (Index i = 0; i < n; ++i, px += channels_)
-      for (int c = 0; c < channels_; ++c) px[c] = value_[c];
+    // The first pixel, then copies of what is written so far, doubling (few calls for long runs).
+    put(px);
+    Index done = channels_;
+    while (done < n) {
+      const Index k = std::min(done, n - done);
+      std::memcpy(px + done, px, std::size_t(k) * sizeof(T));
+      done += k;
+    }
   }
 
   // One anti-aliasing sample of weight a / 256 (0 <= a <= 255): OpenCV's 8-bit blend
@@ -53,15 +57,44 @@ class Canvas {
   // OpenCV 4.6), so the pixel ends at coverage 1 - (1 - a/256)^2. Integer element types use
   // the same integer blend (in 64 bits, saturated); f32 blends exactly in double.
   void blend(Index x, Index y, int a) const {
-    if (!contains(x, y)) return;
-    T* px = image_.row(y) + x * channels_;
-    for (int c = 0; c < channels_; ++c) {
+    if (contains(x, y)) blend_at(image_.row(y) + x * channels_, a);
+  }
+
+  // The same on a pixel known to be inside.
+  void blend_at(T* px, int a) const {
+    switch (channels_) {
+      case 1:
+        blend_n<1>(px, a);
+        break;
+      case 3:
+        blend_n<3>(px, a);
+        break;
+      case 4:
+        blend_n<4>(px, a);
+        break;
+      default:
+        blend_n<2>(px, a);
+        break;
+    }
+  }
+  T* pixel(Index x, Index y) const { return image_.row(y) + x * channels_; }
+
+ private:
+  template <int C>
+  void blend_n(T* px, int a) const {
+    for (int c = 0; c < C; ++c) {
       if constexpr (std::is_same_v<T, f32>) {
         double v = double(px[c]);
         const double w = a / 256.0;
         v += (double(value_[c]) - v) * w;
         v += (double(value_[c]) - v) * w;
         px[c] = f32(v);
+      } else if constexpr (std::is_same_v<T, u8>) {
+        int v = px[c];
+        const int target = value_[c];
+        v += ((target - v) * a + 127) >> 8;
+        v += ((target - v) * a + 127) >> 8;
+        px[c] = u8(v);
       } else {
         long long v = px[c];
         const long long target = value_[c];
@@ -72,7 +105,23 @@ class Canvas {
     }
   }
 
- private:
+  void put(T* px) const {
+    switch (channels_) {
+      case 1:
+        px[0] = value_[0];
+        break;
+      case 3:
+        px[0] = value_[0], px[1] = value_[1], px[2] = value_[2];
+        break;
+      case 4:
+        px[0] = value_[0], px[1] = value_[1], px[2] = value_[2], px[3] = value_[3];
+        break;
+      default:
+        px[0] = value_[0], px[1] = value_[1];
+        break;
+    }
+  }
+
   ImageView<T> image_;
   int channels_;
   T value_[4];

@@ -46,38 +46,43 @@ void fill_edges(const Canvas<T>& canvas, std::vector<PolyEdge>& edges, FillRule 
   for (const PolyEdge& e : edges) y_max = std::max(y_max, e.y1);
   const Index y_end = std::min(y_max, canvas.height());
 
-  struct Crossing {
-    Index x;
+  // The active edges with their x on the current row, kept sorted by x: from one row to the
+  // next they move a little, so an insertion sort is nearly linear (OpenCV bubble-sorts its
+  // active list the same way). Rows above the image are never visited: an edge that starts
+  // there enters at x + (y - y0) dx, the sum OpenCV accumulates row by row.
+  struct Active {
+    Index x, dx, y1;
     int dir;
   };
-  std::vector<const PolyEdge*> active;
-  std::vector<Crossing> xs;
+  std::vector<Active> active;
   std::size_t next = 0;
-  // Rows above the image need not be visited: an edge's x on row y is x + (y - y0) dx, the
-  // same sum OpenCV accumulates row by row.
   for (Index y = std::max<Index>(edges[0].y0, 0); y < y_end; ++y) {
-    while (next < edges.size() && edges[next].y0 <= y) active.push_back(&edges[next++]);
-    std::erase_if(active, [y](const PolyEdge* e) { return e->y1 <= y; });
     if (active.empty()) {
       if (next == edges.size()) break;
-      y = std::max(y, edges[next].y0 - 1);  // skip empty rows
-      continue;
+      y = std::max(y, edges[next].y0);  // skip empty rows
+      if (y >= y_end) break;
     }
-    xs.clear();
-    for (const PolyEdge* e : active) xs.push_back({e->x + (y - e->y0) * e->dx, e->dir});
-    std::sort(xs.begin(), xs.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
+    std::erase_if(active, [y](const Active& a) { return a.y1 <= y; });
+    for (; next < edges.size() && edges[next].y0 <= y; ++next) {
+      const PolyEdge& e = edges[next];
+      if (e.y1 > y) active.push_back({e.x + (y - e.y0) * e.dx, e.dx, e.y1, e.dir});
+    }
+    for (std::size_t i = 1; i < active.size(); ++i)
+      for (std::size_t j = i; j > 0 && active[j].x < active[j - 1].x; --j)
+        std::swap(active[j], active[j - 1]);
     int winding = 0;
-    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-      winding += rule == FillRule::EvenOdd ? 1 : xs[i].dir;
+    for (std::size_t i = 0; i + 1 < active.size(); ++i) {
+      winding += rule == FillRule::EvenOdd ? 1 : active[i].dir;
       const bool inside = rule == FillRule::EvenOdd ? (winding & 1) : winding != 0;
       if (!inside) continue;
       // A run of inside intervals (non-zero) is one span.
       std::size_t j = i + 1;
       if (rule == FillRule::NonZero)
-        while (j + 1 < xs.size() && winding + xs[j].dir != 0) winding += xs[j++].dir;
-      canvas.hline(y, (xs[i].x + kOne - 1) >> kShift, xs[j].x >> kShift);
+        while (j + 1 < active.size() && winding + active[j].dir != 0) winding += active[j++].dir;
+      canvas.hline(y, (active[i].x + kOne - 1) >> kShift, active[j].x >> kShift);
       i = j - 1;
     }
+    for (Active& a : active) a.x += a.dx;
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <mutex>
 #include <string>
 
 #include "font_data.hpp"
@@ -55,6 +56,22 @@ StrokeGlyph make_glyph(const detail::HersheyGlyphData& g, double scale, Map to) 
 }
 
 }  // namespace
+
+namespace detail {
+
+const StrokeGlyph* cached_hershey_glyph(HersheyFont font, char32_t c) {
+  if (c < 32 || c > 126) return nullptr;
+  // One table per face and slant, built on first use.
+  static std::array<std::vector<StrokeGlyph>, 16> tables;
+  static std::array<std::once_flag, 16> built;
+  const std::size_t t = std::size_t((font.italic ? 8 : 0) + int(font.face));
+  std::call_once(built[t], [&] {
+    for (char32_t k = 32; k < 127; ++k) tables[t].push_back(*hershey_glyph(font, k));
+  });
+  return &tables[t][std::size_t(c - 32)];
+}
+
+}  // namespace detail
 
 HersheyMetrics hershey_metrics(HersheyFont font) {
   const auto& f = face_data(font);

@@ -3,6 +3,8 @@
 // scripts/gen-fonts.py from Debian's font packages). Private to vc::raster.
 #include <cstdint>
 
+#include "vc/raster/font.hpp"
+
 namespace vc::raster::detail {
 
 struct HersheyGlyphData {
@@ -33,6 +35,10 @@ struct BitmapFontData {
   int ascent, descent;  // the largest ink extents above and below the baseline
   BitmapGlyphData glyphs[256];
 };
+
+// hershey_glyph's result for printable ASCII, built once per face (put_text's glyphs without
+// an allocation per character); nullptr outside 32..126.
+const StrokeGlyph* cached_hershey_glyph(HersheyFont font, char32_t c);
 
 extern const signed char kHersheyCoords[];
 extern const HersheyGlyphData kHersheyGlyphs[];

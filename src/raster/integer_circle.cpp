@@ -22,6 +22,22 @@ Index isqrt(Index v) {
 
 template <PixelType T>
 void integer_circle(const Canvas<T>& canvas, Point c, Index r, bool fill) {
+  if (!fill && r <= 2 * (canvas.width() + canvas.height())) {
+    // A circle of about the image's size: OpenCV's incremental loop over the octant, each point
+    // mirrored eight ways (cheaper than a square root per row).
+    Index err = 0, dx = r, dy = 0, plus = 1, minus = 2 * r - 1;
+    while (dx >= dy) {
+      canvas.set(c.x - dx, c.y - dy), canvas.set(c.x + dx, c.y - dy);
+      canvas.set(c.x - dx, c.y + dy), canvas.set(c.x + dx, c.y + dy);
+      canvas.set(c.x - dy, c.y - dx), canvas.set(c.x + dy, c.y - dx);
+      canvas.set(c.x - dy, c.y + dx), canvas.set(c.x + dy, c.y + dx);
+      ++dy;
+      err += plus;
+      plus += 2;
+      if (err > 0) err -= minus, --dx, minus -= 2;
+    }
+    return;
+  }
   const Index r2 = r * r;
   const Index y0 = std::max(c.y - r, Index(0)), y1 = std::min(c.y + r, canvas.height() - 1);
   if (c.x - r >= canvas.width() || c.x + r < 0) return;

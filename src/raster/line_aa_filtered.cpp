@@ -69,6 +69,7 @@ void aa_line(const Canvas<T>& canvas, Point a, Point b) {
   ends[6] = (((fb | 4) * slope) >> 8) & 0x1ff;
   ends[7] = (((fb | 4) * slope + (slope << 7)) >> 8) & 0x1ff;
 
+  const Index w = canvas.width(), h = canvas.height();
   Index pu = u(a) >> kShift, pv = v(a);
   for (Index s = 0; count >= 0; ++s, --count, ++pu, pv += v_step) {
     const int corr = ends[3 * int(std::min<Index>(s, 2)) + int(std::min<Index>(count, 2))];
@@ -77,6 +78,20 @@ void aa_line(const Canvas<T>& canvas, Point a, Point b) {
     const int weight[3] = {(corr * filter[std::size_t(d + 32)] >> 8) & 0xff,
                            (corr * filter[std::size_t(d)] >> 8) & 0xff,
                            (corr * filter[std::size_t(63 - d)] >> 8) & 0xff};
+    // The three pixels across, c - 1 .. c + 1; when all are inside, without further checks.
+    if (pu >= 0 && pu < (x_major ? w : h) && c >= 1 && c + 1 < (x_major ? h : w)) {
+      if (x_major) {
+        canvas.blend_at(canvas.pixel(pu, c - 1), weight[0]);
+        canvas.blend_at(canvas.pixel(pu, c), weight[1]);
+        canvas.blend_at(canvas.pixel(pu, c + 1), weight[2]);
+      } else {
+        T* px = canvas.pixel(c - 1, pu);
+        canvas.blend_at(px, weight[0]);
+        canvas.blend_at(px + canvas.channels(), weight[1]);
+        canvas.blend_at(px + 2 * canvas.channels(), weight[2]);
+      }
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const Index across = c - 1 + k;
       if (x_major)

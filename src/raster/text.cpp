@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "drawing_kernels.hpp"
+#include "font_data.hpp"
 #include "vc/core/error.hpp"
 
 namespace vc::raster {
@@ -27,6 +28,17 @@ void for_each_code_point(std::string_view s, F&& fn) {
   }
 }
 
+// Round half away from zero without a libm call (glyph coordinates times the scale are whole
+// numbers at most faces' scales, so this is usually exact already).
+Index round_fx(double v) {
+  Index r = Index(v);  // toward zero
+  if (v - double(r) >= 0.5)
+    ++r;
+  else if (double(r) - v >= 0.5)
+    --r;
+  return r;
+}
+
 void check_text_args(const char* op, double scale, int thickness) {
   check_arg(std::isfinite(scale) && scale > 0 && scale <= 1000, op, "scale",
             "must be in (0, 1000]");
@@ -34,13 +46,12 @@ void check_text_args(const char* op, double scale, int thickness) {
 }
 
 // A Hershey glyph in its face's units with its left edge at 0, or the box for a missing one:
-// a digit's advance, inset by a tenth of it, from the cap line to the baseline.
-StrokeGlyph hershey_or_box(HersheyFont font, char32_t c) {
-  if (auto g = hershey_glyph(font, c)) return *g;
-  const StrokeGlyph digit = *hershey_glyph(font, U'0');
+// a digit's advance, inset by a tenth of it, from the cap line to the baseline. `box` holds the
+// box when one is needed.
+const StrokeGlyph& hershey_or_box(HersheyFont font, char32_t c, StrokeGlyph& box) {
+  if (const StrokeGlyph* g = detail::cached_hershey_glyph(font, c)) return *g;
+  const double a = detail::cached_hershey_glyph(font, U'0')->advance, in = std::round(a / 10 + 1);
   const HersheyMetrics m = hershey_metrics(font);
-  const double a = digit.advance, in = std::round(a / 10 + 1);
-  StrokeGlyph box;
   box.advance = a;
   box.strokes = {{{in, double(-m.cap)},
                   {a - in, double(-m.cap)},
@@ -118,20 +129,21 @@ void put_text(ImageView<T> image, std::string_view utf8, Point origin, const Fon
   const double margin = (thickness + 2) * double(detail::kOne);
   const double x_limit = double(image.width()) * double(detail::kOne) + margin;
   std::vector<Point> pts;
+  StrokeGlyph box;
   for_each_code_point(utf8, [&](char32_t c) {
-    const StrokeGlyph g = hershey_or_box(font.hershey, c);
+    const StrokeGlyph& g = hershey_or_box(font.hershey, c, box);
     const double right = double(pen_x) + g.advance * double(hscale);
     if (right > -margin && double(pen_x) < x_limit) {
       for (const auto& stroke : g.strokes) {
         if (stroke.size() < 2) continue;
         pts.clear();
         for (const PointF& p : stroke)
-          pts.push_back({pen_x + Index(std::llround(p.x * double(hscale))),
-                         pen_y + Index(std::llround(p.y * double(vscale)))});
+          pts.push_back(
+              {pen_x + round_fx(p.x * double(hscale)), pen_y + round_fx(p.y * double(vscale))});
         detail::poly_line(canvas, pts, false, thickness, type, detail::kShift);
       }
     }
-    pen_x += Index(std::llround(g.advance * double(hscale)));
+    pen_x += round_fx(g.advance * double(hscale));
     pen_x = std::min(pen_x, Index(1) << 60);  // past the image long before this
   });
 }
@@ -148,8 +160,9 @@ TextSize text_size(std::string_view utf8, const FontChoice& font, double scale, 
   }
   const HersheyMetrics m = hershey_metrics(font.hershey);
   double w = 0;
-  for_each_code_point(utf8,
-                      [&](char32_t c) { w += hershey_or_box(font.hershey, c).advance * scale; });
+  StrokeGlyph box;
+  for_each_code_point(
+      utf8, [&](char32_t c) { w += hershey_or_box(font.hershey, c, box).advance * scale; });
   return {detail::round_even(w + thickness),
           detail::round_even((m.cap + m.base) * scale + (thickness + 1) / 2),
           detail::round_even(m.base * scale + thickness * 0.5)};
