@@ -40,3 +40,10 @@ add_executable(fuzz_scene ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp
 target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_scene PRIVATE vc::io vc::shapes nlohmann_json::nlohmann_json)
+
+# Text: put_text and text_size on arbitrary bytes (the UTF-8 decoder, the font tables).
+target_compile_options(vc_raster PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+add_executable(fuzz_text ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_text.cpp)
+target_compile_options(fuzz_text PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_text PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_text PRIVATE vc::raster)
