@@ -93,11 +93,12 @@ void put_bitmap_text(ImageView<T> image, std::string_view utf8, Point origin, Bi
       // Row r (from the top) of the box is (height - r - 1 - y_origin) rows above the baseline.
       for (int r = 0; r < g->height; ++r) {
         const Index above = g->height - 1 - r - g->y_origin;
-        const Index y0 = origin.y - dir * (above * k + (flip ? 0 : k - 1));
+        // The k image rows of this glyph row, mirrored about the baseline when flipped.
+        const Index y0 = flip ? origin.y + above * k : origin.y - above * k - (k - 1);
         for (int x = 0; x < g->width; ++x) {
           if (!g->pixel(x, r)) continue;
           for (Index dy = 0; dy < k; ++dy)
-            canvas.hline(y0 + dir * dy, left + x * k, left + x * k + k - 1);
+            canvas.hline(y0 + dy, left + x * k, left + x * k + k - 1);
         }
       }
     }

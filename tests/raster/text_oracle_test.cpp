@@ -130,6 +130,12 @@ TEST(Text, BitmapFontsAtIntegerScales) {
       }
     EXPECT_EQ(text_size("Ab", f, k).width, 18 * k);
     EXPECT_EQ(text_size("Ab", f, k).height, font.ascent() * k);
+    // Bottom-left origin mirrors the text about the baseline row (a missing glyph's box too).
+    auto up = Image<u8>::zeros(120, 81, 1), down = Image<u8>::zeros(120, 81, 1);
+    put_text(up.view(), "Ag\x01", {4, 40}, f, k, {255});
+    put_text(down.view(), "Ag\x01", {4, 40}, f, k, {255}, 1, LineType::Eight, true);
+    for (Index y = 0; y <= 80; ++y)
+      for (Index x = 0; x < 120; ++x) ASSERT_EQ(down.at(x, y), up.at(x, 80 - y)) << x << "," << y;
   }
 }
 

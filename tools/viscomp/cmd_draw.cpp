@@ -173,7 +173,7 @@ void draw(ImageView<T> v, const Shape& s) {
 }
 
 const bool registered = register_command(
-    {"draw",
+    {"draw", Chapter::Drawing,
      "Draw lines, circles, ellipses, rectangles, polygons, markers, arrows and text on a "
      "picture (as OpenCV's drawing functions), in the order given",
      "viscomp draw in.png out.png --line 10,10,200,80 --colour 255,0,0 --thickness 3 --aa "
@@ -182,7 +182,7 @@ const bool registered = register_command(
        auto o = std::make_shared<Options>();
        ip1::add_io(app, o->io);
        app.footer(
-          app.get_footer() + "\n\n" +
+           app.get_footer() + "\n\n" +
            "Shapes are drawn in the order given. Style options (--colour, --thickness, --aa, "
            "--fill, --outline, --font, --scale, --at) apply to the shape they follow and to the "
            "shapes after it; given before the first shape they set the start. Coordinates are "

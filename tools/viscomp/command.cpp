@@ -37,6 +37,8 @@ const char* chapter_title(Chapter chapter) {
       return "Features and matching";
     case Chapter::Regions:
       return "Regions and morphology";
+    case Chapter::Drawing:
+      return "Drawing and text";
     case Chapter::Cameras:
       return "Cameras and calibration";
     case Chapter::Rendering:

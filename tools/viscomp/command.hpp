@@ -43,6 +43,7 @@ enum class Chapter {
   Edges,
   Features,
   Regions,
+  Drawing,
   Cameras,
   Rendering,
   Meshes,
