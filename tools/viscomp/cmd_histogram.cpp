@@ -10,7 +10,7 @@ namespace {
 struct Options : ip1::IoOptions {
   int bins = 256;
   bool cumulative = false, csv = false;
-  std::string size = "512x256";
+  std::string size = "512x320";
 };
 const bool registered = register_command(
     {"histogram", Chapter::Point,
@@ -24,7 +24,7 @@ const bool registered = register_command(
        app.add_flag("--cumulative", o->cumulative,
                     "Plot: overlay the cumulative curve; CSV: print cumulative counts");
        app.add_flag("--csv", o->csv, "Print bin,lo,hi,count per channel to stdout instead");
-       app.add_option("--plot-size", o->size, "Plot size WxH (default 512x256)");
+       app.add_option("--plot-size", o->size, "Plot size WxH (default 512x320, at least 160x160)");
        return [o] {
          apply_common_options(o->common);
          if (o->csv == !o->out.empty())
