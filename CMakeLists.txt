@@ -56,6 +56,7 @@ add_subdirectory(src/gl)
 add_subdirectory(src/glu)
 add_subdirectory(src/shapes)
 add_subdirectory(src/scene)
+add_subdirectory(src/capi)
 
 add_library(vc_vc INTERFACE)
 add_library(vc::vc ALIAS vc_vc)

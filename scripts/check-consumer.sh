@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The installed package works for a user: install a build into a temporary prefix, then
 #  1. configure, build and run tests/consumer (find_package(viscomp) + vc::vc) against it;
-#  2. compile and run a program with `pkg-config --cflags --libs viscomp`.
+#  2. compile and run a program with `pkg-config --cflags --libs viscomp`;
+#  3. move the installed tree elsewhere and build a C program against the C API with
+#     `cc prog.c $(pkg-config --cflags --libs viscomp-gl) -lm` (viscomp-gl.pc is relocatable).
 #   scripts/check-consumer.sh [BUILD_DIR]     (default build/release, the `make` build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,4 +31,10 @@ export PKG_CONFIG_PATH="$libdir"
 flags=$(pkg-config --define-variable=prefix="$prefix" --cflags --libs viscomp)
 c++ -O1 tests/consumer/pkgconfig_main.cpp $flags -o "$tmp/pkgconfig_app"
 "$tmp/pkgconfig_app"
+
+mv "$prefix" "$tmp/moved"
+moved_pc=${libdir/#$prefix/$tmp/moved}
+cc tests/consumer/gl_main.c $(PKG_CONFIG_PATH="$moved_pc" pkg-config --cflags --libs viscomp-gl) -lm \
+  -o "$tmp/gl_app"
+"$tmp/gl_app"
 echo "consumer: ok"

@@ -48,3 +48,36 @@ foreach(t ${cli_tests})
     set_tests_properties(cli.${n} PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# The C API (src/capi): each tests/capi/*.c program is built twice, as C, against viscomp's
+# headers and library and against the system's Mesa (libOSMesa), and the two runs' records are
+# compared (tests/capi/record.h, compare_records.cpp). Plus the header compile checks and the
+# check that GL/gl.h is what the generator writes from gl.xml.
+if(TARGET viscomp_gl)
+  add_executable(capi_compare_records capi/compare_records.cpp)
+  pkg_check_modules(OSMESA_ONLY IMPORTED_TARGET osmesa)
+  file(GLOB capi_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*.c)
+  list(REMOVE_ITEM capi_programs ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers_check.c)
+  foreach(src ${capi_programs})
+    get_filename_component(n ${src} NAME_WE)
+    foreach(side vc mesa)
+      add_executable(capi_${n}_${side} ${src})
+      set_target_properties(capi_${n}_${side} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+      target_compile_options(capi_${n}_${side} PRIVATE -Wall -Wextra -Wno-unused-function
+        $<$<BOOL:${VC_WERROR}>:-Werror>)
+      target_include_directories(capi_${n}_${side} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
+    endforeach()
+    target_link_libraries(capi_${n}_vc PRIVATE vc::GL m)
+    target_link_libraries(capi_${n}_mesa PRIVATE PkgConfig::OSMESA_ONLY m)
+    add_test(NAME capi.${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/run_pair.sh
+      $<TARGET_FILE:capi_${n}_vc> $<TARGET_FILE:capi_${n}_mesa> $<TARGET_FILE:capi_compare_records>)
+    set_tests_properties(capi.${n} PROPERTIES TIMEOUT 120)
+  endforeach()
+  add_test(NAME capi.headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers.sh
+    ${PROJECT_SOURCE_DIR}/include/viscomp-gl)
+  find_program(VC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(VC_PYTHON3 AND EXISTS /usr/share/khronos-api/gl.xml)
+    add_test(NAME capi.generated_header COMMAND ${VC_PYTHON3}
+      ${PROJECT_SOURCE_DIR}/scripts/gen-gl-header.py --check --root ${PROJECT_SOURCE_DIR})
+  endif()
+endif()

@@ -12,38 +12,6 @@
 
 namespace vc::gl {
 
-struct Context::State {
-  MatrixStack modelview{kMaxModelviewStackDepth, "modelview"};
-  MatrixStack projection{kMaxProjectionStackDepth, "projection"};
-  MatrixStack texture{kMaxTextureStackDepth, "texture"};
-  MatrixMode mode = MatrixMode::Modelview;
-
-  bool in_begin = false;
-  Mode begin_mode = Mode::Triangles;
-  std::vector<Vertex> immediate;
-  Vertex current;  // current normal, colour, texcoord
-
-  std::array<bool, 17> caps{};
-  std::array<Light, kMaxLights> lights;
-  std::array<Material, 2> materials;
-  Vec4 global_ambient{0.2f, 0.2f, 0.2f, 1.f};
-  bool local_viewer = false;
-  bool two_side = false;
-  Face cm_face = Face::FrontAndBack;
-  ColourMaterial cm_mode = ColourMaterial::AmbientAndDiffuse;
-  ShadeModel shade = ShadeModel::Smooth;
-
-  std::shared_ptr<const pipeline::Texture2D> texture_image;
-  pipeline::Sampler sampler;
-  TexEnv env = TexEnv::Modulate;
-
-  pipeline::DrawState ds;  // everything but topology; scissor kept in scissor_rect
-  Rect scissor_rect;
-  Face cull = Face::Back;
-  std::array<float, 4> clear_rgba{0.f, 0.f, 0.f, 0.f};
-  float clear_z = 1.f;
-};
-
 namespace {
 
 int cap_index(Cap c) {
@@ -58,10 +26,16 @@ void check_finite(std::initializer_list<float> v, const char* op, const char* ar
   for (float x : v) check_arg(std::isfinite(x), op, arg, "must be finite");
 }
 
+template <class F>
+void for_faces(Face f, std::array<Material, 2>& m, F fn) {
+  if (f != Face::Back) fn(m[0]);
+  if (f != Face::Front) fn(m[1]);
+}
+
 }  // namespace
 
 Context::Context(Index width, Index height)
-    : fb_(pipeline::FramebufferDesc{width, height}), s_(std::make_unique<State>()) {
+    : fb_(pipeline::FramebufferDesc{width, height}), s_(std::make_unique<ContextState>()) {
   s_->lights[0].diffuse = Vec4(1.f);
   s_->lights[0].specular = Vec4(1.f);
   s_->ds.viewport = {0.f, 0.f, float(width), float(height), 0.f, 1.f};
@@ -72,6 +46,15 @@ Context::Context(Index width, Index height)
 }
 
 Context::~Context() = default;
+
+void Context::resize(Index width, Index height, bool depth, bool stencil,
+                     pipeline::ColourFormat format) {
+  check_outside_begin("gl::resize");
+  pipeline::FramebufferDesc desc{width, height, {format}};
+  desc.depth = depth;
+  desc.stencil = stencil;
+  fb_ = pipeline::Framebuffer(desc);
+}
 
 void Context::check_outside_begin(const char* op) const {
   if (s_->in_begin)
@@ -144,6 +127,23 @@ const Mat4& Context::matrix(MatrixMode mode) const {
       return s_->modelview.top();
   }
 }
+void Context::depth_range(float near, float far) {
+  check_outside_begin("gl::depth_range");
+  check_finite({near, far}, "gl::depth_range", "near/far");
+  s_->ds.viewport.near = std::clamp(near, 0.f, 1.f);
+  s_->ds.viewport.far = std::clamp(far, 0.f, 1.f);
+}
+void Context::clip_plane(int i, const math::Vec4& plane) {
+  constexpr const char* op = "gl::clip_plane";
+  check_outside_begin(op);
+  check_arg(i >= 0 && i < kMaxClipPlanes, op, "plane", "must be in [0, 6)");
+  // A point p_obj lies on the kept side where plane · p_obj >= 0, i.e. where
+  // (plane · M^-1) · p_eye >= 0 (GL 2.1 §2.12). A singular modelview keeps no plane.
+  const Mat4& m = s_->modelview.top();
+  const math::Vec4 eye =
+      math::is_singular(m) ? math::Vec4(0.f) : math::transpose(math::inverse(m)) * plane;
+  s_->clip_planes_eye[std::size_t(i)] = eye;
+}
 int Context::stack_depth(MatrixMode mode) const {
   switch (mode) {
     case MatrixMode::Projection:
@@ -184,9 +184,16 @@ void Context::normal(float x, float y, float z) {
 }
 void Context::colour(float r, float g, float b, float a) {
   s_->current.colour = Vec4(r, g, b, a);
+  if (s_->caps[std::size_t(Cap::ColourMaterial)]) track_colour_material();
 }
 void Context::tex_coord(float s, float t, float r, float q) {
   s_->current.texcoord = Vec4(s, t, r, q);
+}
+void Context::index(float i) {
+  s_->current_index = i;
+}
+void Context::edge_flag(bool on) {
+  s_->current_edge_flag = on;
 }
 
 // --- arrays ---
@@ -248,6 +255,7 @@ void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices,
 void Context::set(Cap cap, bool on) {
   check_outside_begin("gl::enable");
   s_->caps[std::size_t(cap_index(cap))] = on;
+  if (cap == Cap::ColourMaterial && on) track_colour_material();
 }
 bool Context::is_enabled(Cap cap) const {
   return s_->caps[std::size_t(cap_index(cap))];
@@ -288,6 +296,23 @@ void Context::light_spot(int i, const Vec3& direction, float exponent, float cut
   l.spot_exponent = exponent;
   l.spot_cutoff = cutoff_deg;
 }
+void Context::light_spot_direction(int i, const Vec3& direction) {
+  light_ref(i, "gl::light_spot_direction").spot_direction_eye =
+      math::Mat3(s_->modelview.top()) * direction;
+}
+void Context::light_spot_exponent(int i, float exponent) {
+  constexpr const char* op = "gl::light_spot_exponent";
+  Light& l = light_ref(i, op);
+  check_arg(exponent >= 0.f && exponent <= 128.f, op, "exponent", "must be in [0, 128]");
+  l.spot_exponent = exponent;
+}
+void Context::light_spot_cutoff(int i, float cutoff_deg) {
+  constexpr const char* op = "gl::light_spot_cutoff";
+  Light& l = light_ref(i, op);
+  check_arg((cutoff_deg >= 0.f && cutoff_deg <= 90.f) || cutoff_deg == 180.f, op, "cutoff",
+            "must be in [0, 90] or 180");
+  l.spot_cutoff = cutoff_deg;
+}
 void Context::light_attenuation(int i, float constant, float linear, float quadratic) {
   constexpr const char* op = "gl::light_attenuation";
   Light& l = light_ref(i, op);
@@ -297,14 +322,6 @@ void Context::light_attenuation(int i, float constant, float linear, float quadr
   l.linear_attenuation = linear;
   l.quadratic_attenuation = quadratic;
 }
-
-namespace {
-template <class F>
-void for_faces(Face f, std::array<Material, 2>& m, F fn) {
-  if (f != Face::Back) fn(m[0]);
-  if (f != Face::Front) fn(m[1]);
-}
-}  // namespace
 
 void Context::material_ambient(Face f, const Vec4& c) {
   for_faces(f, s_->materials, [&](Material& m) { m.ambient = c; });
@@ -334,9 +351,23 @@ void Context::light_model_local_viewer(bool on) {
 void Context::light_model_two_side(bool on) {
   s_->two_side = on;
 }
+void Context::light_model_separate_specular(bool on) {
+  s_->separate_specular = on;
+}
 void Context::colour_material(Face f, ColourMaterial mode) {
   s_->cm_face = f;
   s_->cm_mode = mode;
+  if (s_->caps[std::size_t(Cap::ColourMaterial)]) track_colour_material();
+}
+void Context::track_colour_material() {
+  const Vec4 c = s_->current.colour;
+  const ColourMaterial mode = s_->cm_mode;
+  for_faces(s_->cm_face, s_->materials, [&](Material& m) {
+    if (mode == ColourMaterial::Ambient || mode == ColourMaterial::AmbientAndDiffuse) m.ambient = c;
+    if (mode == ColourMaterial::Diffuse || mode == ColourMaterial::AmbientAndDiffuse) m.diffuse = c;
+    if (mode == ColourMaterial::Specular) m.specular = c;
+    if (mode == ColourMaterial::Emission) m.emission = c;
+  });
 }
 void Context::shade_model(ShadeModel m) {
   s_->shade = m;
@@ -357,7 +388,12 @@ void Context::tex_env(TexEnv mode) {
 // --- rasterisation and fragment state ---
 
 void Context::polygon_mode(pipeline::PolygonMode mode) {
-  s_->ds.polygon_mode = mode;
+  polygon_mode(Face::FrontAndBack, mode);
+}
+void Context::polygon_mode(Face face, pipeline::PolygonMode mode) {
+  check_outside_begin("gl::polygon_mode");
+  if (face != Face::Back) s_->ds.polygon_mode = mode;
+  if (face != Face::Front) s_->polygon_mode_back = mode;
 }
 void Context::line_width(float w) {
   check_arg(std::isfinite(w) && w > 0.f && w <= 256.f, "gl::line_width", "width",
@@ -385,6 +421,12 @@ void Context::blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst) {
   s_->ds.blend.src_rgb = s_->ds.blend.src_alpha = src;
   s_->ds.blend.dst_rgb = s_->ds.blend.dst_alpha = dst;
 }
+void Context::blend_equation(pipeline::BlendEquation e) {
+  s_->ds.blend.equation_rgb = s_->ds.blend.equation_alpha = e;
+}
+void Context::blend_colour(const math::Vec4& c) {
+  s_->ds.blend.constant = math::clamp(c, 0.f, 1.f);
+}
 void Context::polygon_offset(float factor, float units) {
   check_finite({factor, units}, "gl::polygon_offset", "factor/units");
   s_->ds.offset_factor = factor;
@@ -405,16 +447,70 @@ void Context::scissor(Index x, Index y, Index width, Index height) {
   check_arg(width >= 0 && height >= 0, "gl::scissor", "width/height", "must be >= 0");
   s_->scissor_rect = Rect{x, y, width, height};
 }
+// GL 1.x clamps the clear values when they are given (GLclampf).
 void Context::clear_colour(float r, float g, float b, float a) {
-  s_->clear_rgba = {r, g, b, a};
+  s_->clear_rgba = {std::clamp(r, 0.f, 1.f), std::clamp(g, 0.f, 1.f), std::clamp(b, 0.f, 1.f),
+                    std::clamp(a, 0.f, 1.f)};
 }
 void Context::clear_depth(float z) {
-  s_->clear_z = z;
+  s_->clear_z = std::clamp(z, 0.f, 1.f);
 }
-void Context::clear(bool colour, bool depth) {
+void Context::clear_stencil(int st) {
+  s_->clear_stencil = st;
+}
+void Context::colour_mask(bool r, bool g, bool b, bool a) {
+  check_outside_begin("gl::colour_mask");
+  s_->ds.colour_mask = {r, g, b, a};
+}
+void Context::clear(bool colour, bool depth, bool stencil) {
   check_outside_begin("gl::clear");
-  if (colour) fb_.clear_colour(s_->clear_rgba);
-  if (depth) fb_.clear_depth(std::clamp(s_->clear_z, 0.f, 1.f));
+  const ContextState& s = *s_;
+  const auto& mask = s.ds.colour_mask;
+  const bool all_channels = mask[0] && mask[1] && mask[2] && mask[3];
+  depth = depth && s.ds.depth_write && fb_.has_depth();
+  stencil = stencil && fb_.has_stencil() && s.ds.stencil.write_mask != 0;
+  colour = colour && (mask[0] || mask[1] || mask[2] || mask[3]);
+  const float z = std::clamp(s.clear_z, 0.f, 1.f);
+  const bool scissored = is_enabled(Cap::ScissorTest);
+  const u8 sv = u8(s.clear_stencil & 0xff), wm = s.ds.stencil.write_mask;
+  if (!scissored && (!colour || all_channels) && (!stencil || wm == 0xff)) {
+    if (colour) fb_.clear_colour(s.clear_rgba);
+    if (depth) fb_.clear_depth(z);
+    if (stencil) fb_.clear_stencil(sv);
+    return;
+  }
+  // Scissored or masked: pixel by pixel inside the box (GL 2.1 §4.2.3).
+  const Index w = fb_.width(), h = fb_.height();
+  Index x0 = 0, y0 = 0, x1 = w, y1 = h;
+  if (scissored) {
+    const Rect& r = s.scissor_rect;
+    x0 = std::clamp<Index>(r.x, 0, w);
+    y0 = std::clamp<Index>(r.y, 0, h);
+    x1 = std::clamp<Index>(r.x + r.width, 0, w);
+    y1 = std::clamp<Index>(r.y + r.height, 0, h);
+  }
+  u8 rgba[4];
+  for (int c = 0; c < 4; ++c) rgba[c] = pipeline::unorm8_from_float(s.clear_rgba[std::size_t(c)]);
+  for (Index y = y0; y < y1; ++y)
+    for (Index x = x0; x < x1; ++x) {
+      const Index p = y * w + x;
+      if (colour) {
+        for (int a = 0; a < fb_.colour_count(); ++a) {
+          for (int c = 0; c < 4; ++c) {
+            if (!mask[std::size_t(c)]) continue;
+            if (fb_.colour_format(a) == pipeline::ColourFormat::RGBA8)
+              fb_.colour8(a)[p * 4 + c] = rgba[c];
+            else
+              fb_.colour32(a)[p * 4 + c] = std::clamp(s.clear_rgba[std::size_t(c)], 0.f, 1.f);
+          }
+        }
+      }
+      if (depth) fb_.depth()[p] = z;
+      if (stencil) {
+        u8& d = fb_.stencil()[p];
+        d = u8((sv & wm) | (d & ~wm));
+      }
+    }
 }
 
 pipeline::DrawState Context::draw_state(Mode mode) const {
@@ -428,6 +524,17 @@ pipeline::DrawState Context::draw_state(Mode mode) const {
             : s_->cull == Face::Front  ? pipeline::CullMode::Front
             : s_->cull == Face::Back   ? pipeline::CullMode::Back
                                        : pipeline::CullMode::FrontAndBack;
+  // Eye-space planes to clip space: plane_eye · p_eye = (P^-T plane_eye) · p_clip.
+  const Mat4& proj = s_->projection.top();
+  bool any_plane = false;
+  for (int i = 0; i < kMaxClipPlanes; ++i)
+    any_plane = any_plane || s_->caps[std::size_t(Cap::ClipPlane0) + std::size_t(i)];
+  if (any_plane && !math::is_singular(proj)) {
+    const Mat4 to_clip = math::transpose(math::inverse(proj));
+    for (int i = 0; i < kMaxClipPlanes; ++i)
+      if (s_->caps[std::size_t(Cap::ClipPlane0) + std::size_t(i)])
+        ds.clip_planes.push_back(to_clip * s_->clip_planes_eye[std::size_t(i)]);
+  }
   return ds;
 }
 
@@ -461,20 +568,19 @@ std::vector<std::uint32_t> quads_as_triangles(Mode mode, std::span<const std::ui
 void Context::draw(Mode mode, std::span<const Vertex> vertices,
                    std::span<const std::uint32_t> indices, bool indexed) {
   using detail::TexMode;
-  const State& s = *s_;
-  if ((mode == Mode::Quads || mode == Mode::QuadStrip) && s.shade != ShadeModel::Flat &&
-      s.ds.polygon_mode == pipeline::PolygonMode::Fill) {
-    std::vector<std::uint32_t> seq;
-    if (!indexed) {
-      seq.resize(vertices.size());
-      for (std::size_t i = 0; i < seq.size(); ++i) seq[i] = std::uint32_t(i);
-    }
-    const std::vector<std::uint32_t> tris =
-        quads_as_triangles(mode, indexed ? indices : std::span<const std::uint32_t>(seq));
+  const ContextState& s = *s_;
+  // Mesa's indexed quads (glDrawElements) keep the b–d split of its index translation, which
+  // is the pipeline's own; only sequential quads take the a–c split.
+  if (!indexed && (mode == Mode::Quads || mode == Mode::QuadStrip) && s.shade != ShadeModel::Flat &&
+      s.ds.polygon_mode == pipeline::PolygonMode::Fill &&
+      s.polygon_mode_back == pipeline::PolygonMode::Fill) {
+    std::vector<std::uint32_t> seq(vertices.size());
+    for (std::size_t i = 0; i < seq.size(); ++i) seq[i] = std::uint32_t(i);
+    const std::vector<std::uint32_t> tris = quads_as_triangles(mode, seq);
     draw(Mode::Triangles, vertices, tris, true);
     return;
   }
-  const pipeline::DrawState ds = draw_state(mode);
+  pipeline::DrawState ds = draw_state(mode);
   detail::Uniforms u;
   u.modelview = s.modelview.top();
   u.mvp = s.projection.top() * s.modelview.top();
@@ -484,6 +590,12 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
   // A singular modelview has no normal matrix; its normals are meaningless anyway.
   u.normal_matrix = math::is_singular(linear) ? linear : math::transpose(math::inverse(linear));
   u.normalize = is_enabled(Cap::Normalize);
+  // GL_RESCALE_NORMAL (GL 1.2): normals scaled by 1 / |third row of the inverse modelview|,
+  // the third column of the normal matrix (which a uniform scale divides by its factor).
+  if (is_enabled(Cap::RescaleNormal) && !u.normalize) {
+    const float len = math::length(u.normal_matrix.cols[2]);
+    if (len > 0.f) u.normal_matrix = u.normal_matrix * (1.f / len);
+  }
   u.lighting = is_enabled(Cap::Lighting);
   u.light_model.global_ambient = s.global_ambient.xyz();
   u.light_model.local_viewer = s.local_viewer;
@@ -528,29 +640,50 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
       u.sampler = s.sampler;
     }
   }
-  const detail::DrawCall call{fb_, ds, vertices, indices, indexed, u};
   u.two_side = s.two_side;
   // Without lighting the per-pixel models have nothing to light: they are Smooth.
   const ShadeModel shade =
       !u.lighting && (s.shade == ShadeModel::Phong || s.shade == ShadeModel::BlinnPhong)
           ? ShadeModel::Smooth
           : s.shade;
-  switch (shade) {
-    case ShadeModel::Flat:
-    case ShadeModel::Smooth: {
-      const bool flat = shade == ShadeModel::Flat;
-      if (u.lighting && s.two_side)
-        detail::draw_vertex_lit_two_sided(call, flat, tex);
-      else
-        detail::draw_vertex_lit(call, flat, tex);
-      break;
+  auto run = [&](const pipeline::DrawState& pass) {
+    const detail::DrawCall call{fb_, pass, vertices, indices, indexed, u};
+    switch (shade) {
+      case ShadeModel::Flat:
+      case ShadeModel::Smooth: {
+        const bool flat = shade == ShadeModel::Flat;
+        if (u.lighting && s.two_side)
+          detail::draw_vertex_lit_two_sided(call, flat, tex);
+        else
+          detail::draw_vertex_lit(call, flat, tex);
+        break;
+      }
+      case ShadeModel::Phong:
+        detail::draw_pixel_lit(call, Specular::PhongReflect, tex);
+        break;
+      case ShadeModel::BlinnPhong:
+        detail::draw_pixel_lit(call, Specular::BlinnHalfVector, tex);
+        break;
     }
-    case ShadeModel::Phong:
-      detail::draw_pixel_lit(call, Specular::PhongReflect, tex);
-      break;
-    case ShadeModel::BlinnPhong:
-      detail::draw_pixel_lit(call, Specular::BlinnHalfVector, tex);
-      break;
+  };
+  const bool polygons = mode >= Mode::Triangles;
+  if (!polygons || s.ds.polygon_mode == s.polygon_mode_back) {
+    run(ds);
+    return;
+  }
+  // Different modes per face (glPolygonMode(GL_FRONT, ...), (GL_BACK, ...)): the front faces in
+  // the front mode, then the back faces in theirs, each pass culling the other side.
+  using pipeline::CullMode;
+  const CullMode culled = ds.cull;
+  if (culled != CullMode::Front && culled != CullMode::FrontAndBack) {
+    ds.cull = CullMode::Back;
+    ds.polygon_mode = s.ds.polygon_mode;
+    run(ds);
+  }
+  if (culled != CullMode::Back && culled != CullMode::FrontAndBack) {
+    ds.cull = CullMode::Front;
+    ds.polygon_mode = s.polygon_mode_back;
+    run(ds);
   }
 }
 

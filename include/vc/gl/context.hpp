@@ -13,9 +13,8 @@
 //
 // Differences from GL, on purpose or for now:
 //  - one texture unit and one texture target (2D); textures are pipeline::Texture2D objects;
-//  - polygon mode applies to both faces (glPolygonMode(GL_FRONT_AND_BACK, mode));
-//  - normals are used as given unless Normalize is enabled (as GL; GL_RESCALE_NORMAL absent);
-//  - clear() ignores the scissor; no fog, stencil, accumulation, display lists, clip planes;
+//  - no fog, stencil, accumulation, display lists;
+//  - different polygon modes per face are drawn in two passes (front, then back faces);
 //  - glRotate with a zero axis is a no-op (as Mesa).
 
 #include <array>
@@ -26,6 +25,7 @@
 #include "vc/core/image.hpp"
 #include "vc/gl/lighting.hpp"
 #include "vc/gl/matrix_stack.hpp"
+#include "vc/gl/state.hpp"
 #include "vc/gl/vertex.hpp"
 #include "vc/pipeline/framebuffer.hpp"
 #include "vc/pipeline/sampler.hpp"
@@ -36,34 +36,6 @@ namespace vc::gl {
 
 using math::Mat4;
 using math::Vec2;
-using Mode = pipeline::Topology;  // GL_POINTS ... GL_POLYGON
-
-enum class MatrixMode { Modelview, Projection, Texture };
-enum class Cap {
-  DepthTest,
-  CullFace,
-  Lighting,
-  Light0,  // Light0 + i for light i < 8
-  Light1,
-  Light2,
-  Light3,
-  Light4,
-  Light5,
-  Light6,
-  Light7,
-  Texture2D,
-  Blend,
-  PolygonOffsetFill,
-  Normalize,
-  ColourMaterial,
-  ScissorTest,
-};
-enum class Face { Front, Back, FrontAndBack };
-// Flat and Smooth are GL's; Phong (reflection vector) and BlinnPhong (GL's half vector) light
-// every fragment with the interpolated eye-space position and normal (extensions).
-enum class ShadeModel { Flat, Smooth, Phong, BlinnPhong };
-enum class TexEnv { Modulate, Replace, Decal };
-enum class ColourMaterial { Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
 
 // Client-side vertex arrays (glVertexPointer ...): positions required, the others empty or
 // as long as positions; empty arrays take the current normal/colour/texcoord.
@@ -82,6 +54,16 @@ class Context {
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
+
+  // The window-system hook (OSMesaMakeCurrent, a GLUT window's resize): gives the context a
+  // new framebuffer of width × height (1..16384) with one colour buffer of `format` and with
+  // or without depth and stencil buffers, cleared to 0 (depth 1); all other state is kept.
+  void resize(Index width, Index height, bool depth = true, bool stencil = true,
+              pipeline::ColourFormat format = pipeline::ColourFormat::RGBA8);
+
+  // Everything but the framebuffer, as glGet reads it.
+  const ContextState& state() const { return *s_; }
+  bool in_begin() const { return s_->in_begin; }
 
   pipeline::Framebuffer& framebuffer() { return fb_; }
   const pipeline::Framebuffer& framebuffer() const { return fb_; }
@@ -103,6 +85,11 @@ class Context {
   void frustum(float left, float right, float bottom, float top, float near, float far);
   void ortho(float left, float right, float bottom, float top, float near, float far);
   const Mat4& matrix(MatrixMode mode) const;
+  // glDepthRange: window z = near + (ndc z + 1) (far - near) / 2; both clamped to [0, 1].
+  void depth_range(float near, float far);
+  // glClipPlane: plane i < kMaxClipPlanes, given in object coordinates and stored in eye space
+  // (times the inverse of the current modelview); enabled with Cap::ClipPlane0 + i.
+  void clip_plane(int i, const math::Vec4& plane);
   int stack_depth(MatrixMode mode) const;
 
   // --- immediate mode (§2.6) ---
@@ -112,6 +99,8 @@ class Context {
   void normal(float x, float y, float z);
   void colour(float r, float g, float b, float a = 1.f);
   void tex_coord(float s, float t = 0.f, float r = 0.f, float q = 1.f);
+  void index(float i);  // colour-index mode's current index: kept, not drawn (RGBA only)
+  void edge_flag(bool on);
 
   // --- arrays (§2.8) ---
   void draw_arrays(Mode mode, const VertexArrays& arrays, Index first, Index count);
@@ -135,6 +124,11 @@ class Context {
   void light_position(int i, const Vec4& p);
   void light_spot(int i, const Vec3& direction, float exponent, float cutoff_deg);
   void light_attenuation(int i, float constant, float linear, float quadratic);
+  // The spot parameters one at a time (glLight's GL_SPOT_DIRECTION, _EXPONENT, _CUTOFF): the
+  // direction is transformed by the current modelview, the others are kept.
+  void light_spot_direction(int i, const Vec3& direction);
+  void light_spot_exponent(int i, float exponent);  // [0, 128]
+  void light_spot_cutoff(int i, float cutoff_deg);  // [0, 90] or 180
   const Light& light(int i) const;
   void material_ambient(Face f, const Vec4& c);
   void material_diffuse(Face f, const Vec4& c);
@@ -145,6 +139,11 @@ class Context {
   void light_model_ambient(const Vec4& c);
   void light_model_local_viewer(bool on);
   void light_model_two_side(bool on);
+  // GL_LIGHT_MODEL_COLOR_CONTROL: GL_SEPARATE_SPECULAR_COLOR when true.
+  void light_model_separate_specular(bool on);
+  // While Cap::ColourMaterial is on, the current colour is written into the material
+  // parameters it tracks (at colour(), at enable and at colour_material()), as GL does, so the
+  // material keeps the last colour when tracking stops.
   void colour_material(Face f, ColourMaterial mode);
   void shade_model(ShadeModel m);
 
@@ -156,7 +155,8 @@ class Context {
   void tex_env(TexEnv mode);
 
   // --- rasterisation and fragment state (§3, §4) ---
-  void polygon_mode(pipeline::PolygonMode mode);
+  void polygon_mode(pipeline::PolygonMode mode);  // both faces
+  void polygon_mode(Face face, pipeline::PolygonMode mode);
   void line_width(float w);  // > 0
   void point_size(float s);  // > 0
   void cull_face(Face f);
@@ -164,26 +164,33 @@ class Context {
   void depth_func(pipeline::CompareFunc f);
   void depth_mask(bool write);
   void blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst);
+  void blend_equation(pipeline::BlendEquation e);  // glBlendEquation, rgb and alpha
+  void blend_colour(const math::Vec4& c);          // glBlendColor, clamped to [0, 1]
   void polygon_offset(float factor, float units);
   void viewport(Index x, Index y, Index width, Index height);
   void scissor(Index x, Index y, Index width, Index height);
   void clear_colour(float r, float g, float b, float a);
   void clear_depth(float z);
-  void clear(bool colour, bool depth);  // glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+  void clear_stencil(int s);
+  // glColorMask: which channels draws and clears write.
+  void colour_mask(bool r, bool g, bool b, bool a);
+  // glClear of the colour, depth and stencil buffers, inside the scissor box when the scissor
+  // test is on, through the colour and depth write masks.
+  void clear(bool colour, bool depth, bool stencil = false);
 
   // The pipeline state a draw of `mode` would use now (for tests and tools).
   pipeline::DrawState draw_state(Mode mode) const;
 
  private:
-  struct State;
   MatrixStack& current_stack();
   void draw(Mode mode, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
             bool indexed);
   void check_outside_begin(const char* op) const;
+  void track_colour_material();
   Light& light_ref(int i, const char* op);
 
   pipeline::Framebuffer fb_;
-  std::unique_ptr<State> s_;
+  std::unique_ptr<ContextState> s_;
 };
 
 }  // namespace vc::gl

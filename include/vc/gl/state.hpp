@@ -1,0 +1,100 @@
+#pragma once
+// ContextState: everything a vc::gl::Context holds besides its framebuffer, readable through
+// Context::state() (glGet reads it; the C API's glGet* is a table over these fields). Values
+// start as GL's initial state (OpenGL 2.1 spec, tables 6.5–6.37); Context's set functions are
+// the only writers, and they validate.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "vc/gl/lighting.hpp"
+#include "vc/gl/matrix_stack.hpp"
+#include "vc/gl/vertex.hpp"
+#include "vc/pipeline/sampler.hpp"
+#include "vc/pipeline/state.hpp"
+#include "vc/pipeline/texture.hpp"
+
+namespace vc::gl {
+
+using Mode = pipeline::Topology;  // GL_POINTS ... GL_POLYGON
+
+enum class MatrixMode { Modelview, Projection, Texture };
+enum class Cap {
+  DepthTest,
+  CullFace,
+  Lighting,
+  Light0,  // Light0 + i for light i < 8
+  Light1,
+  Light2,
+  Light3,
+  Light4,
+  Light5,
+  Light6,
+  Light7,
+  Texture2D,
+  Blend,
+  PolygonOffsetFill,
+  Normalize,
+  ColourMaterial,
+  ScissorTest,
+  RescaleNormal,
+  ClipPlane0,  // ClipPlane0 + i for plane i < kMaxClipPlanes
+  ClipPlane1,
+  ClipPlane2,
+  ClipPlane3,
+  ClipPlane4,
+  ClipPlane5,
+  Count,  // not a capability: the number of them
+};
+inline constexpr int kMaxClipPlanes = 6;  // GL_MAX_CLIP_PLANES, as Mesa
+enum class Face { Front, Back, FrontAndBack };
+// Flat and Smooth are GL's; Phong (reflection vector) and BlinnPhong (GL's half vector) light
+// every fragment with the interpolated eye-space position and normal (extensions).
+enum class ShadeModel { Flat, Smooth, Phong, BlinnPhong };
+enum class TexEnv { Modulate, Replace, Decal };
+enum class ColourMaterial { Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
+
+struct ContextState {
+  MatrixStack modelview{kMaxModelviewStackDepth, "modelview"};
+  MatrixStack projection{kMaxProjectionStackDepth, "projection"};
+  MatrixStack texture{kMaxTextureStackDepth, "texture"};
+  MatrixMode mode = MatrixMode::Modelview;
+
+  bool in_begin = false;
+  Mode begin_mode = Mode::Triangles;
+  std::vector<Vertex> immediate;
+  Vertex current;                 // current normal, colour, texcoord
+  float current_index = 1.f;      // glIndex (colour-index mode is accepted, drawn in RGBA)
+  bool current_edge_flag = true;  // glEdgeFlag
+
+  std::array<bool, std::size_t(Cap::Count)> caps{};
+  std::array<Light, kMaxLights> lights;
+  std::array<Material, 2> materials;
+  math::Vec4 global_ambient{0.2f, 0.2f, 0.2f, 1.f};
+  bool local_viewer = false;
+  bool two_side = false;
+  bool separate_specular = false;  // GL_SEPARATE_SPECULAR_COLOR
+  Face cm_face = Face::FrontAndBack;
+  ColourMaterial cm_mode = ColourMaterial::AmbientAndDiffuse;
+  ShadeModel shade = ShadeModel::Smooth;
+  // User clip planes (glClipPlane) in eye space: the plane given, times the inverse of the
+  // modelview in force at the call; a point p_eye is kept where dot(plane, p_eye) >= 0.
+  std::array<math::Vec4, kMaxClipPlanes> clip_planes_eye{};
+
+  std::shared_ptr<const pipeline::Texture2D> texture_image;
+  pipeline::Sampler sampler;
+  TexEnv env = TexEnv::Modulate;
+
+  // Everything of the pipeline's state but topology; scissor kept in scissor_rect, and
+  // ds.polygon_mode is the front faces' mode.
+  pipeline::DrawState ds;
+  pipeline::PolygonMode polygon_mode_back = pipeline::PolygonMode::Fill;
+  Rect scissor_rect;
+  Face cull = Face::Back;
+  std::array<float, 4> clear_rgba{0.f, 0.f, 0.f, 0.f};
+  float clear_z = 1.f;
+  int clear_stencil = 0;
+};
+
+}  // namespace vc::gl

@@ -1,0 +1,511 @@
+// The GL 1.x entry points that link but whose work this version does not do yet: each sets
+// GL_INVALID_OPERATION and notes its name once on stderr, so that a program that uses one
+// builds, runs, and says what it lacks instead of drawing wrongly in silence. docs/gl-c-api.md
+// lists them; each moves to its own file as it is implemented.
+#include <GL/gl.h>
+
+#include "context.hpp"
+
+using vc::capi::Context;
+
+namespace {
+
+void missing(const char* name) {
+  vc::capi::gl_call([&](Context& c) { vc::capi::not_implemented(c, name); });
+}
+
+}  // namespace
+
+extern "C" {
+
+void GLAPIENTRY glAccum(GLenum, GLfloat) {
+  missing("glAccum");
+}
+void GLAPIENTRY glAlphaFunc(GLenum, GLfloat) {
+  missing("glAlphaFunc");
+}
+GLboolean GLAPIENTRY glAreTexturesResident(GLsizei, const GLuint*, GLboolean*) {
+  missing("glAreTexturesResident");
+  return 0;
+}
+void GLAPIENTRY glBindTexture(GLenum, GLuint) {
+  missing("glBindTexture");
+}
+void GLAPIENTRY glBitmap(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) {
+  missing("glBitmap");
+}
+void GLAPIENTRY glCallList(GLuint) {
+  missing("glCallList");
+}
+void GLAPIENTRY glCallLists(GLsizei, GLenum, const void*) {
+  missing("glCallLists");
+}
+void GLAPIENTRY glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
+  missing("glClearAccum");
+}
+void GLAPIENTRY glCompressedTexImage1D(GLenum, GLint, GLenum, GLsizei, GLint, GLsizei,
+                                       const void*) {
+  missing("glCompressedTexImage1D");
+}
+void GLAPIENTRY glCompressedTexImage2D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLint, GLsizei,
+                                       const void*) {
+  missing("glCompressedTexImage2D");
+}
+void GLAPIENTRY glCompressedTexImage3D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLsizei, GLint,
+                                       GLsizei, const void*) {
+  missing("glCompressedTexImage3D");
+}
+void GLAPIENTRY glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei,
+                                          const void*) {
+  missing("glCompressedTexSubImage1D");
+}
+void GLAPIENTRY glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum,
+                                          GLsizei, const void*) {
+  missing("glCompressedTexSubImage2D");
+}
+void GLAPIENTRY glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei,
+                                          GLsizei, GLenum, GLsizei, const void*) {
+  missing("glCompressedTexSubImage3D");
+}
+void GLAPIENTRY glCopyPixels(GLint, GLint, GLsizei, GLsizei, GLenum) {
+  missing("glCopyPixels");
+}
+void GLAPIENTRY glCopyTexImage1D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLint) {
+  missing("glCopyTexImage1D");
+}
+void GLAPIENTRY glCopyTexImage2D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLsizei, GLint) {
+  missing("glCopyTexImage2D");
+}
+void GLAPIENTRY glCopyTexSubImage1D(GLenum, GLint, GLint, GLint, GLint, GLsizei) {
+  missing("glCopyTexSubImage1D");
+}
+void GLAPIENTRY glCopyTexSubImage2D(GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei, GLsizei) {
+  missing("glCopyTexSubImage2D");
+}
+void GLAPIENTRY glCopyTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLint, GLint, GLsizei,
+                                    GLsizei) {
+  missing("glCopyTexSubImage3D");
+}
+void GLAPIENTRY glDeleteLists(GLuint, GLsizei) {
+  missing("glDeleteLists");
+}
+void GLAPIENTRY glDeleteTextures(GLsizei, const GLuint*) {
+  missing("glDeleteTextures");
+}
+void GLAPIENTRY glDrawPixels(GLsizei, GLsizei, GLenum, GLenum, const void*) {
+  missing("glDrawPixels");
+}
+void GLAPIENTRY glEndList(void) {
+  missing("glEndList");
+}
+void GLAPIENTRY glEvalCoord1d(GLdouble) {
+  missing("glEvalCoord1d");
+}
+void GLAPIENTRY glEvalCoord1dv(const GLdouble*) {
+  missing("glEvalCoord1dv");
+}
+void GLAPIENTRY glEvalCoord1f(GLfloat) {
+  missing("glEvalCoord1f");
+}
+void GLAPIENTRY glEvalCoord1fv(const GLfloat*) {
+  missing("glEvalCoord1fv");
+}
+void GLAPIENTRY glEvalCoord2d(GLdouble, GLdouble) {
+  missing("glEvalCoord2d");
+}
+void GLAPIENTRY glEvalCoord2dv(const GLdouble*) {
+  missing("glEvalCoord2dv");
+}
+void GLAPIENTRY glEvalCoord2f(GLfloat, GLfloat) {
+  missing("glEvalCoord2f");
+}
+void GLAPIENTRY glEvalCoord2fv(const GLfloat*) {
+  missing("glEvalCoord2fv");
+}
+void GLAPIENTRY glEvalMesh1(GLenum, GLint, GLint) {
+  missing("glEvalMesh1");
+}
+void GLAPIENTRY glEvalMesh2(GLenum, GLint, GLint, GLint, GLint) {
+  missing("glEvalMesh2");
+}
+void GLAPIENTRY glEvalPoint1(GLint) {
+  missing("glEvalPoint1");
+}
+void GLAPIENTRY glEvalPoint2(GLint, GLint) {
+  missing("glEvalPoint2");
+}
+void GLAPIENTRY glFeedbackBuffer(GLsizei, GLenum, GLfloat*) {
+  missing("glFeedbackBuffer");
+}
+void GLAPIENTRY glFogf(GLenum, GLfloat) {
+  missing("glFogf");
+}
+void GLAPIENTRY glFogfv(GLenum, const GLfloat*) {
+  missing("glFogfv");
+}
+void GLAPIENTRY glFogi(GLenum, GLint) {
+  missing("glFogi");
+}
+void GLAPIENTRY glFogiv(GLenum, const GLint*) {
+  missing("glFogiv");
+}
+GLuint GLAPIENTRY glGenLists(GLsizei) {
+  missing("glGenLists");
+  return 0;
+}
+void GLAPIENTRY glGenTextures(GLsizei, GLuint*) {
+  missing("glGenTextures");
+}
+void GLAPIENTRY glGetCompressedTexImage(GLenum, GLint, void*) {
+  missing("glGetCompressedTexImage");
+}
+void GLAPIENTRY glGetMapdv(GLenum, GLenum, GLdouble*) {
+  missing("glGetMapdv");
+}
+void GLAPIENTRY glGetMapfv(GLenum, GLenum, GLfloat*) {
+  missing("glGetMapfv");
+}
+void GLAPIENTRY glGetMapiv(GLenum, GLenum, GLint*) {
+  missing("glGetMapiv");
+}
+void GLAPIENTRY glGetPixelMapfv(GLenum, GLfloat*) {
+  missing("glGetPixelMapfv");
+}
+void GLAPIENTRY glGetPixelMapuiv(GLenum, GLuint*) {
+  missing("glGetPixelMapuiv");
+}
+void GLAPIENTRY glGetPixelMapusv(GLenum, GLushort*) {
+  missing("glGetPixelMapusv");
+}
+void GLAPIENTRY glGetPolygonStipple(GLubyte*) {
+  missing("glGetPolygonStipple");
+}
+void GLAPIENTRY glGetTexEnvfv(GLenum, GLenum, GLfloat*) {
+  missing("glGetTexEnvfv");
+}
+void GLAPIENTRY glGetTexEnviv(GLenum, GLenum, GLint*) {
+  missing("glGetTexEnviv");
+}
+void GLAPIENTRY glGetTexGendv(GLenum, GLenum, GLdouble*) {
+  missing("glGetTexGendv");
+}
+void GLAPIENTRY glGetTexGenfv(GLenum, GLenum, GLfloat*) {
+  missing("glGetTexGenfv");
+}
+void GLAPIENTRY glGetTexGeniv(GLenum, GLenum, GLint*) {
+  missing("glGetTexGeniv");
+}
+void GLAPIENTRY glGetTexImage(GLenum, GLint, GLenum, GLenum, void*) {
+  missing("glGetTexImage");
+}
+void GLAPIENTRY glGetTexLevelParameterfv(GLenum, GLint, GLenum, GLfloat*) {
+  missing("glGetTexLevelParameterfv");
+}
+void GLAPIENTRY glGetTexLevelParameteriv(GLenum, GLint, GLenum, GLint*) {
+  missing("glGetTexLevelParameteriv");
+}
+void GLAPIENTRY glGetTexParameterfv(GLenum, GLenum, GLfloat*) {
+  missing("glGetTexParameterfv");
+}
+void GLAPIENTRY glGetTexParameteriv(GLenum, GLenum, GLint*) {
+  missing("glGetTexParameteriv");
+}
+void GLAPIENTRY glInitNames(void) {
+  missing("glInitNames");
+}
+GLboolean GLAPIENTRY glIsList(GLuint) {
+  missing("glIsList");
+  return 0;
+}
+GLboolean GLAPIENTRY glIsTexture(GLuint) {
+  missing("glIsTexture");
+  return 0;
+}
+void GLAPIENTRY glLineStipple(GLint, GLushort) {
+  missing("glLineStipple");
+}
+void GLAPIENTRY glListBase(GLuint) {
+  missing("glListBase");
+}
+void GLAPIENTRY glLoadName(GLuint) {
+  missing("glLoadName");
+}
+void GLAPIENTRY glLogicOp(GLenum) {
+  missing("glLogicOp");
+}
+void GLAPIENTRY glMap1d(GLenum, GLdouble, GLdouble, GLint, GLint, const GLdouble*) {
+  missing("glMap1d");
+}
+void GLAPIENTRY glMap1f(GLenum, GLfloat, GLfloat, GLint, GLint, const GLfloat*) {
+  missing("glMap1f");
+}
+void GLAPIENTRY glMap2d(GLenum, GLdouble, GLdouble, GLint, GLint, GLdouble, GLdouble, GLint, GLint,
+                        const GLdouble*) {
+  missing("glMap2d");
+}
+void GLAPIENTRY glMap2f(GLenum, GLfloat, GLfloat, GLint, GLint, GLfloat, GLfloat, GLint, GLint,
+                        const GLfloat*) {
+  missing("glMap2f");
+}
+void GLAPIENTRY glMapGrid1d(GLint, GLdouble, GLdouble) {
+  missing("glMapGrid1d");
+}
+void GLAPIENTRY glMapGrid1f(GLint, GLfloat, GLfloat) {
+  missing("glMapGrid1f");
+}
+void GLAPIENTRY glMapGrid2d(GLint, GLdouble, GLdouble, GLint, GLdouble, GLdouble) {
+  missing("glMapGrid2d");
+}
+void GLAPIENTRY glMapGrid2f(GLint, GLfloat, GLfloat, GLint, GLfloat, GLfloat) {
+  missing("glMapGrid2f");
+}
+void GLAPIENTRY glNewList(GLuint, GLenum) {
+  missing("glNewList");
+}
+void GLAPIENTRY glPassThrough(GLfloat) {
+  missing("glPassThrough");
+}
+void GLAPIENTRY glPixelMapfv(GLenum, GLsizei, const GLfloat*) {
+  missing("glPixelMapfv");
+}
+void GLAPIENTRY glPixelMapuiv(GLenum, GLsizei, const GLuint*) {
+  missing("glPixelMapuiv");
+}
+void GLAPIENTRY glPixelMapusv(GLenum, GLsizei, const GLushort*) {
+  missing("glPixelMapusv");
+}
+void GLAPIENTRY glPixelTransferf(GLenum, GLfloat) {
+  missing("glPixelTransferf");
+}
+void GLAPIENTRY glPixelTransferi(GLenum, GLint) {
+  missing("glPixelTransferi");
+}
+void GLAPIENTRY glPixelZoom(GLfloat, GLfloat) {
+  missing("glPixelZoom");
+}
+void GLAPIENTRY glPolygonStipple(const GLubyte*) {
+  missing("glPolygonStipple");
+}
+void GLAPIENTRY glPopAttrib(void) {
+  missing("glPopAttrib");
+}
+void GLAPIENTRY glPopClientAttrib(void) {
+  missing("glPopClientAttrib");
+}
+void GLAPIENTRY glPopName(void) {
+  missing("glPopName");
+}
+void GLAPIENTRY glPrioritizeTextures(GLsizei, const GLuint*, const GLfloat*) {
+  missing("glPrioritizeTextures");
+}
+void GLAPIENTRY glPushAttrib(GLbitfield) {
+  missing("glPushAttrib");
+}
+void GLAPIENTRY glPushClientAttrib(GLbitfield) {
+  missing("glPushClientAttrib");
+}
+void GLAPIENTRY glPushName(GLuint) {
+  missing("glPushName");
+}
+void GLAPIENTRY glRasterPos2d(GLdouble, GLdouble) {
+  missing("glRasterPos2d");
+}
+void GLAPIENTRY glRasterPos2dv(const GLdouble*) {
+  missing("glRasterPos2dv");
+}
+void GLAPIENTRY glRasterPos2f(GLfloat, GLfloat) {
+  missing("glRasterPos2f");
+}
+void GLAPIENTRY glRasterPos2fv(const GLfloat*) {
+  missing("glRasterPos2fv");
+}
+void GLAPIENTRY glRasterPos2i(GLint, GLint) {
+  missing("glRasterPos2i");
+}
+void GLAPIENTRY glRasterPos2iv(const GLint*) {
+  missing("glRasterPos2iv");
+}
+void GLAPIENTRY glRasterPos2s(GLshort, GLshort) {
+  missing("glRasterPos2s");
+}
+void GLAPIENTRY glRasterPos2sv(const GLshort*) {
+  missing("glRasterPos2sv");
+}
+void GLAPIENTRY glRasterPos3d(GLdouble, GLdouble, GLdouble) {
+  missing("glRasterPos3d");
+}
+void GLAPIENTRY glRasterPos3dv(const GLdouble*) {
+  missing("glRasterPos3dv");
+}
+void GLAPIENTRY glRasterPos3f(GLfloat, GLfloat, GLfloat) {
+  missing("glRasterPos3f");
+}
+void GLAPIENTRY glRasterPos3fv(const GLfloat*) {
+  missing("glRasterPos3fv");
+}
+void GLAPIENTRY glRasterPos3i(GLint, GLint, GLint) {
+  missing("glRasterPos3i");
+}
+void GLAPIENTRY glRasterPos3iv(const GLint*) {
+  missing("glRasterPos3iv");
+}
+void GLAPIENTRY glRasterPos3s(GLshort, GLshort, GLshort) {
+  missing("glRasterPos3s");
+}
+void GLAPIENTRY glRasterPos3sv(const GLshort*) {
+  missing("glRasterPos3sv");
+}
+void GLAPIENTRY glRasterPos4d(GLdouble, GLdouble, GLdouble, GLdouble) {
+  missing("glRasterPos4d");
+}
+void GLAPIENTRY glRasterPos4dv(const GLdouble*) {
+  missing("glRasterPos4dv");
+}
+void GLAPIENTRY glRasterPos4f(GLfloat, GLfloat, GLfloat, GLfloat) {
+  missing("glRasterPos4f");
+}
+void GLAPIENTRY glRasterPos4fv(const GLfloat*) {
+  missing("glRasterPos4fv");
+}
+void GLAPIENTRY glRasterPos4i(GLint, GLint, GLint, GLint) {
+  missing("glRasterPos4i");
+}
+void GLAPIENTRY glRasterPos4iv(const GLint*) {
+  missing("glRasterPos4iv");
+}
+void GLAPIENTRY glRasterPos4s(GLshort, GLshort, GLshort, GLshort) {
+  missing("glRasterPos4s");
+}
+void GLAPIENTRY glRasterPos4sv(const GLshort*) {
+  missing("glRasterPos4sv");
+}
+GLint GLAPIENTRY glRenderMode(GLenum) {
+  missing("glRenderMode");
+  return 0;
+}
+void GLAPIENTRY glSelectBuffer(GLsizei, GLuint*) {
+  missing("glSelectBuffer");
+}
+void GLAPIENTRY glStencilFunc(GLenum, GLint, GLuint) {
+  missing("glStencilFunc");
+}
+void GLAPIENTRY glStencilMask(GLuint) {
+  missing("glStencilMask");
+}
+void GLAPIENTRY glStencilOp(GLenum, GLenum, GLenum) {
+  missing("glStencilOp");
+}
+void GLAPIENTRY glTexEnvf(GLenum, GLenum, GLfloat) {
+  missing("glTexEnvf");
+}
+void GLAPIENTRY glTexEnvfv(GLenum, GLenum, const GLfloat*) {
+  missing("glTexEnvfv");
+}
+void GLAPIENTRY glTexEnvi(GLenum, GLenum, GLint) {
+  missing("glTexEnvi");
+}
+void GLAPIENTRY glTexEnviv(GLenum, GLenum, const GLint*) {
+  missing("glTexEnviv");
+}
+void GLAPIENTRY glTexGend(GLenum, GLenum, GLdouble) {
+  missing("glTexGend");
+}
+void GLAPIENTRY glTexGendv(GLenum, GLenum, const GLdouble*) {
+  missing("glTexGendv");
+}
+void GLAPIENTRY glTexGenf(GLenum, GLenum, GLfloat) {
+  missing("glTexGenf");
+}
+void GLAPIENTRY glTexGenfv(GLenum, GLenum, const GLfloat*) {
+  missing("glTexGenfv");
+}
+void GLAPIENTRY glTexGeni(GLenum, GLenum, GLint) {
+  missing("glTexGeni");
+}
+void GLAPIENTRY glTexGeniv(GLenum, GLenum, const GLint*) {
+  missing("glTexGeniv");
+}
+void GLAPIENTRY glTexImage1D(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*) {
+  missing("glTexImage1D");
+}
+void GLAPIENTRY glTexImage2D(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
+                             const void*) {
+  missing("glTexImage2D");
+}
+void GLAPIENTRY glTexImage3D(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum,
+                             const void*) {
+  missing("glTexImage3D");
+}
+void GLAPIENTRY glTexParameterf(GLenum, GLenum, GLfloat) {
+  missing("glTexParameterf");
+}
+void GLAPIENTRY glTexParameterfv(GLenum, GLenum, const GLfloat*) {
+  missing("glTexParameterfv");
+}
+void GLAPIENTRY glTexParameteri(GLenum, GLenum, GLint) {
+  missing("glTexParameteri");
+}
+void GLAPIENTRY glTexParameteriv(GLenum, GLenum, const GLint*) {
+  missing("glTexParameteriv");
+}
+void GLAPIENTRY glTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLenum, const void*) {
+  missing("glTexSubImage1D");
+}
+void GLAPIENTRY glTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
+                                const void*) {
+  missing("glTexSubImage2D");
+}
+void GLAPIENTRY glTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei,
+                                GLenum, GLenum, const void*) {
+  missing("glTexSubImage3D");
+}
+void GLAPIENTRY glWindowPos2d(GLdouble, GLdouble) {
+  missing("glWindowPos2d");
+}
+void GLAPIENTRY glWindowPos2dv(const GLdouble*) {
+  missing("glWindowPos2dv");
+}
+void GLAPIENTRY glWindowPos2f(GLfloat, GLfloat) {
+  missing("glWindowPos2f");
+}
+void GLAPIENTRY glWindowPos2fv(const GLfloat*) {
+  missing("glWindowPos2fv");
+}
+void GLAPIENTRY glWindowPos2i(GLint, GLint) {
+  missing("glWindowPos2i");
+}
+void GLAPIENTRY glWindowPos2iv(const GLint*) {
+  missing("glWindowPos2iv");
+}
+void GLAPIENTRY glWindowPos2s(GLshort, GLshort) {
+  missing("glWindowPos2s");
+}
+void GLAPIENTRY glWindowPos2sv(const GLshort*) {
+  missing("glWindowPos2sv");
+}
+void GLAPIENTRY glWindowPos3d(GLdouble, GLdouble, GLdouble) {
+  missing("glWindowPos3d");
+}
+void GLAPIENTRY glWindowPos3dv(const GLdouble*) {
+  missing("glWindowPos3dv");
+}
+void GLAPIENTRY glWindowPos3f(GLfloat, GLfloat, GLfloat) {
+  missing("glWindowPos3f");
+}
+void GLAPIENTRY glWindowPos3fv(const GLfloat*) {
+  missing("glWindowPos3fv");
+}
+void GLAPIENTRY glWindowPos3i(GLint, GLint, GLint) {
+  missing("glWindowPos3i");
+}
+void GLAPIENTRY glWindowPos3iv(const GLint*) {
+  missing("glWindowPos3iv");
+}
+void GLAPIENTRY glWindowPos3s(GLshort, GLshort, GLshort) {
+  missing("glWindowPos3s");
+}
+void GLAPIENTRY glWindowPos3sv(const GLshort*) {
+  missing("glWindowPos3sv");
+}
+
+}  // extern "C"
