@@ -117,6 +117,14 @@ struct Gatherer {
   }
 };
 
+// Which attributes come from arrays (the others are the current values when the draw runs).
+unsigned array_attribs(const vc::capi::ClientState& cs) {
+  using G = vc::gl::Context;
+  return (cs.normal.enabled && cs.normal.pointer ? G::kNormalArray : 0u) |
+         (cs.colour.enabled && cs.colour.pointer ? G::kColourArray : 0u) |
+         (cs.texcoord.enabled && cs.texcoord.pointer ? G::kTexCoordArray : 0u);
+}
+
 bool drawable(Context& c) {
   return c.client.vertex.enabled && c.client.vertex.pointer;
 }
@@ -161,7 +169,7 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const void* indices,
     std::vector<std::uint32_t> ix(static_cast<std::size_t>(count));
     for (std::size_t k = 0; k < ix.size(); ++k)
       ix[k] = std::uint32_t(index_at(indices, type, k) - lo);
-    c.gl().draw_vertices(m, v, ix);
+    c.gl().draw_array_vertices(m, v, ix, true, array_attribs(c.client));
   });
 }
 
@@ -287,7 +295,7 @@ void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     const Gatherer g{c.client, c.gl().state().current};
     std::vector<vc::gl::Vertex> v(static_cast<std::size_t>(count));
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = g.at(std::size_t(first) + i);
-    c.gl().draw_vertices(m, v);
+    c.gl().draw_array_vertices(m, v, {}, false, array_attribs(c.client));
   });
 }
 
@@ -313,7 +321,7 @@ void GLAPIENTRY glArrayElement(GLint i) {
       gl.colour(v.colour.x, v.colour.y, v.colour.z, v.colour.w);
     if (cs.texcoord.enabled && cs.texcoord.pointer)
       gl.tex_coord(v.texcoord.x, v.texcoord.y, v.texcoord.z, v.texcoord.w);
-    if (drawable(c) && gl.in_begin())
+    if (drawable(c) && (gl.in_begin() || gl.compile_only()))
       gl.vertex(v.position.x, v.position.y, v.position.z, v.position.w);
   });
 }

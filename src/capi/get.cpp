@@ -309,6 +309,21 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_RENDER_MODE:
       out.set(K::Integer, {double(GL_RENDER)});
       return true;
+    // --- display lists ---
+    case GL_LIST_INDEX:
+      out.set(K::Integer, {double(s.list_name)});
+      return true;
+    case GL_LIST_MODE:
+      out.set(K::Integer, {s.list_name == 0 ? 0.0
+                           : s.list_execute ? double(GL_COMPILE_AND_EXECUTE)
+                                            : double(GL_COMPILE)});
+      return true;
+    case GL_LIST_BASE:
+      out.set(K::Integer, {double(s.list_base)});
+      return true;
+    case GL_MAX_LIST_NESTING:
+      out.set(K::Integer, {double(vc::gl::kMaxListNesting)});
+      return true;
     // --- textures ---
     case GL_MAX_TEXTURE_SIZE:
       out.set(K::Integer, {double(vc::pipeline::kMaxTextureSide)});

@@ -45,7 +45,9 @@ void null_pointer() {
 void vertex(double x, double y, double z, double w) {
   gl_call([&](Context& c) {
     // Outside glBegin/glEnd a vertex has no effect (GL leaves it undefined; Mesa ignores it).
-    if (c.gl().in_begin()) c.gl().vertex(float(x), float(y), float(z), float(w));
+    // (While a list is compiled in GL_COMPILE mode, the vertex is recorded.)
+    if (c.gl().in_begin() || c.gl().compile_only())
+      c.gl().vertex(float(x), float(y), float(z), float(w));
   });
 }
 void colour(float r, float g, float b, float a) {
@@ -99,7 +101,7 @@ void GLAPIENTRY glBegin(GLenum mode) {
 
 void GLAPIENTRY glEnd(void) {
   gl_call([&](Context& c) {
-    if (!c.gl().in_begin()) return c.set_error(GL_INVALID_OPERATION);
+    if (!c.gl().in_begin() && !c.gl().compile_only()) return c.set_error(GL_INVALID_OPERATION);
     c.gl().end();
   });
 }

@@ -119,13 +119,14 @@ void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
 
 void GLAPIENTRY glPushMatrix(void) {
   gl_call_outside_begin([](Context& c) {
-    if (depth(c) >= max_depth(c)) return c.set_error(GL_STACK_OVERFLOW);
+    // In GL_COMPILE mode the depth at execution decides (vc::gl's stack checks).
+    if (!c.gl().compile_only() && depth(c) >= max_depth(c)) return c.set_error(GL_STACK_OVERFLOW);
     c.gl().push_matrix();
   });
 }
 void GLAPIENTRY glPopMatrix(void) {
   gl_call_outside_begin([](Context& c) {
-    if (depth(c) <= 1) return c.set_error(GL_STACK_UNDERFLOW);
+    if (!c.gl().compile_only() && depth(c) <= 1) return c.set_error(GL_STACK_UNDERFLOW);
     c.gl().pop_matrix();
   });
 }

@@ -34,12 +34,6 @@ void GLAPIENTRY glBindTexture(GLenum, GLuint) {
 void GLAPIENTRY glBitmap(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) {
   missing("glBitmap");
 }
-void GLAPIENTRY glCallList(GLuint) {
-  missing("glCallList");
-}
-void GLAPIENTRY glCallLists(GLsizei, GLenum, const void*) {
-  missing("glCallLists");
-}
 void GLAPIENTRY glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
   missing("glClearAccum");
 }
@@ -86,17 +80,11 @@ void GLAPIENTRY glCopyTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLint, G
                                     GLsizei) {
   missing("glCopyTexSubImage3D");
 }
-void GLAPIENTRY glDeleteLists(GLuint, GLsizei) {
-  missing("glDeleteLists");
-}
 void GLAPIENTRY glDeleteTextures(GLsizei, const GLuint*) {
   missing("glDeleteTextures");
 }
 void GLAPIENTRY glDrawPixels(GLsizei, GLsizei, GLenum, GLenum, const void*) {
   missing("glDrawPixels");
-}
-void GLAPIENTRY glEndList(void) {
-  missing("glEndList");
 }
 void GLAPIENTRY glEvalCoord1d(GLdouble) {
   missing("glEvalCoord1d");
@@ -148,10 +136,6 @@ void GLAPIENTRY glFogi(GLenum, GLint) {
 }
 void GLAPIENTRY glFogiv(GLenum, const GLint*) {
   missing("glFogiv");
-}
-GLuint GLAPIENTRY glGenLists(GLsizei) {
-  missing("glGenLists");
-  return 0;
 }
 void GLAPIENTRY glGenTextures(GLsizei, GLuint*) {
   missing("glGenTextures");
@@ -213,19 +197,12 @@ void GLAPIENTRY glGetTexParameteriv(GLenum, GLenum, GLint*) {
 void GLAPIENTRY glInitNames(void) {
   missing("glInitNames");
 }
-GLboolean GLAPIENTRY glIsList(GLuint) {
-  missing("glIsList");
-  return 0;
-}
 GLboolean GLAPIENTRY glIsTexture(GLuint) {
   missing("glIsTexture");
   return 0;
 }
 void GLAPIENTRY glLineStipple(GLint, GLushort) {
   missing("glLineStipple");
-}
-void GLAPIENTRY glListBase(GLuint) {
-  missing("glListBase");
 }
 void GLAPIENTRY glLoadName(GLuint) {
   missing("glLoadName");
@@ -258,9 +235,6 @@ void GLAPIENTRY glMapGrid2d(GLint, GLdouble, GLdouble, GLint, GLdouble, GLdouble
 }
 void GLAPIENTRY glMapGrid2f(GLint, GLfloat, GLfloat, GLint, GLfloat, GLfloat) {
   missing("glMapGrid2f");
-}
-void GLAPIENTRY glNewList(GLuint, GLenum) {
-  missing("glNewList");
 }
 void GLAPIENTRY glPassThrough(GLfloat) {
   missing("glPassThrough");

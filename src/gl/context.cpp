@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <string>
 
@@ -56,6 +57,91 @@ void Context::resize(Index width, Index height, bool depth, bool stencil,
   fb_ = pipeline::Framebuffer(desc);
 }
 
+// While a list is being compiled (and not while one is being called), f joins it; true when
+// the call must not run now (GL_COMPILE).
+template <class F>
+bool Context::record(F&& f) {
+  if (s_->list_name == 0 || s_->list_depth > 0) return false;
+  s_->list_new->commands.emplace_back(std::forward<F>(f));
+  return !s_->list_execute;
+}
+
+// --- display lists (GL 2.1 §5.4) ---
+
+void Context::new_list(unsigned name, ListMode mode) {
+  constexpr const char* op = "gl::new_list";
+  check_outside_begin(op);
+  check_arg(name != 0, op, "name", "must be > 0");
+  if (s_->list_name != 0)
+    throw Error(ErrorCode::InvalidArgument, op, "list", "already compiling a list");
+  s_->list_name = name;
+  s_->list_execute = mode == ListMode::CompileAndExecute;
+  s_->list_new = std::make_shared<DisplayList>();
+}
+void Context::end_list() {
+  constexpr const char* op = "gl::end_list";
+  check_outside_begin(op);
+  if (s_->list_name == 0) throw Error(ErrorCode::InvalidArgument, op, "list", "no list is open");
+  // The old list of that name stays callable until the new one is complete (GL).
+  s_->lists[s_->list_name] = std::move(s_->list_new);
+  s_->list_name = 0;
+  s_->list_new.reset();
+}
+void Context::call_list(unsigned name) {
+  if (record([=](Context& ctx) { ctx.call_list(name); })) return;
+  const auto it = s_->lists.find(name);
+  if (it == s_->lists.end() || s_->list_depth >= kMaxListNesting) return;  // as GL: nothing
+  // The list stays alive while it runs, even if it deletes itself.
+  const std::shared_ptr<const DisplayList> list = it->second;
+  // A command that fails is skipped and the rest run, as GL; the first failure is reported
+  // when the list is done.
+  std::exception_ptr first_error;
+  ++s_->list_depth;
+  for (const ListCommand& c : list->commands) {
+    try {
+      c(*this);
+    } catch (...) {
+      if (!first_error) first_error = std::current_exception();
+    }
+  }
+  --s_->list_depth;
+  if (first_error) std::rethrow_exception(first_error);
+}
+void Context::list_base(unsigned base) {
+  if (record([=](Context& ctx) { ctx.list_base(base); })) return;
+  s_->list_base = base;
+}
+void Context::call_lists(std::span<const unsigned> names) {
+  if (s_->list_name != 0 && s_->list_depth == 0) {
+    std::vector<unsigned> n(names.begin(), names.end());
+    if (record([n = std::move(n)](Context& ctx) { ctx.call_lists(n); })) return;
+  }
+  for (unsigned n : names) call_list(s_->list_base + n);
+}
+unsigned Context::gen_lists(unsigned range) {
+  check_outside_begin("gl::gen_lists");
+  if (range == 0) return 0;
+  // The first run of `range` names no list uses, from 1 on.
+  unsigned first = 1;
+  for (;;) {
+    unsigned k = 0;
+    while (k < range && first + k != 0 && !s_->lists.count(first + k)) ++k;
+    if (k == range) break;
+    if (first + k == 0) return 0;  // wrapped: no room
+    first += k + 1;
+  }
+  // Reserve them with empty lists, as GL makes them names in use.
+  for (unsigned k = 0; k < range; ++k) s_->lists[first + k] = std::make_shared<DisplayList>();
+  return first;
+}
+void Context::delete_lists(unsigned first, unsigned range) {
+  check_outside_begin("gl::delete_lists");
+  for (unsigned k = 0; k < range && first + k >= first; ++k) s_->lists.erase(first + k);
+}
+bool Context::is_list(unsigned name) const {
+  return s_->lists.count(name) != 0;
+}
+
 void Context::check_outside_begin(const char* op) const {
   if (s_->in_begin)
     throw Error(ErrorCode::InvalidArgument, op, "begin/end", "not allowed between begin and end");
@@ -76,27 +162,33 @@ MatrixStack& Context::current_stack() {
 }
 
 void Context::matrix_mode(MatrixMode mode) {
+  if (record([=](Context& ctx) { ctx.matrix_mode(mode); })) return;
   check_outside_begin("gl::matrix_mode");
   s_->mode = mode;
 }
 void Context::load_identity() {
+  if (record([=](Context& ctx) { ctx.load_identity(); })) return;
   check_outside_begin("gl::load_identity");
   current_stack().top() = Mat4::identity();
 }
 void Context::load_matrix(const Mat4& m) {
+  if (record([=](Context& ctx) { ctx.load_matrix(m); })) return;
   check_outside_begin("gl::load_matrix");
   current_stack().top() = m;
 }
 void Context::mult_matrix(const Mat4& m) {
+  if (record([=](Context& ctx) { ctx.mult_matrix(m); })) return;
   check_outside_begin("gl::mult_matrix");
   Mat4& t = current_stack().top();
   t = t * m;
 }
 void Context::push_matrix() {
+  if (record([=](Context& ctx) { ctx.push_matrix(); })) return;
   check_outside_begin("gl::push_matrix");
   current_stack().push();
 }
 void Context::pop_matrix() {
+  if (record([=](Context& ctx) { ctx.pop_matrix(); })) return;
   check_outside_begin("gl::pop_matrix");
   current_stack().pop();
 }
@@ -128,12 +220,14 @@ const Mat4& Context::matrix(MatrixMode mode) const {
   }
 }
 void Context::depth_range(float near, float far) {
+  if (record([=](Context& ctx) { ctx.depth_range(near, far); })) return;
   check_outside_begin("gl::depth_range");
   check_finite({near, far}, "gl::depth_range", "near/far");
   s_->ds.viewport.near = std::clamp(near, 0.f, 1.f);
   s_->ds.viewport.far = std::clamp(far, 0.f, 1.f);
 }
 void Context::clip_plane(int i, const math::Vec4& plane) {
+  if (record([=](Context& ctx) { ctx.clip_plane(i, plane); })) return;
   constexpr const char* op = "gl::clip_plane";
   check_outside_begin(op);
   check_arg(i >= 0 && i < kMaxClipPlanes, op, "plane", "must be in [0, 6)");
@@ -158,18 +252,21 @@ int Context::stack_depth(MatrixMode mode) const {
 // --- immediate mode ---
 
 void Context::begin(Mode mode) {
+  if (record([=](Context& ctx) { ctx.begin(mode); })) return;
   check_outside_begin("gl::begin");
   s_->in_begin = true;
   s_->begin_mode = mode;
   s_->immediate.clear();
 }
 void Context::end() {
+  if (record([=](Context& ctx) { ctx.end(); })) return;
   if (!s_->in_begin)
     throw Error(ErrorCode::InvalidArgument, "gl::end", "begin/end", "end without begin");
   s_->in_begin = false;
   draw(s_->begin_mode, s_->immediate, {}, false);
 }
 void Context::vertex(float x, float y, float z, float w) {
+  if (record([=](Context& ctx) { ctx.vertex(x, y, z, w); })) return;
   // Outside begin/end GL leaves glVertex undefined; here it is an error.
   if (!s_->in_begin)
     throw Error(ErrorCode::InvalidArgument, "gl::vertex", "begin/end", "vertex outside begin/end");
@@ -180,19 +277,24 @@ void Context::vertex(float x, float y, float z, float w) {
   s_->immediate.push_back(v);
 }
 void Context::normal(float x, float y, float z) {
+  if (record([=](Context& ctx) { ctx.normal(x, y, z); })) return;
   s_->current.normal = Vec3(x, y, z);
 }
 void Context::colour(float r, float g, float b, float a) {
+  if (record([=](Context& ctx) { ctx.colour(r, g, b, a); })) return;
   s_->current.colour = Vec4(r, g, b, a);
   if (s_->caps[std::size_t(Cap::ColourMaterial)]) track_colour_material();
 }
 void Context::tex_coord(float s, float t, float r, float q) {
+  if (record([=](Context& ctx) { ctx.tex_coord(s, t, r, q); })) return;
   s_->current.texcoord = Vec4(s, t, r, q);
 }
 void Context::index(float i) {
+  if (record([=](Context& ctx) { ctx.index(i); })) return;
   s_->current_index = i;
 }
 void Context::edge_flag(bool on) {
+  if (record([=](Context& ctx) { ctx.edge_flag(on); })) return;
   s_->current_edge_flag = on;
 }
 
@@ -227,7 +329,7 @@ void Context::draw_arrays(Mode mode, const VertexArrays& arrays, Index first, In
   std::vector<Vertex> v(static_cast<std::size_t>(count));
   for (Index i = 0; i < count; ++i)
     v[std::size_t(i)] = gather(arrays, std::size_t(first + i), s_->current);
-  draw(mode, v, {}, false);
+  draw_vertices(mode, v);
 }
 
 void Context::draw_elements(Mode mode, const VertexArrays& arrays,
@@ -237,15 +339,52 @@ void Context::draw_elements(Mode mode, const VertexArrays& arrays,
   check_arrays(arrays, op);
   std::vector<Vertex> v(arrays.positions.size());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = gather(arrays, i, s_->current);
-  draw(mode, v, indices, true);
+  draw_vertices(mode, v, indices);
 }
 
+void Context::draw_array_vertices(Mode mode, std::span<const Vertex> vertices,
+                                  std::span<const std::uint32_t> indices, bool indexed,
+                                  unsigned from_arrays) {
+  if (s_->list_name != 0 && s_->list_depth == 0) {
+    std::vector<Vertex> v(vertices.begin(), vertices.end());
+    std::vector<std::uint32_t> ix(indices.begin(), indices.end());
+    if (record([=, v = std::move(v), ix = std::move(ix)](Context& ctx) {
+          ctx.draw_array_vertices(mode, v, ix, indexed, from_arrays);
+        }))
+      return;
+  }
+  check_outside_begin("gl::draw_array_vertices");
+  constexpr unsigned kAll = kNormalArray | kColourArray | kTexCoordArray;
+  if ((from_arrays & kAll) == kAll) return draw(mode, vertices, indices, indexed);
+  std::vector<Vertex> v(vertices.begin(), vertices.end());
+  const Vertex& c = s_->current;
+  for (Vertex& x : v) {
+    if (!(from_arrays & kNormalArray)) x.normal = c.normal;
+    if (!(from_arrays & kColourArray)) x.colour = c.colour;
+    if (!(from_arrays & kTexCoordArray)) x.texcoord = c.texcoord;
+  }
+  draw(mode, v, indices, indexed);
+}
+
+// A display list keeps copies of the vertices (GL dereferences arrays at compile time).
 void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices) {
+  if (s_->list_name != 0 && s_->list_depth == 0) {
+    std::vector<Vertex> v(vertices.begin(), vertices.end());
+    if (record([mode, v = std::move(v)](Context& ctx) { ctx.draw_vertices(mode, v); })) return;
+  }
   check_outside_begin("gl::draw_vertices");
   draw(mode, vertices, {}, false);
 }
 void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices,
                             std::span<const std::uint32_t> indices) {
+  if (s_->list_name != 0 && s_->list_depth == 0) {
+    std::vector<Vertex> v(vertices.begin(), vertices.end());
+    std::vector<std::uint32_t> ix(indices.begin(), indices.end());
+    if (record([mode, v = std::move(v), ix = std::move(ix)](Context& ctx) {
+          ctx.draw_vertices(mode, v, ix);
+        }))
+      return;
+  }
   check_outside_begin("gl::draw_vertices");
   draw(mode, vertices, indices, true);
 }
@@ -253,6 +392,7 @@ void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices,
 // --- enables ---
 
 void Context::set(Cap cap, bool on) {
+  if (record([=](Context& ctx) { ctx.set(cap, on); })) return;
   check_outside_begin("gl::enable");
   s_->caps[std::size_t(cap_index(cap))] = on;
   if (cap == Cap::ColourMaterial && on) track_colour_material();
@@ -273,19 +413,24 @@ const Light& Context::light(int i) const {
   return s_->lights[std::size_t(i)];
 }
 void Context::light_ambient(int i, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.light_ambient(i, c); })) return;
   light_ref(i, "gl::light_ambient").ambient = c;
 }
 void Context::light_diffuse(int i, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.light_diffuse(i, c); })) return;
   light_ref(i, "gl::light_diffuse").diffuse = c;
 }
 void Context::light_specular(int i, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.light_specular(i, c); })) return;
   light_ref(i, "gl::light_specular").specular = c;
 }
 void Context::light_position(int i, const Vec4& p) {
+  if (record([=](Context& ctx) { ctx.light_position(i, p); })) return;
   Light& l = light_ref(i, "gl::light_position");
   l.position_eye = s_->modelview.top() * p;
 }
 void Context::light_spot(int i, const Vec3& direction, float exponent, float cutoff_deg) {
+  if (record([=](Context& ctx) { ctx.light_spot(i, direction, exponent, cutoff_deg); })) return;
   constexpr const char* op = "gl::light_spot";
   Light& l = light_ref(i, op);
   check_arg(exponent >= 0.f && exponent <= 128.f, op, "exponent", "must be in [0, 128]");
@@ -297,16 +442,19 @@ void Context::light_spot(int i, const Vec3& direction, float exponent, float cut
   l.spot_cutoff = cutoff_deg;
 }
 void Context::light_spot_direction(int i, const Vec3& direction) {
+  if (record([=](Context& ctx) { ctx.light_spot_direction(i, direction); })) return;
   light_ref(i, "gl::light_spot_direction").spot_direction_eye =
       math::Mat3(s_->modelview.top()) * direction;
 }
 void Context::light_spot_exponent(int i, float exponent) {
+  if (record([=](Context& ctx) { ctx.light_spot_exponent(i, exponent); })) return;
   constexpr const char* op = "gl::light_spot_exponent";
   Light& l = light_ref(i, op);
   check_arg(exponent >= 0.f && exponent <= 128.f, op, "exponent", "must be in [0, 128]");
   l.spot_exponent = exponent;
 }
 void Context::light_spot_cutoff(int i, float cutoff_deg) {
+  if (record([=](Context& ctx) { ctx.light_spot_cutoff(i, cutoff_deg); })) return;
   constexpr const char* op = "gl::light_spot_cutoff";
   Light& l = light_ref(i, op);
   check_arg((cutoff_deg >= 0.f && cutoff_deg <= 90.f) || cutoff_deg == 180.f, op, "cutoff",
@@ -314,6 +462,7 @@ void Context::light_spot_cutoff(int i, float cutoff_deg) {
   l.spot_cutoff = cutoff_deg;
 }
 void Context::light_attenuation(int i, float constant, float linear, float quadratic) {
+  if (record([=](Context& ctx) { ctx.light_attenuation(i, constant, linear, quadratic); })) return;
   constexpr const char* op = "gl::light_attenuation";
   Light& l = light_ref(i, op);
   check_arg(constant >= 0.f && linear >= 0.f && quadratic >= 0.f, op, "attenuation",
@@ -324,18 +473,23 @@ void Context::light_attenuation(int i, float constant, float linear, float quadr
 }
 
 void Context::material_ambient(Face f, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.material_ambient(f, c); })) return;
   for_faces(f, s_->materials, [&](Material& m) { m.ambient = c; });
 }
 void Context::material_diffuse(Face f, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.material_diffuse(f, c); })) return;
   for_faces(f, s_->materials, [&](Material& m) { m.diffuse = c; });
 }
 void Context::material_specular(Face f, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.material_specular(f, c); })) return;
   for_faces(f, s_->materials, [&](Material& m) { m.specular = c; });
 }
 void Context::material_emission(Face f, const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.material_emission(f, c); })) return;
   for_faces(f, s_->materials, [&](Material& m) { m.emission = c; });
 }
 void Context::material_shininess(Face f, float s) {
+  if (record([=](Context& ctx) { ctx.material_shininess(f, s); })) return;
   check_arg(s >= 0.f && s <= 128.f, "gl::material_shininess", "shininess", "must be in [0, 128]");
   for_faces(f, s_->materials, [&](Material& m) { m.shininess = s; });
 }
@@ -343,18 +497,23 @@ const Material& Context::material(Face f) const {
   return s_->materials[f == Face::Back ? 1 : 0];
 }
 void Context::light_model_ambient(const Vec4& c) {
+  if (record([=](Context& ctx) { ctx.light_model_ambient(c); })) return;
   s_->global_ambient = c;
 }
 void Context::light_model_local_viewer(bool on) {
+  if (record([=](Context& ctx) { ctx.light_model_local_viewer(on); })) return;
   s_->local_viewer = on;
 }
 void Context::light_model_two_side(bool on) {
+  if (record([=](Context& ctx) { ctx.light_model_two_side(on); })) return;
   s_->two_side = on;
 }
 void Context::light_model_separate_specular(bool on) {
+  if (record([=](Context& ctx) { ctx.light_model_separate_specular(on); })) return;
   s_->separate_specular = on;
 }
 void Context::colour_material(Face f, ColourMaterial mode) {
+  if (record([=](Context& ctx) { ctx.colour_material(f, mode); })) return;
   s_->cm_face = f;
   s_->cm_mode = mode;
   if (s_->caps[std::size_t(Cap::ColourMaterial)]) track_colour_material();
@@ -370,6 +529,7 @@ void Context::track_colour_material() {
   });
 }
 void Context::shade_model(ShadeModel m) {
+  if (record([=](Context& ctx) { ctx.shade_model(m); })) return;
   s_->shade = m;
 }
 
@@ -377,11 +537,13 @@ void Context::shade_model(ShadeModel m) {
 
 void Context::bind_texture(std::shared_ptr<const pipeline::Texture2D> texture,
                            const pipeline::Sampler& sampler) {
+  if (record([=](Context& ctx) { ctx.bind_texture(texture, sampler); })) return;
   check_outside_begin("gl::bind_texture");
   s_->texture_image = std::move(texture);
   s_->sampler = sampler;
 }
 void Context::tex_env(TexEnv mode) {
+  if (record([=](Context& ctx) { ctx.tex_env(mode); })) return;
   s_->env = mode;
 }
 
@@ -391,48 +553,60 @@ void Context::polygon_mode(pipeline::PolygonMode mode) {
   polygon_mode(Face::FrontAndBack, mode);
 }
 void Context::polygon_mode(Face face, pipeline::PolygonMode mode) {
+  if (record([=](Context& ctx) { ctx.polygon_mode(face, mode); })) return;
   check_outside_begin("gl::polygon_mode");
   if (face != Face::Back) s_->ds.polygon_mode = mode;
   if (face != Face::Front) s_->polygon_mode_back = mode;
 }
 void Context::line_width(float w) {
+  if (record([=](Context& ctx) { ctx.line_width(w); })) return;
   check_arg(std::isfinite(w) && w > 0.f && w <= 256.f, "gl::line_width", "width",
             "must be in (0, 256]");
   s_->ds.line_width = w;
 }
 void Context::point_size(float sz) {
+  if (record([=](Context& ctx) { ctx.point_size(sz); })) return;
   check_arg(std::isfinite(sz) && sz > 0.f && sz <= 256.f, "gl::point_size", "size",
             "must be in (0, 256]");
   s_->ds.point_size = sz;
 }
 void Context::cull_face(Face f) {
+  if (record([=](Context& ctx) { ctx.cull_face(f); })) return;
   s_->cull = f;
 }
 void Context::front_face(pipeline::FrontFace f) {
+  if (record([=](Context& ctx) { ctx.front_face(f); })) return;
   s_->ds.front_face = f;
 }
 void Context::depth_func(pipeline::CompareFunc f) {
+  if (record([=](Context& ctx) { ctx.depth_func(f); })) return;
   s_->ds.depth_func = f;
 }
 void Context::depth_mask(bool write) {
+  if (record([=](Context& ctx) { ctx.depth_mask(write); })) return;
   s_->ds.depth_write = write;
 }
 void Context::blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst) {
+  if (record([=](Context& ctx) { ctx.blend_func(src, dst); })) return;
   s_->ds.blend.src_rgb = s_->ds.blend.src_alpha = src;
   s_->ds.blend.dst_rgb = s_->ds.blend.dst_alpha = dst;
 }
 void Context::blend_equation(pipeline::BlendEquation e) {
+  if (record([=](Context& ctx) { ctx.blend_equation(e); })) return;
   s_->ds.blend.equation_rgb = s_->ds.blend.equation_alpha = e;
 }
 void Context::blend_colour(const math::Vec4& c) {
+  if (record([=](Context& ctx) { ctx.blend_colour(c); })) return;
   s_->ds.blend.constant = math::clamp(c, 0.f, 1.f);
 }
 void Context::polygon_offset(float factor, float units) {
+  if (record([=](Context& ctx) { ctx.polygon_offset(factor, units); })) return;
   check_finite({factor, units}, "gl::polygon_offset", "factor/units");
   s_->ds.offset_factor = factor;
   s_->ds.offset_units = units;
 }
 void Context::viewport(Index x, Index y, Index width, Index height) {
+  if (record([=](Context& ctx) { ctx.viewport(x, y, width, height); })) return;
   constexpr const char* op = "gl::viewport";
   check_arg(width >= 1 && height >= 1 && width <= pipeline::kMaxFramebufferSide &&
                 height <= pipeline::kMaxFramebufferSide,
@@ -444,25 +618,31 @@ void Context::viewport(Index x, Index y, Index width, Index height) {
   s_->ds.viewport = {float(x), float(y), float(width), float(height), n, f};
 }
 void Context::scissor(Index x, Index y, Index width, Index height) {
+  if (record([=](Context& ctx) { ctx.scissor(x, y, width, height); })) return;
   check_arg(width >= 0 && height >= 0, "gl::scissor", "width/height", "must be >= 0");
   s_->scissor_rect = Rect{x, y, width, height};
 }
 // GL 1.x clamps the clear values when they are given (GLclampf).
 void Context::clear_colour(float r, float g, float b, float a) {
+  if (record([=](Context& ctx) { ctx.clear_colour(r, g, b, a); })) return;
   s_->clear_rgba = {std::clamp(r, 0.f, 1.f), std::clamp(g, 0.f, 1.f), std::clamp(b, 0.f, 1.f),
                     std::clamp(a, 0.f, 1.f)};
 }
 void Context::clear_depth(float z) {
+  if (record([=](Context& ctx) { ctx.clear_depth(z); })) return;
   s_->clear_z = std::clamp(z, 0.f, 1.f);
 }
 void Context::clear_stencil(int st) {
+  if (record([=](Context& ctx) { ctx.clear_stencil(st); })) return;
   s_->clear_stencil = st;
 }
 void Context::colour_mask(bool r, bool g, bool b, bool a) {
+  if (record([=](Context& ctx) { ctx.colour_mask(r, g, b, a); })) return;
   check_outside_begin("gl::colour_mask");
   s_->ds.colour_mask = {r, g, b, a};
 }
 void Context::clear(bool colour, bool depth, bool stencil) {
+  if (record([=](Context& ctx) { ctx.clear(colour, depth, stencil); })) return;
   check_outside_begin("gl::clear");
   const ContextState& s = *s_;
   const auto& mask = s.ds.colour_mask;

@@ -13,7 +13,7 @@
 //
 // Differences from GL, on purpose or for now:
 //  - one texture unit and one texture target (2D); textures are pipeline::Texture2D objects;
-//  - no fog, stencil, accumulation, display lists;
+//  - no fog, stencil, accumulation;
 //  - different polygon modes per face are drawn in two passes (front, then back faces);
 //  - glRotate with a zero axis is a no-op (as Mesa).
 
@@ -110,6 +110,36 @@ class Context {
   void draw_vertices(Mode mode, std::span<const Vertex> vertices,
                      std::span<const std::uint32_t> indices);
 
+  // --- display lists (§5.4) ---
+  // Between new_list and end_list the context's calls are recorded into list `name` (> 0),
+  // and run too with CompileAndExecute; calls that only read state are not recorded, nor
+  // those of lists being called. Arrays are copied when they are drawn into a list. A list
+  // replaces the old one of its name at end_list. Errors: InvalidArgument for name 0, for
+  // new_list while a list is open and end_list while none is.
+  enum class ListMode { Compile, CompileAndExecute };
+  void new_list(unsigned name, ListMode mode);
+  void end_list();
+  // Runs list `name` (a name without a list does nothing); nesting deeper than
+  // kMaxListNesting calls nothing, as GL.
+  void call_list(unsigned name);
+  void call_lists(std::span<const unsigned> names);  // each name + list_base
+  void list_base(unsigned base);
+  // The first of `range` consecutive unused names, reserved (empty lists); 0 if none.
+  unsigned gen_lists(unsigned range);
+  void delete_lists(unsigned first, unsigned range);
+  bool is_list(unsigned name) const;
+  // The list being compiled (0: none) and whether calls run now.
+  unsigned compiling_list() const { return s_->list_name; }
+  bool compile_only() const { return s_->list_name != 0 && !s_->list_execute; }
+
+  // Vertices gathered from client arrays (glDrawArrays, glDrawElements): the attributes not
+  // in `from_arrays` (ArrayAttrib bits) take the current values when the draw runs, so that a
+  // display list's draw uses the values current when the list is called, as GL.
+  enum ArrayAttrib : unsigned { kNormalArray = 1, kColourArray = 2, kTexCoordArray = 4 };
+  void draw_array_vertices(Mode mode, std::span<const Vertex> vertices,
+                           std::span<const std::uint32_t> indices, bool indexed,
+                           unsigned from_arrays);
+
   // --- enables ---
   void enable(Cap cap) { set(cap, true); }
   void disable(Cap cap) { set(cap, false); }
@@ -187,6 +217,8 @@ class Context {
             bool indexed);
   void check_outside_begin(const char* op) const;
   void track_colour_material();
+  template <class F>
+  bool record(F&& f);
   Light& light_ref(int i, const char* op);
 
   pipeline::Framebuffer fb_;

@@ -5,7 +5,9 @@
 // the only writers, and they validate.
 
 #include <array>
+#include <functional>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "vc/gl/lighting.hpp"
@@ -55,6 +57,15 @@ enum class ShadeModel { Flat, Smooth, Phong, BlinnPhong };
 enum class TexEnv { Modulate, Replace, Decal };
 enum class ColourMaterial { Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
 
+class Context;
+
+// A display list: the recorded calls, run in order by Context::call_list.
+using ListCommand = std::function<void(Context&)>;
+struct DisplayList {
+  std::vector<ListCommand> commands;
+};
+inline constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING, as Mesa
+
 struct ContextState {
   MatrixStack modelview{kMaxModelviewStackDepth, "modelview"};
   MatrixStack projection{kMaxProjectionStackDepth, "projection"};
@@ -95,6 +106,13 @@ struct ContextState {
   std::array<float, 4> clear_rgba{0.f, 0.f, 0.f, 0.f};
   float clear_z = 1.f;
   int clear_stencil = 0;
+
+  std::unordered_map<unsigned, std::shared_ptr<const DisplayList>> lists;
+  unsigned list_name = 0;     // the list being compiled (GL_LIST_INDEX), 0 = none
+  bool list_execute = false;  // GL_COMPILE_AND_EXECUTE
+  std::shared_ptr<DisplayList> list_new;
+  int list_depth = 0;      // calls of lists in progress
+  unsigned list_base = 0;  // glListBase
 };
 
 }  // namespace vc::gl
