@@ -108,7 +108,6 @@ std::vector<Flag> Context::initial_accepted_caps() {
       {GL_POLYGON_OFFSET_POINT, 0},
       {GL_POLYGON_SMOOTH, 0},
       {GL_POLYGON_STIPPLE, 0},
-      {GL_STENCIL_TEST, 0},
       {GL_TEXTURE_1D, 0},
       {GL_TEXTURE_GEN_S, 0},
       {GL_TEXTURE_GEN_T, 0},
@@ -239,6 +238,9 @@ bool to_cap(GLenum e, gl::Cap& out) {
       return true;
     case GL_RESCALE_NORMAL:
       out = Cap::RescaleNormal;
+      return true;
+    case GL_STENCIL_TEST:
+      out = Cap::StencilTest;
       return true;
     default:
       return false;

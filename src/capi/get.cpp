@@ -67,6 +67,13 @@ GLenum blend_equation_enum(vc::pipeline::BlendEquation e) {
                                GL_MAX};
   return kEnums[int(e)];
 }
+// StencilOp's order: Keep, Zero, Replace, Increment, IncrementWrap, Decrement, DecrementWrap,
+// Invert (the wrapping ones are GL 1.4's GL_INCR_WRAP, GL_DECR_WRAP).
+GLenum stencil_op_enum(vc::pipeline::StencilOp op) {
+  constexpr GLenum kEnums[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR,
+                               0x8507,  GL_DECR, 0x8508,     GL_INVERT};
+  return kEnums[int(op)];
+}
 GLenum colour_material_enum(vc::gl::ColourMaterial m) {
   constexpr GLenum kEnums[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION,
                                GL_AMBIENT_AND_DIFFUSE};
@@ -258,6 +265,27 @@ bool query(Context& c, GLenum pname, Values& out) {
       return true;
     case GL_STENCIL_CLEAR_VALUE:
       out.set(K::Integer, {double(s.clear_stencil)});
+      return true;
+    case GL_STENCIL_FUNC:
+      out.set(K::Integer, {double(GL_NEVER + int(ds.stencil.func))});
+      return true;
+    case GL_STENCIL_REF:
+      out.set(K::Integer, {double(ds.stencil.ref)});
+      return true;
+    case GL_STENCIL_VALUE_MASK:
+      out.set(K::Integer, {double(GLint(s.stencil_value_mask))});
+      return true;
+    case GL_STENCIL_WRITEMASK:
+      out.set(K::Integer, {double(GLint(s.stencil_write_mask))});
+      return true;
+    case GL_STENCIL_FAIL:
+      out.set(K::Integer, {double(stencil_op_enum(ds.stencil.fail))});
+      return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL:
+      out.set(K::Integer, {double(stencil_op_enum(ds.stencil.depth_fail))});
+      return true;
+    case GL_STENCIL_PASS_DEPTH_PASS:
+      out.set(K::Integer, {double(stencil_op_enum(ds.stencil.pass))});
       return true;
     case GL_COLOR_WRITEMASK:
       out.set(K::Boolean, {double(ds.colour_mask[0]), double(ds.colour_mask[1]),

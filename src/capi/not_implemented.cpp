@@ -360,15 +360,6 @@ GLint GLAPIENTRY glRenderMode(GLenum) {
 void GLAPIENTRY glSelectBuffer(GLsizei, GLuint*) {
   missing("glSelectBuffer");
 }
-void GLAPIENTRY glStencilFunc(GLenum, GLint, GLuint) {
-  missing("glStencilFunc");
-}
-void GLAPIENTRY glStencilMask(GLuint) {
-  missing("glStencilMask");
-}
-void GLAPIENTRY glStencilOp(GLenum, GLenum, GLenum) {
-  missing("glStencilOp");
-}
 void GLAPIENTRY glTexEnvf(GLenum, GLenum, GLfloat) {
   missing("glTexEnvf");
 }

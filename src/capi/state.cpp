@@ -74,6 +74,32 @@ bool to_blend_factor(GLenum e, vc::pipeline::BlendFactor& out) {
   }
 }
 
+bool to_stencil_op(GLenum e, vc::pipeline::StencilOp& out) {
+  using S = vc::pipeline::StencilOp;
+  switch (e) {
+    case GL_KEEP:
+      out = S::Keep;
+      return true;
+    case GL_ZERO:
+      out = S::Zero;
+      return true;
+    case GL_REPLACE:
+      out = S::Replace;
+      return true;
+    case GL_INCR:
+      out = S::Increment;
+      return true;
+    case GL_DECR:
+      out = S::Decrement;
+      return true;
+    case GL_INVERT:
+      out = S::Invert;
+      return true;
+    default:
+      return false;
+  }
+}
+
 bool to_polygon_mode(GLenum e, vc::pipeline::PolygonMode& out) {
   switch (e) {
     case GL_FILL:
@@ -199,6 +225,27 @@ void GLAPIENTRY glDepthMask(GLboolean flag) {
 
 void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   gl_call_outside_begin([&](Context& c) { c.gl().colour_mask(r != 0, g != 0, b != 0, a != 0); });
+}
+
+void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+  gl_call_outside_begin([&](Context& c) {
+    vc::pipeline::CompareFunc f;
+    if (!vc::capi::to_compare(func, f)) return c.set_error(GL_INVALID_ENUM);
+    c.gl().stencil_func(f, ref, mask);
+  });
+}
+
+void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  gl_call_outside_begin([&](Context& c) {
+    vc::pipeline::StencilOp f, zf, zp;
+    if (!to_stencil_op(fail, f) || !to_stencil_op(zfail, zf) || !to_stencil_op(zpass, zp))
+      return c.set_error(GL_INVALID_ENUM);
+    c.gl().stencil_op(f, zf, zp);
+  });
+}
+
+void GLAPIENTRY glStencilMask(GLuint mask) {
+  gl_call_outside_begin([&](Context& c) { c.gl().stencil_mask(mask); });
 }
 
 void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {

@@ -586,6 +586,27 @@ void Context::depth_mask(bool write) {
   if (record([=](Context& ctx) { ctx.depth_mask(write); })) return;
   s_->ds.depth_write = write;
 }
+void Context::stencil_func(pipeline::CompareFunc f, int ref, unsigned mask) {
+  if (record([=](Context& ctx) { ctx.stencil_func(f, ref, mask); })) return;
+  pipeline::StencilState& st = s_->ds.stencil;
+  st.func = f;
+  st.ref = u8(std::clamp(ref, 0, 255));
+  st.read_mask = u8(mask & 0xffu);
+  s_->stencil_value_mask = mask;
+}
+void Context::stencil_op(pipeline::StencilOp fail, pipeline::StencilOp depth_fail,
+                         pipeline::StencilOp pass) {
+  if (record([=](Context& ctx) { ctx.stencil_op(fail, depth_fail, pass); })) return;
+  pipeline::StencilState& st = s_->ds.stencil;
+  st.fail = fail;
+  st.depth_fail = depth_fail;
+  st.pass = pass;
+}
+void Context::stencil_mask(unsigned mask) {
+  if (record([=](Context& ctx) { ctx.stencil_mask(mask); })) return;
+  s_->ds.stencil.write_mask = u8(mask & 0xffu);
+  s_->stencil_write_mask = mask;
+}
 void Context::blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst) {
   if (record([=](Context& ctx) { ctx.blend_func(src, dst); })) return;
   s_->ds.blend.src_rgb = s_->ds.blend.src_alpha = src;
@@ -699,6 +720,7 @@ pipeline::DrawState Context::draw_state(Mode mode) const {
   ds.depth_test = is_enabled(Cap::DepthTest);
   ds.blend.enabled = is_enabled(Cap::Blend);
   ds.polygon_offset = is_enabled(Cap::PolygonOffsetFill);
+  ds.stencil.enabled = is_enabled(Cap::StencilTest);
   if (is_enabled(Cap::ScissorTest)) ds.scissor = s_->scissor_rect;
   ds.cull = !is_enabled(Cap::CullFace) ? pipeline::CullMode::None
             : s_->cull == Face::Front  ? pipeline::CullMode::Front

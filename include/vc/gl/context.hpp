@@ -13,7 +13,7 @@
 //
 // Differences from GL, on purpose or for now:
 //  - one texture unit and one texture target (2D); textures are pipeline::Texture2D objects;
-//  - no fog, stencil, accumulation;
+//  - no fog, accumulation;
 //  - different polygon modes per face are drawn in two passes (front, then back faces);
 //  - glRotate with a zero axis is a no-op (as Mesa).
 
@@ -193,6 +193,12 @@ class Context {
   void front_face(pipeline::FrontFace f);
   void depth_func(pipeline::CompareFunc f);
   void depth_mask(bool write);
+  // glStencilFunc / glStencilOp / glStencilMask (8-bit stencil buffer; ref clamped to [0, 255]),
+  // used while Cap::StencilTest is on.
+  void stencil_func(pipeline::CompareFunc f, int ref, unsigned mask);
+  void stencil_op(pipeline::StencilOp fail, pipeline::StencilOp depth_fail,
+                  pipeline::StencilOp pass);
+  void stencil_mask(unsigned mask);
   void blend_func(pipeline::BlendFactor src, pipeline::BlendFactor dst);
   void blend_equation(pipeline::BlendEquation e);  // glBlendEquation, rgb and alpha
   void blend_colour(const math::Vec4& c);          // glBlendColor, clamped to [0, 1]

@@ -41,6 +41,7 @@ enum class Cap {
   ColourMaterial,
   ScissorTest,
   RescaleNormal,
+  StencilTest,
   ClipPlane0,  // ClipPlane0 + i for plane i < kMaxClipPlanes
   ClipPlane1,
   ClipPlane2,
@@ -106,6 +107,8 @@ struct ContextState {
   std::array<float, 4> clear_rgba{0.f, 0.f, 0.f, 0.f};
   float clear_z = 1.f;
   int clear_stencil = 0;
+  // The stencil masks as given (GL keeps all their bits; the 8-bit buffer uses the low 8).
+  unsigned stencil_value_mask = ~0u, stencil_write_mask = ~0u;
 
   std::unordered_map<unsigned, std::shared_ptr<const DisplayList>> lists;
   unsigned list_name = 0;     // the list being compiled (GL_LIST_INDEX), 0 = none
