@@ -51,16 +51,24 @@ Context::~Context() = default;
 void Context::resize(Index width, Index height, bool depth, bool stencil,
                      pipeline::ColourFormat format) {
   check_outside_begin("gl::resize");
+  flush();
   pipeline::FramebufferDesc desc{width, height, {format}};
   desc.depth = depth;
   desc.stencil = stencil;
   fb_ = pipeline::Framebuffer(desc);
 }
 
+// A call that changes state draws the gathered batches first, then records itself (below).
+template <class F>
+bool Context::record(F&& f) {
+  if (s_->batch.active) flush();
+  return record_call(std::forward<F>(f));
+}
+
 // While a list is being compiled (and not while one is being called), f joins it; true when
 // the call must not run now (GL_COMPILE).
 template <class F>
-bool Context::record(F&& f) {
+bool Context::record_call(F&& f) {
   if (s_->list_name == 0 || s_->list_depth > 0) return false;
   s_->list_new->commands.emplace_back(std::forward<F>(f));
   return !s_->list_execute;
@@ -72,6 +80,7 @@ void Context::new_list(unsigned name, ListMode mode) {
   constexpr const char* op = "gl::new_list";
   check_outside_begin(op);
   check_arg(name != 0, op, "name", "must be > 0");
+  flush();
   if (s_->list_name != 0)
     throw Error(ErrorCode::InvalidArgument, op, "list", "already compiling a list");
   s_->list_name = name;
@@ -252,21 +261,21 @@ int Context::stack_depth(MatrixMode mode) const {
 // --- immediate mode ---
 
 void Context::begin(Mode mode) {
-  if (record([=](Context& ctx) { ctx.begin(mode); })) return;
+  if (record_call([=](Context& ctx) { ctx.begin(mode); })) return;
   check_outside_begin("gl::begin");
   s_->in_begin = true;
   s_->begin_mode = mode;
   s_->immediate.clear();
 }
 void Context::end() {
-  if (record([=](Context& ctx) { ctx.end(); })) return;
+  if (record_call([=](Context& ctx) { ctx.end(); })) return;
   if (!s_->in_begin)
     throw Error(ErrorCode::InvalidArgument, "gl::end", "begin/end", "end without begin");
   s_->in_begin = false;
-  draw(s_->begin_mode, s_->immediate, {}, false);
+  append_to_batch(s_->begin_mode, s_->immediate);
 }
 void Context::vertex(float x, float y, float z, float w) {
-  if (record([=](Context& ctx) { ctx.vertex(x, y, z, w); })) return;
+  if (record_call([=](Context& ctx) { ctx.vertex(x, y, z, w); })) return;
   // Outside begin/end GL leaves glVertex undefined; here it is an error.
   if (!s_->in_begin)
     throw Error(ErrorCode::InvalidArgument, "gl::vertex", "begin/end", "vertex outside begin/end");
@@ -277,24 +286,24 @@ void Context::vertex(float x, float y, float z, float w) {
   s_->immediate.push_back(v);
 }
 void Context::normal(float x, float y, float z) {
-  if (record([=](Context& ctx) { ctx.normal(x, y, z); })) return;
+  if (record_call([=](Context& ctx) { ctx.normal(x, y, z); })) return;
   s_->current.normal = Vec3(x, y, z);
 }
 void Context::colour(float r, float g, float b, float a) {
-  if (record([=](Context& ctx) { ctx.colour(r, g, b, a); })) return;
+  if (record_call([=](Context& ctx) { ctx.colour(r, g, b, a); })) return;
   s_->current.colour = Vec4(r, g, b, a);
   if (s_->caps[std::size_t(Cap::ColourMaterial)]) track_colour_material();
 }
 void Context::tex_coord(float s, float t, float r, float q) {
-  if (record([=](Context& ctx) { ctx.tex_coord(s, t, r, q); })) return;
+  if (record_call([=](Context& ctx) { ctx.tex_coord(s, t, r, q); })) return;
   s_->current.texcoord = Vec4(s, t, r, q);
 }
 void Context::index(float i) {
-  if (record([=](Context& ctx) { ctx.index(i); })) return;
+  if (record_call([=](Context& ctx) { ctx.index(i); })) return;
   s_->current_index = i;
 }
 void Context::edge_flag(bool on) {
-  if (record([=](Context& ctx) { ctx.edge_flag(on); })) return;
+  if (record_call([=](Context& ctx) { ctx.edge_flag(on); })) return;
   s_->current_edge_flag = on;
 }
 
@@ -354,6 +363,7 @@ void Context::draw_array_vertices(Mode mode, std::span<const Vertex> vertices,
       return;
   }
   check_outside_begin("gl::draw_array_vertices");
+  flush();
   constexpr unsigned kAll = kNormalArray | kColourArray | kTexCoordArray;
   if ((from_arrays & kAll) == kAll) return draw(mode, vertices, indices, indexed);
   std::vector<Vertex> v(vertices.begin(), vertices.end());
@@ -373,6 +383,7 @@ void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices) {
     if (record([mode, v = std::move(v)](Context& ctx) { ctx.draw_vertices(mode, v); })) return;
   }
   check_outside_begin("gl::draw_vertices");
+  flush();
   draw(mode, vertices, {}, false);
 }
 void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices,
@@ -386,6 +397,7 @@ void Context::draw_vertices(Mode mode, std::span<const Vertex> vertices,
       return;
   }
   check_outside_begin("gl::draw_vertices");
+  flush();
   draw(mode, vertices, indices, true);
 }
 
@@ -767,8 +779,67 @@ std::vector<std::uint32_t> quads_as_triangles(Mode mode, std::span<const std::ui
 
 }  // namespace
 
+// The batches of glBegin/glEnd (see framebuffer()). Smooth filled quads join a Triangles
+// batch split as draw() splits sequential quads; Triangles, Lines and Points batches take whole
+// primitives; the other modes join a batch of their own mode as runs between restart indices,
+// which the pipeline assembles run by run exactly as separate draws. At most kMaxBatch
+// vertices wait.
+namespace {
+constexpr std::size_t kMaxBatch = std::size_t(1) << 16;
+constexpr std::uint32_t kRestart = 0xffffffffu;
+}  // namespace
+
+void Context::append_to_batch(Mode mode, std::span<const Vertex> v) {
+  ContextState::Batch& b = s_->batch;
+  const std::size_t n = v.size();
+  const bool fill = s_->ds.polygon_mode == pipeline::PolygonMode::Fill &&
+                    s_->polygon_mode_back == pipeline::PolygonMode::Fill;
+  const bool split_quads =
+      (mode == Mode::Quads || mode == Mode::QuadStrip) && s_->shade != ShadeModel::Flat && fill;
+  const Mode m = split_quads ? Mode::Triangles : mode;
+  // Polygon modes that differ per face draw in two passes: each batch on its own keeps GL's order.
+  if (s_->ds.polygon_mode != s_->polygon_mode_back) {
+    flush();
+    return draw(mode, v, {}, false);
+  }
+  if (b.active && (b.mode != m || b.vertices.size() + n > kMaxBatch)) flush();
+  if (n > kMaxBatch) return draw(mode, v, {}, false);
+  const auto base = std::uint32_t(b.vertices.size());
+  if (split_quads) {
+    std::vector<std::uint32_t> seq(n);
+    for (std::size_t i = 0; i < n; ++i) seq[i] = std::uint32_t(i);
+    for (std::uint32_t i : quads_as_triangles(mode, seq)) b.indices.push_back(base + i);
+  } else if (m == Mode::Triangles || m == Mode::Lines || m == Mode::Points) {
+    const std::size_t per = m == Mode::Triangles ? 3 : m == Mode::Lines ? 2 : 1;
+    for (std::size_t i = 0; i < n - n % per; ++i) b.indices.push_back(base + std::uint32_t(i));
+  } else {
+    if (!b.indices.empty()) b.indices.push_back(kRestart);
+    for (std::size_t i = 0; i < n; ++i) b.indices.push_back(base + std::uint32_t(i));
+  }
+  b.vertices.insert(b.vertices.end(), v.begin(), v.end());
+  b.mode = m;
+  b.active = true;
+}
+
+void Context::flush() {
+  ContextState::Batch& b = s_->batch;
+  if (!b.active) return;
+  b.active = false;
+  const bool restart =
+      !(b.mode == Mode::Triangles || b.mode == Mode::Lines || b.mode == Mode::Points);
+  try {
+    if (!b.indices.empty()) draw(b.mode, b.vertices, b.indices, true, restart);
+  } catch (...) {
+    b.vertices.clear();
+    b.indices.clear();
+    throw;
+  }
+  b.vertices.clear();
+  b.indices.clear();
+}
+
 void Context::draw(Mode mode, std::span<const Vertex> vertices,
-                   std::span<const std::uint32_t> indices, bool indexed) {
+                   std::span<const std::uint32_t> indices, bool indexed, bool restart) {
   using detail::TexMode;
   const ContextState& s = *s_;
   // Mesa's indexed quads (glDrawElements) keep the b–d split of its index translation, which
@@ -783,6 +854,7 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
     return;
   }
   pipeline::DrawState ds = draw_state(mode);
+  if (restart) ds.primitive_restart = kRestart;
   detail::Uniforms u;
   u.modelview = s.modelview.top();
   u.mvp = s.projection.top() * s.modelview.top();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -126,6 +127,40 @@ TEST(GlDisplayList, AFailingCommandIsSkippedAndTheRestRun) {
   c.end_list();
   EXPECT_THROW(c.call_list(1), Error);
   EXPECT_EQ(c.matrix(MatrixMode::Modelview).cols[3], Vec4(1.f, 2.f, 3.f, 1.f));
+}
+
+// Consecutive glBegin/glEnd batches are drawn together at the next state change or
+// framebuffer access: the bytes must be those of drawing each at its end (draw_vertices
+// flushes per call, which is the direct path).
+TEST(GlImmediateBatching, SameBytesAsOneDrawPerBatch) {
+  for (Mode mode : {Mode::Triangles, Mode::TriangleStrip, Mode::TriangleFan, Mode::Quads,
+                    Mode::QuadStrip, Mode::Polygon, Mode::Lines, Mode::LineLoop, Mode::Points}) {
+    for (bool flat : {false, true}) {
+      Context batched(kListW, kListH), direct(kListW, kListH);
+      for (Context* c : {&batched, &direct}) {
+        c->enable(Cap::Blend);  // overlaps show the drawing order
+        c->blend_func(pipeline::BlendFactor::SrcAlpha, pipeline::BlendFactor::OneMinusSrcAlpha);
+        if (flat) c->shade_model(ShadeModel::Flat);
+      }
+      for (int k = 0; k < 6; ++k) {
+        std::vector<Vertex> v(5);
+        for (int i = 0; i < 5; ++i) {
+          const float a = 1.2566f * float(i) + 0.3f * float(k);
+          v[std::size_t(i)].position =
+              Vec4(0.1f * float(k) - 0.3f + 0.6f * std::cos(a), 0.6f * std::sin(a), 0.f, 1.f);
+          v[std::size_t(i)].colour = Vec4(float(i) / 4.f, float(k) / 5.f, 0.5f, 0.6f);
+        }
+        batched.begin(mode);
+        for (const Vertex& x : v) {
+          batched.colour(x.colour.x, x.colour.y, x.colour.z, x.colour.w);
+          batched.vertex(x.position.x, x.position.y);
+        }
+        batched.end();
+        direct.draw_vertices(mode, v);
+      }
+      EXPECT_TRUE(same_list_pixels(batched, direct)) << int(mode) << (flat ? " flat" : "");
+    }
+  }
 }
 
 }  // namespace

@@ -65,12 +65,24 @@ class Context {
   const ContextState& state() const { return *s_; }
   bool in_begin() const { return s_->in_begin; }
 
-  pipeline::Framebuffer& framebuffer() { return fb_; }
-  const pipeline::Framebuffer& framebuffer() const { return fb_; }
+  // The framebuffer, with every draw made so far in it. Consecutive glBegin/glEnd batches of
+  // one kind are drawn together (as Mesa's vbo module gathers them), when a state change, a
+  // draw of another kind or an access to the framebuffer comes; the bytes are those of
+  // drawing each batch at its glEnd.
+  pipeline::Framebuffer& framebuffer() {
+    flush();
+    return fb_;
+  }
+  const pipeline::Framebuffer& framebuffer() const {
+    const_cast<Context*>(this)->flush();
+    return fb_;
+  }
+  // Draws the gathered glBegin/glEnd batches now.
+  void flush();
   // glReadPixels of the colour buffer, top row first (an ordinary image), RGBA.
-  Image<u8> read_colour() const { return fb_.read_colour_u8(0); }
+  Image<u8> read_colour() const { return framebuffer().read_colour_u8(0); }
   // The depth buffer, window z in [0, 1], top row first.
-  Image<f32> read_depth() const { return fb_.read_depth(); }
+  Image<f32> read_depth() const { return framebuffer().read_depth(); }
 
   // --- matrices (§2.11) ---
   void matrix_mode(MatrixMode mode);
@@ -220,11 +232,14 @@ class Context {
  private:
   MatrixStack& current_stack();
   void draw(Mode mode, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
-            bool indexed);
+            bool indexed, bool restart = false);
+  void append_to_batch(Mode mode, std::span<const Vertex> vertices);
   void check_outside_begin(const char* op) const;
   void track_colour_material();
   template <class F>
   bool record(F&& f);
+  template <class F>
+  bool record_call(F&& f);
   Light& light_ref(int i, const char* op);
 
   pipeline::Framebuffer fb_;

@@ -110,6 +110,15 @@ struct ContextState {
   // The stencil masks as given (GL keeps all their bits; the 8-bit buffer uses the low 8).
   unsigned stencil_value_mask = ~0u, stencil_write_mask = ~0u;
 
+  // glBegin/glEnd batches gathered into one draw of `mode`: indexed vertices, runs of
+  // strips, fans, loops and polygons separated by the restart index 0xffffffff.
+  struct Batch {
+    bool active = false;
+    Mode mode = Mode::Triangles;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+  } batch;
+
   std::unordered_map<unsigned, std::shared_ptr<const DisplayList>> lists;
   unsigned list_name = 0;     // the list being compiled (GL_LIST_INDEX), 0 = none
   bool list_execute = false;  // GL_COMPILE_AND_EXECUTE
