@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The installed package works for a user: install a build into a temporary prefix, then
-#  1. configure, build and run tests/consumer (find_package(viscomp) + vc::vc) against it;
+#  1. configure, build and run tests/consumer (find_package(viscomp) + vc::vc, and a C program
+#     with vc::GL) against it;
 #  2. compile and run a program with `pkg-config --cflags --libs viscomp`;
 #  3. move the installed tree elsewhere and build a C program against the C API with
 #     `cc prog.c $(pkg-config --cflags --libs viscomp-gl) -lm` (viscomp-gl.pc is relocatable).
@@ -23,6 +24,7 @@ cmake -S tests/consumer -B "$tmp/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$tmp/build" >/dev/null
 "$tmp/build/app" "$tmp/out.png"
+"$tmp/build/gl_app"
 
 libdir=$( (ls -d "$prefix"/lib/pkgconfig "$prefix"/lib*/pkgconfig "$prefix"/lib/*/pkgconfig 2>/dev/null || true) | head -1)
 [ -n "$libdir" ] || { echo "consumer: no pkgconfig folder installed" >&2; exit 1; }

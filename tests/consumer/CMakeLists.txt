@@ -7,3 +7,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(viscomp REQUIRED)
 add_executable(app main.cpp)
 target_link_libraries(app PRIVATE vc::vc)
+
+# The C API through its CMake target: a C program, GL/gl.h and GL/osmesa.h from vc::GL.
+enable_language(C)
+add_executable(gl_app gl_main.c)
+target_link_libraries(gl_app PRIVATE vc::GL)
