@@ -61,6 +61,13 @@ Layout layout_of(GLenum format) {
 
 }  // namespace
 
+// An RGBA8 pixel as 5/6/5 bits, each the nearest of its range (c · 31 / 255 rounded).
+static std::uint16_t rgb565(const u8* s) {
+  const unsigned r = (s[0] * 31u + 127u) / 255u, g = (s[1] * 63u + 127u) / 255u,
+                 b = (s[2] * 31u + 127u) / 255u;
+  return std::uint16_t(r << 11 | g << 5 | b);
+}
+
 void Context::flush_to_user_buffer() {
   if (!gl_ || !osmesa.buffer) return;
   const pipeline::Framebuffer& fb = gl_->framebuffer();
@@ -73,8 +80,7 @@ void Context::flush_to_user_buffer() {
     if (osmesa.format == OSMESA_RGB_565) {
       auto* d = static_cast<std::uint16_t*>(osmesa.buffer) + dst_row * row_pixels;
       const u8* s = fb.colour8(0) + y * w * 4;
-      for (Index x = 0; x < w; ++x, s += 4)
-        d[x] = std::uint16_t(((s[0] >> 3) << 11) | ((s[1] >> 2) << 5) | (s[2] >> 3));
+      for (Index x = 0; x < w; ++x, s += 4) d[x] = rgb565(s);
     } else if (osmesa.type == GL_FLOAT) {
       float* d = static_cast<float*>(osmesa.buffer) + dst_row * row_pixels * l.channels;
       const float* s = fb.colour32(0) + y * w * 4;
