@@ -16,13 +16,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "mesa_server.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/math/mat.hpp"
 #include "vc/pipeline/draw.hpp"
@@ -42,6 +39,8 @@ namespace {
 
 using namespace vc;
 using namespace vc::pipeline;
+using bench::MesaServer;
+using bench::time_frames;
 using math::Mat4;
 using math::Vec2;
 using math::Vec3;
@@ -157,15 +156,7 @@ Scene textured_scene(MipmapMode mip) {
 }
 
 Texture2D make_texture() {
-  Image<u8> img(1024, 1024, 4);
-  for (Index y = 0; y < 1024; ++y)
-    for (Index x = 0; x < 1024; ++x) {
-      img.at(x, y, 0) = u8(x ^ y);
-      img.at(x, y, 1) = u8((x * 3) ^ (y * 5));
-      img.at(x, y, 2) = u8(((x / 64) + (y / 64)) % 2 * 200);
-      img.at(x, y, 3) = 255;
-    }
-  Texture2D t = Texture2D::from_image(img.cview());
+  Texture2D t = Texture2D::from_image(bench::bench_texture_image().cview());
   t.generate_mipmaps();
   return t;
 }
@@ -239,24 +230,6 @@ struct TexProgram {
     sample_quads(*u.texture, u.sampler, b, &Varyings::st, b.colour);
   }
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-template <class F>
-double time_frames(int frames, F&& frame) {
-  frame();  // warm-up
-  std::vector<double> ms;
-  for (int i = 0; i < frames; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    frame();
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return median(ms);
-}
 
 double run_ours(const Scene& s, const Texture2D& tex, int threads, int frames) {
   set_threads(threads);
@@ -363,17 +336,7 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
     GLuint id;
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
-    for (int l = 0; l < tex.levels(); ++l) {
-      std::vector<u8> t(std::size_t(tex.width(l) * tex.height(l) * 4));
-      for (Index y = 0; y < tex.height(l); ++y)
-        for (Index x = 0; x < tex.width(l); ++x) {
-          const Vec4 c = tex.fetch(l, x, y);
-          for (int k = 0; k < 4; ++k)
-            t[std::size_t((y * tex.width(l) + x) * 4 + k)] = unorm8_from_float(c[k]);
-        }
-      glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA8, GLsizei(tex.width(l)), GLsizei(tex.height(l)), 0,
-                   GL_RGBA, GL_UNSIGNED_BYTE, t.data());
-    }
+    vc::bench::gl_tex_image_levels(tex);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                     s.mip == MipmapMode::None ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -389,68 +352,6 @@ double run_mesa(const Scene& s, const Texture2D& tex, int frames) {
   OSMesaDestroyContext(ctx);
   return ms;
 }
-
-// A child process with one Mesa driver and thread setting, forked before we draw anything:
-// a child inherits this process's heap copy-on-write, and Mesa's allocations landing on
-// pages we had freed cost a page copy each (it made llvmpipe up to 4x slower once we had
-// drawn). It builds and renders scene i when asked and answers ms per frame, so Mesa's and
-// our figure of a scene are taken one right after the other: this VM's slow spells (one
-// core at times runs about 1.5x slower for seconds) then fall on both sides alike, where
-// timing all of Mesa first and all of ours after let a spell land on one side only.
-class MesaServer {
- public:
-  MesaServer(const std::vector<std::function<Scene()>>& scenes, const Texture2D& tex, int frames,
-             const char* driver, const char* lp_threads) {
-    int down[2], up[2];
-    if (pipe(down) != 0) return;
-    if (pipe(up) != 0) {
-      close(down[0]), close(down[1]);
-      return;
-    }
-    pid_ = fork();
-    if (pid_ == 0) {
-      close(down[1]), close(up[0]);
-      setenv("GALLIUM_DRIVER", driver, 1);
-      setenv("LP_NUM_THREADS", lp_threads, 1);
-      int i = 0;
-      while (read(down[0], &i, sizeof i) == sizeof i && i >= 0) {
-        const double ms = run_mesa(scenes[std::size_t(i)](), tex, frames);
-        if (write(up[1], &ms, sizeof ms) != sizeof ms) break;
-      }
-      _exit(0);
-    }
-    close(down[0]), close(up[1]);
-    if (pid_ < 0) {
-      close(down[1]), close(up[0]);
-      return;
-    }
-    to_ = down[1], from_ = up[0];
-  }
-  MesaServer(const MesaServer&) = delete;
-  MesaServer& operator=(const MesaServer&) = delete;
-  ~MesaServer() {
-    if (pid_ <= 0) return;
-    // -1 asks the child to leave (end of file alone would not come: the children forked
-    // after it hold copies of its pipe's write end).
-    const int stop = -1;
-    if (write(to_, &stop, sizeof stop) != sizeof stop) kill(pid_, SIGTERM);
-    close(to_), close(from_);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-
-  // Ms per frame of scene i, or -1 when the child is not there.
-  double run(int i) {
-    double ms = -1;
-    if (pid_ <= 0 || write(to_, &i, sizeof i) != sizeof i) return -1;
-    if (read(from_, &ms, sizeof ms) != sizeof ms) return -1;
-    return ms;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int to_ = -1, from_ = -1;
-};
 
 }  // namespace
 
@@ -492,11 +393,13 @@ int main(int argc, char** argv) {
   // softpipe at 1.
   std::vector<std::unique_ptr<MesaServer>> mesa;
   if (!ours_only) {
-    mesa.push_back(std::make_unique<MesaServer>(scenes, tex, frames, "llvmpipe", "0"));
-    mesa.push_back(std::make_unique<MesaServer>(scenes, tex, frames, "llvmpipe", "2"));
+    const auto run = [&](int f) {
+      return [&, f](int i) { return run_mesa(scenes[std::size_t(i)](), tex, f); };
+    };
+    mesa.push_back(std::make_unique<MesaServer>(run(frames), "llvmpipe", "0"));
+    mesa.push_back(std::make_unique<MesaServer>(run(frames), "llvmpipe", "2"));
     if (softpipe)
-      mesa.push_back(
-          std::make_unique<MesaServer>(scenes, tex, std::max(1, frames / 2), "softpipe", "0"));
+      mesa.push_back(std::make_unique<MesaServer>(run(std::max(1, frames / 2)), "softpipe", "0"));
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (!selected(names[i])) continue;

@@ -137,6 +137,10 @@ struct VertexLit {
   static constexpr bool writes_depth = false;
   // The colours are floats 0..3 (front) and 4..7 (back).
   static constexpr std::uint64_t flat_mask = kFlat ? (kTwoSided ? 0xffu : 0xfu) : 0u;
+  // Untextured, the fragment's colour is the face's colour varying unchanged: the rasteriser
+  // interpolates and writes it in SIMD without calling fragment() (-1: not so).
+  static constexpr int colour_varying = kTex == TexMode::None ? 0 : -1;
+  static constexpr int back_colour_varying = kTex != TexMode::None ? -1 : kTwoSided ? 4 : 0;
 
   Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const {
     if (u.lighting) {

@@ -10,6 +10,7 @@
 //                                                   // is flat (provoking vertex's value)
 //     static constexpr int colour_varying = 0;      // optional: fragment() sets colour to
 //                                                   // floats [k, k + 4) of Varyings, unchanged
+//     static constexpr int back_colour_varying = 4; // optional: the same for back faces
 //     Vec4 vertex(const Vertex& in, Varyings& out, const Uniforms& u) const;  // clip position
 //     bool fragment(const Varyings& in, FragmentContext<Varyings>& ctx, const Uniforms& u,
 //                   Vec4& colour) const;    // false = discard
@@ -37,7 +38,9 @@
 // float in Varyings): the fast rasteriser then interpolates and writes the colours of the
 // blocks of larger triangles in SIMD without calling fragment() (when nothing is tested after
 // shading and the colour goes to one RGBA8 attachment). fragment() must still compute exactly
-// that; tests hold the two to the same bytes.
+// that; tests hold the two to the same bytes. A program that picks one of two colours by the
+// primitive's facing (GL's two-sided lighting) says back_colour_varying = k' as well: the
+// colour of back-facing primitives is then floats [k', k' + 4).
 //
 // Or it may shade all the live quads of an 8×8 block in one call, so that the sampler filters
 // several quads' texels per kernel call and their latency chains overlap (sample_quads):
@@ -46,9 +49,9 @@
 //
 // setting batch.colour[q][k] for every lane, and batch.kept[q] (preset to 0xf) when it
 // discards. sample_quads(texture, sampler, batch, &Varyings::st, batch.colour) samples the
-// batch's quads at their varying st read in place (sampler.hpp). The fast rasteriser prefers it to fragment_quad for the blocks of larger
-// triangles (a quad of a small triangle comes as a batch of one when the program has no
-// fragment_quad); per lane it must compute what fragment() computes.
+// batch's quads at their varying st read in place (sampler.hpp). The fast rasteriser prefers it to
+// fragment_quad for the blocks of larger triangles (a quad of a small triangle comes as a batch of
+// one when the program has no fragment_quad); per lane it must compute what fragment() computes.
 
 #include <concepts>
 #include <cstdint>
@@ -165,6 +168,13 @@ constexpr int colour_varying_of() {  // -1: fragment() computes its colour
     return P::colour_varying;
   else
     return -1;
+}
+template <class P>
+constexpr int back_colour_varying_of() {  // the colour of back faces: colour_varying unless said
+  if constexpr (requires { P::back_colour_varying; })
+    return P::back_colour_varying;
+  else
+    return colour_varying_of<P>();
 }
 template <class P>
 constexpr int varying_floats() {

@@ -101,7 +101,11 @@ class TileRasteriser {
   static constexpr bool kBatchProgram = has_fragment_quads<P>();
   static_assert(!kBatchProgram || !P::writes_depth, "fragment_quads cannot write depth");
   static constexpr int kColourVarying = colour_varying_of<P>();
+  static constexpr int kBackColourVarying = back_colour_varying_of<P>();
   static_assert(kColourVarying < 0 || kColourVarying + 4 <= N, "colour_varying outside Varyings");
+  static_assert(kColourVarying < 0 ? kBackColourVarying < 0
+                                   : kBackColourVarying >= 0 && kBackColourVarying + 4 <= N,
+                "back_colour_varying without colour_varying, or outside Varyings");
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -640,7 +644,7 @@ class TileRasteriser {
       // The colour is a varying: interpolated and written in SIMD, helper pixels included
       // (computed, not written), without fragment().
       if (batch_colour) {
-        const float* c = vv + kColourVarying;
+        const float* c = vv + (t.front ? kColourVarying : kBackColourVarying);
         write_block_interpolated_rgba8(f, mask, c, c + N, c + 2 * N, t_.c8[0] + origin * 4,
                                        t_.width * 4, j_.colour_path == ColourPath::Rgba8SrcAlpha);
         return;
