@@ -125,23 +125,31 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   const unsigned cols = ((2u << b.x_hi) - 1u) & ~((1u << b.x_lo) - 1u);
   std::uint64_t live = 0;
   for (int y = b.y_lo; y <= b.y_hi; ++y) live |= std::uint64_t(cols) << (y * kBlockSize);
-  // E_i at the ld pixels from block pixel kk (within one row).
+  // E_i at the ld pixels from block pixel kk (within one row): the row's value plus the
+  // steps to the pixels of the group, x0 · step_x (x0 = kk % 8, one of 8 / ld offsets),
+  // computed once. Edge values are exact integers in double, so the grouping changes nothing.
+  constexpr int kGroups = kBlockSize / int(hn::MaxLanes(dd));
+  hn::Vec<decltype(dd)> steps[3][kGroups];
+  for (int i = 0; i < 3; ++i)
+    for (int g = 0; g * ld < kBlockSize; ++g)
+      steps[i][g] = hn::Mul(hn::Iota(dd, double(g * ld)), hn::Set(dd, b.step_x[i]));
   const auto edge = [&](int i, int kk) {
     const double row = b.e[i] + double(kk / kBlockSize) * b.step_y[i];
-    return hn::Add(hn::Set(dd, row),
-                   hn::Mul(hn::Iota(dd, double(kk % kBlockSize)), hn::Set(dd, b.step_x[i])));
+    return hn::Add(hn::Set(dd, row), steps[i][(kk % kBlockSize) / ld]);
   };
   std::uint64_t mask = 0;
   for (int k = 0; k < 64; k += np) {
     const auto e0l = edge(0, k), e1l = edge(1, k), e2l = edge(2, k);
     const auto e0h = edge(0, k + ld), e1h = edge(1, k + ld), e2h = edge(2, k + ld);
-    const auto in_l = hn::And(hn::Ge(e0l, b0), hn::And(hn::Ge(e1l, b1), hn::Ge(e2l, b2)));
-    const auto in_h = hn::And(hn::Ge(e0h, b0), hn::And(hn::Ge(e1h, b1), hn::Ge(e2h, b2)));
-    std::uint8_t lo_bits = 0, hi_bits = 0;
-    hn::StoreMaskBits(dd, in_l, &lo_bits);
-    hn::StoreMaskBits(dd, in_h, &hi_bits);
-    unsigned bits =
-        (unsigned(lo_bits) | unsigned(hi_bits) << ld) & unsigned(live >> k) & group_bits;
+    unsigned bits = unsigned(live >> k) & group_bits;
+    if (!b.inside) {  // else every pixel is inside the three edges
+      const auto in_l = hn::And(hn::Ge(e0l, b0), hn::And(hn::Ge(e1l, b1), hn::Ge(e2l, b2)));
+      const auto in_h = hn::And(hn::Ge(e0h, b0), hn::And(hn::Ge(e1h, b1), hn::Ge(e2h, b2)));
+      std::uint8_t lo_bits = 0, hi_bits = 0;
+      hn::StoreMaskBits(dd, in_l, &lo_bits);
+      hn::StoreMaskBits(dd, in_h, &hi_bits);
+      bits &= unsigned(lo_bits) | unsigned(hi_bits) << ld;
+    }
 
     const auto l0 =
         hn::Mul(hn::Combine(df, hn::DemoteTo(dh, e0h), hn::DemoteTo(dh, e0l)), inv_area);
@@ -150,9 +158,10 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
     const auto l2 =
         hn::Mul(hn::Combine(df, hn::DemoteTo(dh, e2h), hn::DemoteTo(dh, e2l)), inv_area);
     const auto zr = hn::Add(hn::Add(z0, hn::Mul(l1, dz1)), hn::Mul(l2, dz2));
-    // std::clamp(zr, z_lo, z_hi): zr < lo ? lo : (hi < zr ? hi : zr).
-    const auto z =
-        hn::IfThenElse(hn::Lt(zr, z_lo), z_lo, hn::IfThenElse(hn::Lt(z_hi, zr), z_hi, zr));
+    // std::clamp(zr, z_lo, z_hi) as libstdc++ writes it, min(max(zr, lo), hi) with
+    // max(v, lo) = v < lo ? lo : v and min(m, hi) = hi < m ? hi : m: x86's max(lo, v) and
+    // min(hi, m) (a > b ? a : b and a < b ? a : b, NaN or not), one instruction each.
+    const auto z = hn::Min(z_hi, hn::Max(z_lo, zr));
     const auto q0 = hn::Mul(l0, iw0), q1 = hn::Mul(l1, iw1), q2 = hn::Mul(l2, iw2);
     const auto s = hn::Add(hn::Add(q0, q1), q2);
     hn::Store(z, df, out.z + k);
@@ -237,6 +246,19 @@ inline void write_block_rgba8_scalar(const float* colour, std::uint64_t mask, u8
   }
 }
 
+// A stored unorm8 byte c (one per int32 lane) as the float c / 255.f, correctly rounded: c
+// times the two parts of 1/255, hi = 0x1.01p-8 (9 significant bits, so c · hi is exact) and
+// lo = float(1/255.0 - hi), summed: float(c · hi + float(c · lo)). For every byte that is the
+// correctly rounded quotient (the tests check all 256; a single multiply by 1/255.f misses
+// 126 of them), in three float operations instead of a division.
+template <class D, class VI>
+HWY_INLINE hn::Vec<D> unorm8_to_float(D d, VI bytes) {
+  constexpr float kHi = 0x1.01p-8f;
+  constexpr float kLo = float(1.0 / 255.0 - double(kHi));
+  const auto c = hn::ConvertTo(d, bytes);
+  return hn::Add(hn::Mul(c, hn::Set(d, kHi)), hn::Mul(c, hn::Set(d, kLo)));
+}
+
 #if HWY_TARGET != HWY_SCALAR
 // The block's colours, a vector of whole pixels (four float lanes each) at a time, to RGBA8:
 // colour_at(y, x) gives the vector of pixels x .. x + px - 1 of row y.
@@ -246,13 +268,9 @@ HWY_INLINE void write_rows(const ColourAt& colour_at, std::uint64_t mask, u8* ds
   const hn::CappedTag<float, 4 * kBlockSize> df;
   const hn::Rebind<std::uint8_t, decltype(df)> du8;
   const hn::Rebind<std::int32_t, decltype(df)> di;
-  const hn::Half<decltype(di)> dih;
-  const hn::Rebind<double, decltype(dih)> dd;
-  const hn::Rebind<float, decltype(dd)> dfh;
   const int n = int(hn::Lanes(df));
   const int px = n / 4;  // pixels per vector: every target but HWY_SCALAR has 4 float lanes
   const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
-  const auto inv255 = hn::Set(dd, 1.0 / 255.0);
   for (int y = 0; y < kBlockSize; ++y) {
     const unsigned row = unsigned(mask >> (y * kBlockSize)) & 0xffu;
     if (!row) continue;
@@ -263,20 +281,12 @@ HWY_INLINE void write_rows(const ColourAt& colour_at, std::uint64_t mask, u8* ds
       auto c = colour_at(df, y, x);
       if (blend_src_alpha) {
         // math::clamp(c, 0, 1) = min(max(c, 0), 1) with max(p, q) = p < q ? q : p and
-        // min(p, q) = q < p ? q : p; then src · a + dst · (1 - a), dst = stored / 255.f,
-        // computed as float(stored · (1 / 255.0)): for the 256 values of a byte that is the
-        // correctly rounded quotient, checked exhaustively by the tests (a float multiply by
-        // 1/255.f is not, for 126 of them), and far cheaper than a division.
+        // min(p, q) = q < p ? q : p; then src · a + dst · (1 - a), dst = stored / 255.f.
         const auto m = hn::IfThenElse(hn::Lt(c, zero), zero, c);
         const auto src = hn::IfThenElse(hn::Lt(one, m), one, m);
         const auto fs = hn::Broadcast<3>(src);
         const auto fd = hn::Sub(one, fs);
-        const auto bytes = hn::PromoteTo(di, hn::LoadU(du8, d + x * 4));
-        const auto lo =
-            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::LowerHalf(dih, bytes)), inv255));
-        const auto hi =
-            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::UpperHalf(dih, bytes)), inv255));
-        const auto stored = hn::Combine(df, hi, lo);
+        const auto stored = unorm8_to_float(df, hn::PromoteTo(di, hn::LoadU(du8, d + x * 4)));
         c = hn::Add(hn::Mul(src, fs), hn::Mul(stored, fd));
       }
       // unorm8 is in [0, 255]: the low byte of each lane is its saturated value.
@@ -349,9 +359,6 @@ HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, 
   const hn::RebindToUnsigned<decltype(df)> du;
   const hn::RebindToSigned<decltype(df)> di;
   const hn::Half<decltype(du)> duh;
-  const hn::Half<decltype(di)> dih;
-  const hn::Rebind<double, decltype(dih)> dd;
-  const hn::Rebind<float, decltype(dd)> dfh;
   const int n = int(hn::Lanes(df));  // pixels per vector: 16, 8 or 4
   hn::Vec<decltype(df)> a[4], b[4], c[4];
   for (int ch = 0; ch < 4; ++ch) {
@@ -361,7 +368,6 @@ HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, 
   }
   const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
   const auto low_byte = hn::Set(du, 0xffu);
-  const auto inv255 = hn::Set(dd, 1.0 / 255.0);
   // The words of the n pixels at block pixel k (two rows when n is 16).
   const auto row_at = [&](int k) {
     return reinterpret_cast<std::uint32_t*>(dst + (k / kBlockSize) * row_bytes +
@@ -397,14 +403,8 @@ HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, 
       const auto fs = src[3], fd = hn::Sub(one, fs);
       const auto words = load_words(k);
       for (int ch = 0; ch < 4; ++ch) {
-        // The stored byte c as float(c · (1/255.0)), as write_rows reads it.
         const auto bytes = hn::BitCast(di, hn::And(hn::ShiftRightSame(words, 8 * ch), low_byte));
-        const auto lo =
-            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::LowerHalf(dih, bytes)), inv255));
-        const auto hi =
-            hn::DemoteTo(dfh, hn::Mul(hn::PromoteTo(dd, hn::UpperHalf(dih, bytes)), inv255));
-        const auto stored = hn::Combine(df, hi, lo);
-        v[ch] = hn::Add(hn::Mul(src[ch], fs), hn::Mul(stored, fd));
+        v[ch] = hn::Add(hn::Mul(src[ch], fs), hn::Mul(unorm8_to_float(df, bytes), fd));
       }
     }
     hn::Vec<decltype(du)> u[4];

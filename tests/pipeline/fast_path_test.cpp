@@ -389,15 +389,18 @@ TEST(FastPath, ColourVaryingProgramSameBytesAsReference) {
   expect_same_bytes_as_reference<GouraudProgram<false>, GouraudProgram<true>>(61);
 }
 
-// The blend of the block write takes stored / 255 as float(stored · (1 / 255.0)): the
-// correctly rounded quotient for every byte (a float multiply by 1/255.f is not: it misses
-// by an ulp for about half of them, which the test counts so that the check can fail).
+// The blend of the block writes takes stored / 255 as c · hi + c · lo in float, with
+// hi = 0x1.01p-8 and lo = float(1/255.0 - hi): the correctly rounded quotient for every byte
+// (a float multiply by 1/255.f is not: it misses by an ulp for about half of them, which the
+// test counts so that the check can fail).
 TEST(FastPath, BlockBlendReadsEveryStoredByteExactly) {
   int float_misses = 0;
   for (int c = 0; c < 256; ++c) {
-    const volatile double k = 1.0 / 255.0;  // volatile: computed at run time like the kernel
+    // volatile: computed at run time, one rounding per operation, like the kernel
+    const volatile float hi = 0x1.01p-8f, lo = float(1.0 / 255.0 - double(0x1.01p-8f));
     const volatile float kf = 1.f / 255.f;
-    EXPECT_EQ(float(double(c) * k), float(c) / 255.f) << c;
+    const volatile float c_hi = float(c) * hi, c_lo = float(c) * lo;
+    EXPECT_EQ(float(c_hi + c_lo), float(c) / 255.f) << c;
     float_misses += float(c) * kf != float(c) / 255.f;
   }
   EXPECT_GT(float_misses, 0);

@@ -575,7 +575,7 @@ class TileRasteriser {
         block_test(t, live.x0, live.y0, live.x1, live.y1, empty, full);
         if (empty) continue;
         if (simd && bx + 7 < t_.width && by + 7 < t_.height) {
-          simd_block(t, vv, bx, by, live);
+          simd_block(t, vv, bx, by, live, full);
           continue;
         }
         for (int qy = live.y0 & ~1; qy <= live.y1; qy += 2)
@@ -597,9 +597,10 @@ class TileRasteriser {
   }
 
   // One 8×8 block at (bx, by) through the SIMD kernels of rasterise_block.hpp; `live` is the
-  // part of the block inside the triangle's box and the tile.
-  void simd_block(const TriangleSetup& t, const float* vv, int bx, int by,
-                  const PixelRect& live) const {
+  // part of the block inside the triangle's box and the tile, `full` when block_test found it
+  // inside all three edges.
+  void simd_block(const TriangleSetup& t, const float* vv, int bx, int by, const PixelRect& live,
+                  bool full) const {
     BlockEdges be;
     const std::int64_t X = bx * kSubPixel + kSubPixel / 2, Y = by * kSubPixel + kSubPixel / 2;
     for (int i = 0; i < 3; ++i) {
@@ -613,6 +614,7 @@ class TileRasteriser {
     be.x_hi = live.x1 - bx;
     be.y_lo = live.y0 - by;
     be.y_hi = live.y1 - by;
+    be.inside = full;
     be.inv_area = t.inv_area;
     be.z0 = t.z0;
     be.dz1 = t.dz1;

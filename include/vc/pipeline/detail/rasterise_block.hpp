@@ -25,6 +25,7 @@ struct BlockEdges {
   double step_x[3], step_y[3];  // E_i(x + 1, y) - E_i(x, y) and E_i(x, y + 1) - E_i(x, y)
   double bias[3];               // covered when E_i >= bias_i for every i
   int x_lo, x_hi, y_lo, y_hi;   // the pixels of the block that may be drawn (inclusive)
+  bool inside = false;          // every pixel of the block is inside the three edges
   float inv_area, z0, dz1, dz2, z_lo, z_hi;
   float iw[3];
 };
