@@ -495,6 +495,7 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
   if (is_enabled(Cap::ColourMaterial)) {
     for (int f = 0; f < 2; ++f) {
       if ((f == 0 && s.cm_face == Face::Back) || (f == 1 && s.cm_face == Face::Front)) continue;
+      u.colour_material[f] = true;
       switch (s.cm_mode) {
         case ColourMaterial::Ambient:
           u.cm_ambient[f] = 1.f;

@@ -7,6 +7,7 @@ namespace vc::gl {
 LightTerms light_terms(const Light& l) {
   LightTerms t{};
   t.position = l.position_eye;
+  t.direction = math::normalize(l.position_eye.xyz());
   const float len = math::length(l.spot_direction_eye);
   t.spot_direction = len > 0.f ? l.spot_direction_eye / len : Vec3(0.f, 0.f, -1.f);
   t.spot_exponent = l.spot_exponent;

@@ -44,11 +44,14 @@ struct Uniforms {
   // branch: ambient' = mix(ambient, colour, cm_ambient) ...
   float cm_ambient[2] = {0.f, 0.f}, cm_diffuse[2] = {0.f, 0.f}, cm_specular[2] = {0.f, 0.f},
         cm_emission[2] = {0.f, 0.f};
+  bool colour_material[2] = {false, false};  // the face takes a component from the colour
   const pipeline::Texture2D* texture_image = nullptr;
   pipeline::Sampler sampler;
 };
 
 inline Material material_for(const Uniforms& u, int face, const Vec4& colour) {
+  // Without colour material the vertex colour plays no part (GL ignores it, NaN or not).
+  if (!u.colour_material[face]) return u.material[face];
   Material m = u.material[face];
   // mix(a, b, 0) is a exactly and mix(a, b, 1) is b exactly: a·(1 - t) + b·t.
   auto mix = [](const Vec4& a, const Vec4& b, float t) { return a * (1.f - t) + b * t; };

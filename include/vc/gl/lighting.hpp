@@ -51,6 +51,7 @@ struct Material {
 // colour material may change the material per vertex), the spot cutoff is a cosine.
 struct LightTerms {
   Vec4 position;        // eye space
+  Vec3 direction;       // a directional light's (w = 0) unit VP, normalize(position.xyz())
   Vec3 spot_direction;  // unit, eye space
   float spot_exponent;
   float spot_cos_cutoff;  // -2 when the cutoff is 180° (every direction is inside)
@@ -90,7 +91,7 @@ inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec
       vp = d > 0.f ? vp / d : Vec3(0.f, 0.f, 1.f);
       att = 1.f / (l.k0 + l.k1 * d + l.k2 * d * d);
     } else {
-      vp = normalize(l.position.xyz());
+      vp = l.direction;  // the same for every point: normalised once per draw
     }
     float spot = 1.f;
     if (l.spot_cos_cutoff > -1.5f) {
