@@ -39,27 +39,10 @@ HWY_INLINE hn::Mask<D> depth_passes(D d, V z, V stored) {
     return hn::FirstN(d, hn::Lanes(d));
 }
 
-// Where block() puts each pixel group's values. StoreSink: into BlockFragments, for the
-// rasteriser template to shade. A colour sink (InterpolatedWriter below) instead writes the
-// covered pixels' interpolated colour at once, so the weights never leave registers.
-struct StoreSink {
-  BlockFragments* out;
-  template <class D, class V>
-  HWY_INLINE void fragments(D d, int k, V z, V iw, V p1, V p2) const {
-    hn::Store(z, d, out->z + k);
-    hn::Store(iw, d, out->iw + k);
-    hn::Store(p1, d, out->p1 + k);
-    hn::Store(p2, d, out->p2 + k);
-  }
-  template <class D, class V>
-  HWY_INLINE void covered(D, int, V, V, unsigned) const {}
-};
-
 #if HWY_TARGET == HWY_SCALAR
-// One lane: a row at a time, a pixel per vector (every value into `out`: a colour is written
-// from there).
-template <CompareFunc F, class Sink>
-void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out, const Sink&) {
+// One lane: a row at a time, a pixel per vector.
+template <CompareFunc F>
+void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   const hn::CappedTag<double, kBlockSize> dd;
   const hn::Rebind<float, decltype(dd)> df;
   const int n = int(hn::Lanes(dd));
@@ -125,8 +108,8 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out, c
 // rows; 8 on AVX2: a row; 4 on SSE4): the float half of the work goes a whole float vector at
 // a time. Edge values are exact integers in double, so forming them pixel group by pixel
 // group gives the row loop's values.
-template <CompareFunc F, class Sink>
-void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out, const Sink& sink) {
+template <CompareFunc F>
+void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   const hn::CappedTag<double, kBlockSize> dd;
   const hn::Rebind<float, decltype(dd)> dh;
   const hn::Twice<decltype(dh)> df;
@@ -181,8 +164,10 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out, c
     const auto z = hn::Min(z_hi, hn::Max(z_lo, zr));
     const auto q0 = hn::Mul(l0, iw0), q1 = hn::Mul(l1, iw1), q2 = hn::Mul(l2, iw2);
     const auto s = hn::Add(hn::Add(q0, q1), q2);
-    const auto p1 = hn::Div(q1, s), p2 = hn::Div(q2, s);
-    sink.fragments(df, k, z, s, p1, p2);
+    hn::Store(z, df, out.z + k);
+    hn::Store(s, df, out.iw + k);
+    hn::Store(hn::Div(q1, s), df, out.p1 + k);
+    hn::Store(hn::Div(q2, s), df, out.p2 + k);
 
     if (dt.depth && bits) {
       const int kh = k + ld;
@@ -199,39 +184,32 @@ void block(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out, c
         hn::StoreU(hn::UpperHalf(dh, d), dh, dhp);
       }
     }
-    if (bits) sink.covered(df, k, p1, p2, bits);
     mask |= std::uint64_t(bits) << k;
   }
   out.mask = mask;
 }
 #endif
 
-template <class Sink>
-void rasterise_with(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out,
-                    const Sink& sink) {
+void RasteriseBlock(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
   switch (dt.depth ? dt.func : CompareFunc::Always) {
     case CompareFunc::Never:
-      return block<CompareFunc::Never>(b, dt, out, sink);
+      return block<CompareFunc::Never>(b, dt, out);
     case CompareFunc::Less:
-      return block<CompareFunc::Less>(b, dt, out, sink);
+      return block<CompareFunc::Less>(b, dt, out);
     case CompareFunc::Equal:
-      return block<CompareFunc::Equal>(b, dt, out, sink);
+      return block<CompareFunc::Equal>(b, dt, out);
     case CompareFunc::LessEqual:
-      return block<CompareFunc::LessEqual>(b, dt, out, sink);
+      return block<CompareFunc::LessEqual>(b, dt, out);
     case CompareFunc::Greater:
-      return block<CompareFunc::Greater>(b, dt, out, sink);
+      return block<CompareFunc::Greater>(b, dt, out);
     case CompareFunc::NotEqual:
-      return block<CompareFunc::NotEqual>(b, dt, out, sink);
+      return block<CompareFunc::NotEqual>(b, dt, out);
     case CompareFunc::GreaterEqual:
-      return block<CompareFunc::GreaterEqual>(b, dt, out, sink);
+      return block<CompareFunc::GreaterEqual>(b, dt, out);
     case CompareFunc::Always:
       break;
   }
-  block<CompareFunc::Always>(b, dt, out, sink);  // with `depth` set: writes z, tests nothing
-}
-
-void RasteriseBlock(const BlockEdges& b, const BlockDepthTest& dt, BlockFragments& out) {
-  rasterise_with(b, dt, out, StoreSink{&out});
+  block<CompareFunc::Always>(b, dt, out);  // with `depth` set: writes z, tests nothing
 }
 
 // unorm8 of each float lane as rasterise.hpp's unorm8_branchless: c > 0 ? c : 0 (NaN -> 0),
@@ -374,41 +352,56 @@ void WriteBlockQuadsRgba8(const float* const* quad_colour, std::uint64_t mask, u
 // unorm8 values are then packed into each pixel's RGBA word (R in the low byte: the bytes'
 // order in memory). With kBlend the stored words are unpacked the same way and blended as
 // write_rows does (SrcAlpha, OneMinusSrcAlpha, Add).
-template <bool kBlend, class D>
-class InterpolatedWriter {
- public:
-  InterpolatedWriter(D d, const float* v0, const float* d1, const float* d2, u8* dst,
-                     Index row_bytes)
-      : dst_(dst), row_bytes_(row_bytes) {
-    for (int ch = 0; ch < 4; ++ch) {
-      a_[ch] = hn::Set(d, v0[ch]);
-      b_[ch] = hn::Set(d, d1[ch]);
-      c_[ch] = hn::Set(d, d2[ch]);
-    }
+template <bool kBlend>
+HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, const float* v0,
+                                   const float* d1, const float* d2, u8* dst, Index row_bytes) {
+  const hn::CappedTag<float, 2 * kBlockSize> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const hn::RebindToSigned<decltype(df)> di;
+  const hn::Half<decltype(du)> duh;
+  const int n = int(hn::Lanes(df));  // pixels per vector: 16, 8 or 4
+  hn::Vec<decltype(df)> a[4], b[4], c[4];
+  for (int ch = 0; ch < 4; ++ch) {
+    a[ch] = hn::Set(df, v0[ch]);
+    b[ch] = hn::Set(df, d1[ch]);
+    c[ch] = hn::Set(df, d2[ch]);
   }
-  template <class V>
-  HWY_INLINE void fragments(D, int, V, V, V, V) const {}
-  // Pixels `bits` of the group at block pixel k, whose weights are p1, p2.
-  HWY_INLINE void covered(D df, int k, hn::Vec<D> p1, hn::Vec<D> p2, unsigned bits) const {
-    const hn::RebindToUnsigned<D> du;
-    const hn::RebindToSigned<D> di;
-    const hn::Half<decltype(du)> duh;
-    hn::Vec<D> v[4];
+  const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
+  const auto low_byte = hn::Set(du, 0xffu);
+  // The words of the n pixels at block pixel k (two rows when n is 16).
+  const auto row_at = [&](int k) {
+    return reinterpret_cast<std::uint32_t*>(dst + (k / kBlockSize) * row_bytes +
+                                            (k % kBlockSize) * 4);
+  };
+  const auto load_words = [&](int k) {
+    if constexpr (hn::MaxLanes(decltype(df)()) == 2 * kBlockSize)
+      return hn::Combine(du, hn::LoadU(duh, row_at(k + kBlockSize)), hn::LoadU(duh, row_at(k)));
+    else
+      return hn::LoadU(du, row_at(k));
+  };
+  // Pixels `bits` of those at block pixel k, from rgba.
+  const auto store = [&](auto d, hn::Vec<decltype(d)> rgba, unsigned bits, int k) {
+    if (bits == (1u << hn::Lanes(d)) - 1u) {
+      hn::StoreU(rgba, d, row_at(k));
+    } else if (bits) {
+      const std::uint8_t b8 = std::uint8_t(bits);
+      hn::BlendedStore(rgba, hn::LoadMaskBits(d, &b8), d, row_at(k));
+    }
+  };
+  for (int k = 0; k < 64; k += n) {
+    const unsigned bits = unsigned(mask >> k) & ((1u << n) - 1u);
+    if (!bits) continue;
+    const auto p1 = hn::Load(df, f.p1 + k), p2 = hn::Load(df, f.p2 + k);
+    hn::Vec<decltype(df)> v[4];
     for (int ch = 0; ch < 4; ++ch)  // v0 + p1 d1 + p2 d2, as the rasteriser interpolates
-      v[ch] = hn::Add(hn::Add(a_[ch], hn::Mul(p1, b_[ch])), hn::Mul(p2, c_[ch]));
+      v[ch] = hn::Add(hn::Add(a[ch], hn::Mul(p1, b[ch])), hn::Mul(p2, c[ch]));
     if constexpr (kBlend) {
       // math::clamp(v, 0, 1) = min(max(v, 0), 1), max(p, q) = p < q ? q : p, min(p, q) =
       // q < p ? q : p: x86's max(0, v) and min(1, m) (the second operand when either is NaN).
-      const auto zero = hn::Zero(df), one = hn::Set(df, 1.f);
-      hn::Vec<D> src[4];
+      hn::Vec<decltype(df)> src[4];
       for (int ch = 0; ch < 4; ++ch) src[ch] = hn::Min(one, hn::Max(zero, v[ch]));
       const auto fs = src[3], fd = hn::Sub(one, fs);
-      hn::Vec<decltype(du)> words;
-      if constexpr (hn::MaxLanes(D()) == 2 * kBlockSize)
-        words = hn::Combine(du, hn::LoadU(duh, row_at(k + kBlockSize)), hn::LoadU(duh, row_at(k)));
-      else
-        words = hn::LoadU(du, row_at(k));
-      const auto low_byte = hn::Set(du, 0xffu);
+      const auto words = load_words(k);
       for (int ch = 0; ch < 4; ++ch) {
         const auto bytes = hn::BitCast(di, hn::And(hn::ShiftRightSame(words, 8 * ch), low_byte));
         v[ch] = hn::Add(hn::Mul(src[ch], fs), hn::Mul(unorm8_to_float(df, bytes), fd));
@@ -418,45 +411,12 @@ class InterpolatedWriter {
     for (int ch = 0; ch < 4; ++ch) u[ch] = hn::BitCast(du, unorm8(df, v[ch]));  // in [0, 255]
     const auto rgba = hn::Or(hn::Or(u[0], hn::ShiftLeft<8>(u[1])),
                              hn::Or(hn::ShiftLeft<16>(u[2]), hn::ShiftLeft<24>(u[3])));
-    if constexpr (hn::MaxLanes(D()) == 2 * kBlockSize) {
+    if constexpr (hn::MaxLanes(decltype(df)()) == 2 * kBlockSize) {
       store(duh, hn::LowerHalf(duh, rgba), bits & 0xffu, k);  // a block row each
       store(duh, hn::UpperHalf(duh, rgba), bits >> kBlockSize, k + kBlockSize);
     } else {
       store(du, rgba, bits, k);
     }
-  }
-
- private:
-  // The words of the pixels at block pixel k (two rows when a vector holds 16).
-  std::uint32_t* row_at(int k) const {
-    return reinterpret_cast<std::uint32_t*>(dst_ + (k / kBlockSize) * row_bytes_ +
-                                            (k % kBlockSize) * 4);
-  }
-  // Pixels `bits` of those at block pixel k, from rgba.
-  template <class DU>
-  HWY_INLINE void store(DU d, hn::Vec<DU> rgba, unsigned bits, int k) const {
-    if (bits == (1u << hn::Lanes(d)) - 1u) {
-      hn::StoreU(rgba, d, row_at(k));
-    } else if (bits) {
-      const std::uint8_t b8 = std::uint8_t(bits);
-      hn::BlendedStore(rgba, hn::LoadMaskBits(d, &b8), d, row_at(k));
-    }
-  }
-
-  hn::Vec<D> a_[4], b_[4], c_[4];
-  u8* dst_;
-  Index row_bytes_;
-};
-
-template <bool kBlend>
-HWY_INLINE void write_interpolated(const BlockFragments& f, std::uint64_t mask, const float* v0,
-                                   const float* d1, const float* d2, u8* dst, Index row_bytes) {
-  const hn::CappedTag<float, 2 * kBlockSize> df;
-  const int n = int(hn::Lanes(df));  // pixels per vector: 16, 8 or 4
-  const InterpolatedWriter<kBlend, decltype(df)> w(df, v0, d1, d2, dst, row_bytes);
-  for (int k = 0; k < 64; k += n) {
-    const unsigned bits = unsigned(mask >> k) & ((1u << n) - 1u);
-    if (bits) w.covered(df, k, hn::Load(df, f.p1 + k), hn::Load(df, f.p2 + k), bits);
   }
 }
 #endif
@@ -477,24 +437,6 @@ void WriteBlockInterpolatedRgba8(const BlockFragments& f, std::uint64_t mask, co
 #endif
 }
 
-// rasterise_block and write_block_interpolated_rgba8 in one pass (see rasterise_block.hpp).
-void RasteriseBlockInterpolatedRgba8(const BlockEdges& b, const BlockDepthTest& dt, const float* v0,
-                                     const float* d1, const float* d2, u8* dst, Index row_bytes,
-                                     bool blend_src_alpha) {
-  BlockFragments f;
-#if HWY_TARGET == HWY_SCALAR
-  rasterise_with(b, dt, f, StoreSink{&f});
-  WriteBlockInterpolatedRgba8(f, f.mask, v0, d1, d2, dst, row_bytes, blend_src_alpha);
-#else
-  // The float vectors of block(): two double vectors' pixels.
-  using DF = hn::Twice<hn::Rebind<float, hn::CappedTag<double, kBlockSize> > >;
-  if (blend_src_alpha)
-    rasterise_with(b, dt, f, InterpolatedWriter<true, DF>(DF(), v0, d1, d2, dst, row_bytes));
-  else
-    rasterise_with(b, dt, f, InterpolatedWriter<false, DF>(DF(), v0, d1, d2, dst, row_bytes));
-#endif
-}
-
 }  // namespace vc::pipeline::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -504,7 +446,6 @@ HWY_EXPORT(RasteriseBlock);
 HWY_EXPORT(WriteBlockRgba8);
 HWY_EXPORT(WriteBlockQuadsRgba8);
 HWY_EXPORT(WriteBlockInterpolatedRgba8);
-HWY_EXPORT(RasteriseBlockInterpolatedRgba8);
 
 void rasterise_block(const BlockEdges& edges, const BlockDepthTest& depth, BlockFragments& out) {
   HWY_DYNAMIC_DISPATCH(RasteriseBlock)(edges, depth, out);
@@ -522,12 +463,6 @@ void write_block_interpolated_rgba8(const BlockFragments& f, std::uint64_t mask,
                                     bool blend_src_alpha) {
   HWY_DYNAMIC_DISPATCH(WriteBlockInterpolatedRgba8)
   (f, mask, v0, d1, d2, dst, row_bytes, blend_src_alpha);
-}
-void rasterise_block_interpolated_rgba8(const BlockEdges& edges, const BlockDepthTest& depth,
-                                        const float* v0, const float* d1, const float* d2, u8* dst,
-                                        Index row_bytes, bool blend_src_alpha) {
-  HWY_DYNAMIC_DISPATCH(RasteriseBlockInterpolatedRgba8)
-  (edges, depth, v0, d1, d2, dst, row_bytes, blend_src_alpha);
 }
 }  // namespace vc::pipeline::detail
 #endif

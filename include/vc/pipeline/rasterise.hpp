@@ -631,17 +631,6 @@ class TileRasteriser {
         dt.write = j_.depth_write;
       }
     }
-    if constexpr (kEarlyZ && kColourVarying >= 0) {
-      // The colour is a varying and nothing is tested after the early depth test: coverage,
-      // depth and the colour write in one SIMD pass, without fragment().
-      if (j_.colour_path != ColourPath::Generic && !j_.stencil_on) {
-        const float* c = vv + (t.front ? kColourVarying : kBackColourVarying);
-        rasterise_block_interpolated_rgba8(be, dt, c, c + N, c + 2 * N, t_.c8[0] + origin * 4,
-                                           t_.width * 4,
-                                           j_.colour_path == ColourPath::Rgba8SrcAlpha);
-        return;
-      }
-    }
     BlockFragments f;
     rasterise_block(be, dt, f);
     std::uint64_t mask = f.mask;
@@ -654,8 +643,8 @@ class TileRasteriser {
     if (!mask) return;
     const bool batch_colour = j_.colour_path != ColourPath::Generic;
     if constexpr (kEarlyZ && kColourVarying >= 0) {
-      // The colour is a varying (and the stencil test ran above): interpolated and written
-      // in SIMD, without fragment().
+      // The colour is a varying: interpolated and written in SIMD, helper pixels included
+      // (computed, not written), without fragment().
       if (batch_colour) {
         const float* c = vv + (t.front ? kColourVarying : kBackColourVarying);
         write_block_interpolated_rgba8(f, mask, c, c + N, c + 2 * N, t_.c8[0] + origin * 4,

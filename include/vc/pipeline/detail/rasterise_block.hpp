@@ -75,10 +75,4 @@ void write_block_interpolated_rgba8(const BlockFragments& f, std::uint64_t mask,
                                     const float* d1, const float* d2, u8* dst, Index row_bytes,
                                     bool blend_src_alpha);
 
-// rasterise_block followed by write_block_interpolated_rgba8 of its mask, in one pass: the
-// same bytes (depth and colour), without storing the weights in between.
-void rasterise_block_interpolated_rgba8(const BlockEdges& edges, const BlockDepthTest& depth,
-                                        const float* v0, const float* d1, const float* d2, u8* dst,
-                                        Index row_bytes, bool blend_src_alpha);
-
 }  // namespace vc::pipeline::detail
