@@ -53,7 +53,7 @@ cmp -s "$T/t1.ppm" "$T/t2.ppm" || fail "--threads 1 and 2 differ"
 
 # --bench: one line on stderr, output still written.
 expect_exit 0 convert "$card" "$T/bench.png" --grey --bench 3
-expect_grep '^bench: convert median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ runs=3$' "$T/err"
+expect_grep '^bench: convert median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ first_ms=[0-9.]+ runs=3$' "$T/err"
 [ -f "$T/bench.png" ] || fail "--bench did not write the output"
 
 # Failures write nothing and leave an existing output alone.

@@ -29,7 +29,7 @@ done
   --ortho 2 --background 0.1,0.2,0.3 2> /dev/null || fail "wireframe/ortho"
 
 "$viscomp" render sphere -o "$work/b.png" --size 64x48 --bench 3 2> "$work/err" || fail "bench run"
-grep -qE '^bench: render median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ runs=3 triangles=[0-9]+$' "$work/err" \
+grep -qE '^bench: render median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ first_ms=[0-9.]+ runs=3 triangles=[0-9]+$' "$work/err" \
   || fail "bench line: $(cat "$work/err")"
 
 # A mesh file.

@@ -55,13 +55,16 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 // Sets the thread count from the options (call first in a runner).
 void apply_common_options(const CommonOptions& options);
 
-// Runs fn once, or with --bench N once to warm up and N times timed, printing
-//   bench: <name> median_ms=… min_ms=… max_ms=… runs=N[ <extra>]
-// on stderr. Returns the result of the last run.
+// Runs fn once, or with --bench N once more than N times, all timed, printing
+//   bench: <name> median_ms=… min_ms=… max_ms=… first_ms=… runs=N[ <extra>]
+// on stderr: the steady state (median, min, max of the N calls after the first) and the
+// first call apart, as a new user meets it (one-time set-up, the output's page faults).
+// Returns the result of the last run.
 template <class F>
 auto run_timed(const std::string& name, const CommonOptions& options, F&& fn,
                const std::string& extra = {}) -> decltype(fn());
-void report_bench(const std::string& name, std::vector<double> ms, const std::string& extra);
+void report_bench(const std::string& name, double first_ms, std::vector<double> ms,
+                  const std::string& extra);
 
 // Image input and output; "-" is stdin/stdout. Output is written atomically.
 AnyImage read_input(const std::string& path);
@@ -75,22 +78,27 @@ auto run_timed(const std::string& name, const CommonOptions& options, F&& fn,
                const std::string& extra) -> decltype(fn()) {
   if (options.bench <= 0) return fn();
   using Clock = std::chrono::steady_clock;
-  (void)fn();  // warm-up
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  auto t0 = Clock::now();
+  (void)fn();
+  const double first_ms = since(t0);
   std::vector<double> ms;
   for (int i = 0; i + 1 < options.bench; ++i) {
-    const auto t0 = Clock::now();
+    t0 = Clock::now();
     (void)fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    ms.push_back(since(t0));
   }
-  const auto t0 = Clock::now();
+  t0 = Clock::now();
   if constexpr (std::is_void_v<decltype(fn())>) {
     fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    report_bench(name, ms, extra);
+    ms.push_back(since(t0));
+    report_bench(name, first_ms, ms, extra);
   } else {
     auto result = fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    report_bench(name, ms, extra);
+    ms.push_back(since(t0));
+    report_bench(name, first_ms, ms, extra);
     return result;
   }
 }

@@ -3,10 +3,12 @@
 // move-only image (copy with clone()).
 //
 // Memory layout (both types): channel c of pixel (x, y) lives at
-//     reinterpret_cast<T*>(reinterpret_cast<std::byte*>(data) + y * stride_bytes) [x * channels + c]
+//     reinterpret_cast<T*>(reinterpret_cast<std::byte*>(data) + y * stride_bytes) [x * channels +
+//     c]
 // with 0 <= x < width, 0 <= y < height, 0 <= c < channels (1..4, RGB(A) order), origin at
 // the top-left. stride_bytes is signed: a vertical flip is a view with a negative stride.
 // An Image's rows are padded to a multiple of 64 bytes and its first row is 64-byte aligned.
+// Its memory comes from image_memory.hpp (large blocks are cached and reused).
 
 #include <cstddef>
 #include <cstring>
@@ -16,6 +18,7 @@
 #include <utility>
 
 #include "vc/core/error.hpp"
+#include "vc/core/image_memory.hpp"
 #include "vc/core/limits.hpp"
 #include "vc/core/pixel.hpp"
 
@@ -46,9 +49,7 @@ class ImageView {
       : ImageView(data, width, height, channels, width * channels * Index(sizeof(T))) {}
 
   // Every view converts to a read-only view.
-  operator ImageView<const element_type>() const
-    requires(!std::is_const_v<T>)
-  {
+  operator ImageView<const element_type>() const requires(!std::is_const_v<T>) {
     return {data_, width_, height_, channels_, stride_};
   }
 
@@ -146,8 +147,9 @@ class Image {
   operator ImageView<const T>() const { return view(); }
 
  private:
-  struct AlignedFree {
-    void operator()(std::byte* p) const { ::operator delete[](p, std::align_val_t{64}); }
+  struct PixelFree {
+    std::size_t bytes = 0;
+    void operator()(std::byte* p) const { detail::free_image_bytes(p, bytes); }
   };
 
   void allocate(Index width, Index height, int channels) {
@@ -156,8 +158,7 @@ class Image {
     height_ = height;
     channels_ = channels;
     stride_ = padded_stride(width, channels, sizeof(T));
-    if (bytes_)
-      storage_.reset(static_cast<std::byte*>(::operator new[](bytes_, std::align_val_t{64})));
+    if (bytes_) storage_ = Storage(detail::allocate_image_bytes(bytes_), PixelFree{bytes_});
   }
   void swap(Image& o) noexcept {
     std::swap(storage_, o.storage_);
@@ -168,7 +169,8 @@ class Image {
     std::swap(bytes_, o.bytes_);
   }
 
-  std::unique_ptr<std::byte[], AlignedFree> storage_;
+  using Storage = std::unique_ptr<std::byte[], PixelFree>;
+  Storage storage_;
   Index width_ = 0;
   Index height_ = 0;
   int channels_ = 1;
@@ -179,8 +181,8 @@ class Image {
 // Checks that two views have the same size and channel count; names `op` on failure.
 template <class A, class B>
 void check_same_shape(std::string_view op, const A& a, const B& b) {
-  check_arg(a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels(),
-            op, "dst", "must have the size and channel count of the source");
+  check_arg(a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels(), op,
+            "dst", "must have the size and channel count of the source");
 }
 
 }  // namespace vc
