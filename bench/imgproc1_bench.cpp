@@ -7,16 +7,28 @@
 // "copy" row of each size is the same bytes copied row by row, for comparison. Ours and
 // the peer are timed in alternation, call by call; rows of short calls take more pairs
 // (median_pair_ms).
+// The resize grid (rows "resize <interp> WxH", after the main table) takes a 1920×1080
+// source of each pixel type and channel count to sizes off the easy ratios (non-integer,
+// up and down, different x and y factors, odd sizes); besides the steady state it times the
+// first call: each side's returning form (a fresh output) called once in a fresh process of
+// this program (`--child`), as a new user meets it — thread pools, dispatch, scratch and
+// the output's page faults included. Medians of --first-runs processes per side.
 //   imgproc1_bench [--runs N] [--only SUBSTRING[,SUBSTRING...]] [--warm-ms MS]
-// (--filter: the same as --only; --warm-ms 0: one untimed call per timed call, as before)
+//                  [--first-runs N]
+// (--filter: the same as --only; --warm-ms 0: one untimed call per timed call, as before;
+// --first-runs 0: no first-call columns)
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -147,11 +159,182 @@ struct Case {
   double bytes = 0;  // bytes read + written by one call, for point ops
 };
 
+// ---- The resize grid.
+
+struct GridSource {
+  const char* name;
+  int depth;  // CV_8U, CV_16U or CV_32F
+  int ch;
+};
+constexpr GridSource kGridSources[] = {
+    {"1080p-rgb", CV_8U, 3},     {"1080p-grey", CV_8U, 1},   {"1080p-ga", CV_8U, 2},
+    {"1080p-rgba", CV_8U, 4},    {"1080p-rgb16", CV_16U, 3}, {"1080p-rgbf", CV_32F, 3},
+    {"1080p-grey16", CV_16U, 1}, {"1080p-greyf", CV_32F, 1}, {"1080p-rgbaf", CV_32F, 4}};
+
+struct GridRow {
+  Interpolation interp;
+  Index w, h;
+};
+// Off the easy grid: 2/3 and 0.711 (1366x768) down, 4/3 up, odd sizes (801x451), x down
+// with y up (1500x1300), an integer third (640x360) and an enlargement by 1.37 × 1.21.
+const GridRow kGridRgb[] = {
+    {Interpolation::Linear, 1280, 720},   {Interpolation::Linear, 1366, 768},
+    {Interpolation::Linear, 801, 451},    {Interpolation::Linear, 1500, 1300},
+    {Interpolation::Linear, 2560, 1440},  {Interpolation::Linear, 2630, 1307},
+    {Interpolation::Linear, 640, 360},    {Interpolation::Area, 1280, 720},
+    {Interpolation::Area, 1366, 768},     {Interpolation::Area, 801, 451},
+    {Interpolation::Area, 1500, 1000},    {Interpolation::Area, 640, 360},
+    {Interpolation::Area, 2560, 1440},    {Interpolation::Cubic, 1366, 768},
+    {Interpolation::Cubic, 801, 451},     {Interpolation::Cubic, 2560, 1440},
+    {Interpolation::Lanczos4, 1366, 768}, {Interpolation::Lanczos4, 2560, 1440},
+    {Interpolation::Nearest, 1366, 768},  {Interpolation::Nearest, 2560, 1440}};
+const GridRow kGridOther[] = {
+    {Interpolation::Linear, 1366, 768},   {Interpolation::Linear, 2560, 1440},
+    {Interpolation::Area, 1366, 768},     {Interpolation::Cubic, 1366, 768},
+    {Interpolation::Lanczos4, 1366, 768}, {Interpolation::Nearest, 1366, 768}};
+const GridRow kGridFew[] = {{Interpolation::Linear, 1366, 768},
+                            {Interpolation::Area, 1366, 768},
+                            {Interpolation::Cubic, 1366, 768}};
+
+std::span<const GridRow> grid_rows(const GridSource& s) {
+  if (s.depth == CV_8U && s.ch == 3) return kGridRgb;
+  if (s.depth == CV_8U || s.ch == 3) return kGridOther;
+  return kGridFew;
+}
+
+std::string grid_name(const GridRow& r) {
+  return "resize " + std::string(to_string(r.interp)) + " " + std::to_string(r.w) + "x" +
+         std::to_string(r.h);
+}
+
+// A 1920x1080 source of the grid (the picture of the main table, widened for u16 / f32).
+cv::Mat grid_picture(const GridSource& s) {
+  Image<u8> p = picture(1920, 1080, s.ch);
+  cv::Mat m = as_mat(p.view()).clone(), out;
+  if (s.depth == CV_8U) return m;
+  m.convertTo(out, s.depth, s.depth == CV_16U ? 257.0 : 1.0 / 255.0);
+  return out;
+}
+
+// ours(src, dst) into a view, or the returning form.
+template <class T>
+ImageView<T> as_view(cv::Mat& m) {
+  return {m.ptr<T>(), Index(m.cols), Index(m.rows), m.channels(), Index(m.step)};
+}
+
+int cv_flag(Interpolation i) {
+  switch (i) {
+    case Interpolation::Nearest:
+      return cv::INTER_NEAREST;
+    case Interpolation::Cubic:
+      return cv::INTER_CUBIC;
+    case Interpolation::Lanczos4:
+      return cv::INTER_LANCZOS4;
+    case Interpolation::Area:
+      return cv::INTER_AREA;
+    default:
+      return cv::INTER_LINEAR;
+  }
+}
+
+// One call of a side: into `dst` (steady state), or the returning form when dst is null.
+void grid_call(bool ours, const GridSource& gs, const GridRow& r, cv::Mat& src, cv::Mat* dst) {
+  const cv::Size size(int(r.w), int(r.h));
+  if (!ours) {
+    if (dst) return cv::resize(src, *dst, size, 0, 0, cv_flag(r.interp));
+    cv::Mat fresh;
+    cv::resize(src, fresh, size, 0, 0, cv_flag(r.interp));
+    return;
+  }
+  auto run = [&](auto tag) {
+    using T = decltype(tag);
+    const ImageView<const T> s = as_view<T>(src);
+    if (dst) return resize<T>(s, as_view<T>(*dst), r.interp);
+    (void)resize<T>(s, Size2{r.w, r.h}, r.interp);
+  };
+  if (gs.depth == CV_8U) return run(u8{});
+  if (gs.depth == CV_16U) return run(u16{});
+  run(f32{});
+}
+
+// A child process: the first call of one side, printed in ms.
+int grid_child(const char* source, const char* row, int threads, bool ours) {
+  for (const auto& gs : kGridSources) {
+    if (std::string(gs.name) != source) continue;
+    for (const auto& r : grid_rows(gs)) {
+      if (grid_name(r) != row) continue;
+      cv::Mat src = grid_picture(gs);
+      set_threads(threads);
+      cv::setNumThreads(threads);
+      const auto t0 = Clock::now();
+      grid_call(ours, gs, r, src, nullptr);
+      std::printf("%.4f\n", std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      return 0;
+    }
+  }
+  return 1;
+}
+
+// Median first-call time of a side over `runs` fresh processes of this program.
+double first_call_ms(const std::string& self, const GridSource& gs, const GridRow& r, int threads,
+                     bool ours, int runs) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const std::string cmd = "'" + self + "' --child " + gs.name + " '" + grid_name(r) + "' " +
+                            std::to_string(threads) + (ours ? " ours" : " cv");
+    FILE* p = popen(cmd.c_str(), "r");
+    double v = -1;
+    if (p) {
+      if (std::fscanf(p, "%lf", &v) != 1) v = -1;
+      pclose(p);
+    }
+    if (v >= 0) ms.push_back(v);
+  }
+  if (ms.empty()) return -1;
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+void resize_grid(const std::string& filter, const std::string& self, int first_runs) {
+  std::printf("\nresize grid, 1920x1080 sources; first call: median of %d fresh processes a side\n",
+              first_runs);
+  std::printf("%-34s %-11s %3s %10s %10s %7s %10s %10s %7s\n", "op", "image", "thr", "ours_ms",
+              "cv_ms", "ratio", "1st_ours", "1st_cv", "ratio");
+  for (const auto& gs : kGridSources) {
+    cv::Mat src;
+    for (const auto& r : grid_rows(gs)) {
+      const std::string name = grid_name(r);
+      if (!matches(filter, name + " " + gs.name)) continue;
+      if (src.empty()) src = grid_picture(gs);
+      cv::Mat ours_dst(int(r.h), int(r.w), src.type()), cv_dst;
+      for (int t : {1, 2}) {
+        set_threads(t);
+        cv::setNumThreads(t);
+        const auto [ours, theirs] = median_pair_ms([&] { grid_call(true, gs, r, src, &ours_dst); },
+                                                   [&] { grid_call(false, gs, r, src, &cv_dst); });
+        std::printf("%-34s %-11s %3d %10.3f %10.3f %7.2f", name.c_str(), gs.name, t, ours, theirs,
+                    ours / theirs);
+        if (first_runs > 0) {
+          const double a = first_call_ms(self, gs, r, t, true, first_runs);
+          const double b = first_call_ms(self, gs, r, t, false, first_runs);
+          std::printf(" %10.3f %10.3f %7.2f", a, b, a / b);
+        }
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 6 && std::string(argv[1]) == "--child")
+    return grid_child(argv[2], argv[3], std::atoi(argv[4]), std::string(argv[5]) == "ours");
   std::string filter;
+  int first_runs = 5;
   for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--first-runs") first_runs = std::max(0, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--runs") g_runs = std::max(1, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--filter" || std::string(argv[i]) == "--only")
       filter = argv[i + 1];
@@ -356,5 +539,8 @@ int main(int argc, char** argv) {
       }
     }
   }
+  char self[4096] = {};
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  resize_grid(filter, n > 0 ? std::string(self, std::size_t(n)) : std::string(argv[0]), first_runs);
   return 0;
 }

@@ -181,10 +181,10 @@ TEST(HistogramLanes, U8EqualsReferenceForEveryChannelCountAndBinning) {
   });
 }
 
-TEST(ResizeSimd, OneChannelGathersAndVerticalPassesEqualOpenCvOnEveryTarget) {
-  // The u8 one-channel horizontal pass gathers 4 source bytes per output inside the row and
-  // falls back to the scalar pass near the ends; the vertical passes are SIMD with scalar
-  // tails. Odd sizes up and down, on every target, against cv::resize (bit-exact for u8).
+TEST(ResizeSimd, OneChannelBlocksAndVerticalPassesEqualOpenCvOnEveryTarget) {
+  // The u8 one-channel horizontal pass by shuffled blocks inside the row, the scalar pass
+  // near the ends; the vertical passes are SIMD with scalar tails. Odd sizes up and down, on every
+  // target, against cv::resize (bit-exact for u8).
   auto img = random_image<u8>(203, 61, 1, 91);
   const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {406, 122}, {150, 61}};
   for_each_target([&] {
@@ -201,12 +201,16 @@ TEST(ResizeSimd, OneChannelGathersAndVerticalPassesEqualOpenCvOnEveryTarget) {
 }
 
 TEST(ResizeSimd, SeparablePassesEqualReferenceForEveryChannelCount) {
-  // The u8 horizontal pass gathers (2 or 4 taps, 1–4 channels) inside the row with scalar
-  // ends; the 2-tap vertical pass runs on int16 sums in SIMD; cubic's vertical pass in
-  // float lanes. All held to detail::resize_reference (the passes as their definitions, one
-  // thread) bit for bit: up and down, odd sizes, strided sub-views, every target, 1 and 2
-  // threads; u16 and f32 (float passes) as well.
-  const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {150, 61}, {1, 3}};
+  // The u8 horizontal pass by shuffled blocks (2, 4 or 8 taps, 1–4 channels) inside the row
+  // with scalar ends, and element by element where a shrink spreads a block's taps too far;
+  // the vertical passes in SIMD (int16 sums for 2 taps, float lanes for cubic, int32 for
+  // Lanczos, float for u16/f32); nearest by whole-pixel copies; area by column sums (integer
+  // factors) and by fractional weights in float. All held to detail::resize_reference (the
+  // passes as their definitions, one thread) bit for bit: up and down, odd sizes, shrinks
+  // past 4, integer area factors (7 × 1, 29 × 61), x up with y down, strided sub-views,
+  // every target, 1 and 2 threads; u16 and f32 as well.
+  const Size2 sizes[] = {{301, 90}, {97, 33}, {5, 7}, {150, 61}, {1, 3},
+                         {45, 13},  {29, 61}, {7, 1}, {406, 20}};
   auto check = [&](auto src, Interpolation interp, Size2 sz) {
     using T = std::remove_const_t<typename decltype(src)::value_type>;
     Image<T> a(sz.width, sz.height, src.channels()), b(sz.width, sz.height, src.channels());
@@ -222,8 +226,8 @@ TEST(ResizeSimd, SeparablePassesEqualReferenceForEveryChannelCount) {
     auto img32 = random_image<f32>(205, 63, ch, unsigned(99 + ch));
     for_each_target([&] {
       for_each_thread_count([&] {
-        for (auto interp : {Interpolation::Linear, Interpolation::Cubic, Interpolation::Lanczos4,
-                            Interpolation::Area})
+        for (auto interp : {Interpolation::Nearest, Interpolation::Linear, Interpolation::Cubic,
+                            Interpolation::Lanczos4, Interpolation::Area})
           for (auto sz : sizes) {
             check(img.cview().sub({1, 1, 203, 61}), interp, sz);
             check(img16.cview().sub({1, 1, 203, 61}), interp, sz);
