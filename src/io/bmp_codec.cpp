@@ -10,6 +10,7 @@
 
 #include "bmp_codec.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <string>
 
@@ -58,15 +59,10 @@ struct Header {
   int channels = 3;
 };
 
-Header read_header(ByteReader& r) {
+// The info header (and masks and palette) that starts a DIB: after the 14-byte file header
+// of a .bmp, or at the start of an ICO/CUR entry.
+void read_info_header(ByteReader& r, Header& h) {
   const Source& src = r.source();
-  Header h;
-  const auto magic = r.take(2, "BMP file header");
-  if (char(magic[0]) != 'B' || char(magic[1]) != 'M')
-    bad_format(src, "not a BMP file (magic must be BM)");
-  r.u32le("BMP file header");  // file size: often wrong in the wild, not trusted
-  r.u32le("BMP file header");  // reserved
-  h.data_offset = r.u32le("BMP file header");
   h.header_size = r.u32le("BMP info header");
   std::int64_t w = 0, hh = 0;
   int planes = 0;
@@ -162,40 +158,38 @@ Header read_header(ByteReader& r) {
       bad_format(src,
                  "BMP bits per pixel " + std::to_string(h.bpp) + " is not 1, 4, 8, 16, 24 or 32");
   }
+}
+
+Header read_header(ByteReader& r) {
+  const Source& src = r.source();
+  Header h;
+  const auto magic = r.take(2, "BMP file header");
+  if (char(magic[0]) != 'B' || char(magic[1]) != 'M')
+    bad_format(src, "not a BMP file (magic must be BM)");
+  r.u32le("BMP file header");  // file size: often wrong in the wild, not trusted
+  r.u32le("BMP file header");  // reserved
+  h.data_offset = r.u32le("BMP file header");
+  read_info_header(r, h);
   return h;
 }
 
-}  // namespace
-
-bool is_bmp(std::span<const std::byte> head) {
-  return head.size() >= 2 && char(head[0]) == 'B' && char(head[1]) == 'M';
+// Bytes per row of the colour data (rows are padded to 4 bytes).
+std::uint64_t row_stride(const Header& h) {
+  return (std::uint64_t(h.width) * std::uint64_t(h.bpp) + 31) / 32 * 4;
 }
 
-ImageInfo bmp_info(std::span<const std::byte> data, const Source& src) {
-  ByteReader r(data, src);
-  const Header h = read_header(r);
-  return {ImageFormat::Bmp, h.width, h.height, h.channels, h.bpp <= 8 ? h.bpp : 8};
-}
-
-AnyImage decode_bmp(std::span<const std::byte> data, const Source& src) {
-  ByteReader r(data, src);
-  const Header h = read_header(r);
-  check_image_size(src, h.width, h.height, h.channels, 1);
-  // Rows are padded to 4 bytes. Check that every row is there before allocating.
-  const std::uint64_t stride = (std::uint64_t(h.width) * std::uint64_t(h.bpp) + 31) / 32 * 4;
-  if (h.data_offset > data.size() || stride * std::uint64_t(h.height) > data.size() - h.data_offset)
-    bad_format(src, "truncated BMP pixel data");
-
+// Decodes the colour rows that start at `pixels` (the caller checked they are all there)
+// into img (h.channels channels).
+void decode_rows(const Header& h, const std::uint8_t* pixels, Image<u8>& img, const Source& src) {
+  const std::uint64_t stride = row_stride(h);
   Field fields[4];
   if (h.bpp >= 16)
     for (int i = 0; i < 4; ++i) fields[i] = make_field(h.masks[i], src);
   const std::size_t n_colours = h.palette.size() / 3;
-
-  Image<u8> img(h.width, h.height, h.channels);
+  const int ch = img.channels();
   for (Index y = 0; y < h.height; ++y) {
     const Index file_row = h.top_down ? y : h.height - 1 - y;
-    const auto* row = reinterpret_cast<const std::uint8_t*>(data.data()) + h.data_offset +
-                      std::size_t(file_row) * stride;
+    const auto* row = pixels + std::size_t(file_row) * stride;
     u8* out = img.row(y);
     if (h.bpp <= 8) {
       const int per_byte = 8 / h.bpp;
@@ -207,10 +201,10 @@ AnyImage decode_bmp(std::span<const std::byte> data, const Source& src) {
           bad_format(src, "BMP palette index " + std::to_string(index) +
                               " out of range (palette has " + std::to_string(n_colours) +
                               " colours)");
-        if (h.channels == 1) {
+        if (ch == 1) {
           out[x] = h.palette[3 * index];
         } else {
-          for (int c = 0; c < 3; ++c) out[3 * x + c] = h.palette[3 * index + std::size_t(c)];
+          for (int c = 0; c < 3; ++c) out[ch * x + c] = h.palette[3 * index + std::size_t(c)];
         }
       }
     } else {
@@ -218,11 +212,116 @@ AnyImage decode_bmp(std::span<const std::byte> data, const Source& src) {
       for (Index x = 0; x < h.width; ++x) {
         std::uint32_t px = 0;
         for (int b = 0; b < bytes; ++b) px |= std::uint32_t(row[x * bytes + b]) << (8 * b);
-        for (int c = 0; c < h.channels; ++c) out[h.channels * x + c] = fields[c].get(px);
+        for (int c = 0; c < std::min(ch, h.channels); ++c) out[ch * x + c] = fields[c].get(px);
       }
     }
   }
+}
+
+}  // namespace
+
+bool is_bmp(std::span<const std::byte> head) {
+  return head.size() >= 2 && char(head[0]) == 'B' && char(head[1]) == 'M';
+}
+
+ImageInfo bmp_info(std::span<const std::byte> data, const Source& src) {
+  ByteReader r(data, src);
+  const Header h = read_header(r);
+  return make_info(ImageFormat::Bmp, h.width, h.height, h.channels, h.bpp <= 8 ? h.bpp : 8);
+}
+
+AnyImage decode_bmp(std::span<const std::byte> data, const Source& src) {
+  ByteReader r(data, src);
+  const Header h = read_header(r);
+  check_image_size(src, h.width, h.height, h.channels, 1);
+  // Check that every row is there before allocating.
+  const std::uint64_t stride = row_stride(h);
+  if (h.data_offset > data.size() || stride * std::uint64_t(h.height) > data.size() - h.data_offset)
+    bad_format(src, "truncated BMP pixel data");
+  Image<u8> img(h.width, h.height, h.channels);
+  decode_rows(h, reinterpret_cast<const std::uint8_t*>(data.data()) + h.data_offset, img, src);
   return AnyImage(std::move(img));
+}
+
+Image<u8> decode_ico_dib(std::span<const std::byte> dib, ImageBudget& budget) {
+  const Source& src = budget.source();
+  ByteReader r(dib, src);
+  Header h;
+  read_info_header(r, h);
+  // The height counts the colour rows and the AND mask rows together.
+  if (h.height % 2 != 0) bad_format(src, "ICO entry height is not even (colour + mask rows)");
+  h.height /= 2;
+  if (h.height == 0) bad_format(src, "ICO entry is empty");
+  if (h.top_down) bad_format(src, "ICO entry rows cannot be top-down");
+  budget.take(h.width, h.height, 4, 1);
+  const std::uint64_t stride = row_stride(h);
+  const std::uint64_t mask_stride = (std::uint64_t(h.width) + 31) / 32 * 4;
+  const std::size_t start = r.pos();
+  const std::uint64_t colour_bytes = stride * std::uint64_t(h.height);
+  // Some writers leave out the AND mask of a 32-bit entry, whose alpha says it all.
+  const bool has_mask = dib.size() - start >= colour_bytes + mask_stride * std::uint64_t(h.height);
+  if (dib.size() - start < colour_bytes || (!has_mask && h.bpp != 32))
+    bad_format(src, "truncated ICO entry pixel data");
+  Header colour = h;
+  colour.channels = 3;
+  Image<u8> img(h.width, h.height, 4);
+  const auto* pixels = reinterpret_cast<const std::uint8_t*>(dib.data()) + start;
+  if (h.bpp <= 8 && h.channels == 1) colour.channels = 1;
+  // Colour rows: palette entries or BGR(A); 32-bit entries carry alpha in the fourth byte.
+  if (h.bpp == 32) colour.masks[3] = 0xff000000u, colour.channels = 4;
+  if (colour.channels == 1) {
+    Image<u8> grey(h.width, h.height, 1);
+    decode_rows(colour, pixels, grey, src);
+    for (Index y = 0; y < h.height; ++y)
+      for (Index x = 0; x < h.width; ++x)
+        for (int c = 0; c < 3; ++c) img.at(x, y, c) = grey.at(x, y);
+  } else {
+    decode_rows(colour, pixels, img, src);
+  }
+  bool alpha_used = false;
+  if (h.bpp == 32)
+    for (Index y = 0; y < h.height && !alpha_used; ++y)
+      for (Index x = 0; x < h.width; ++x) alpha_used |= img.at(x, y, 3) != 0;
+  if (!alpha_used) {
+    // The AND mask: 1 is transparent (a 32-bit entry whose alpha is all zero uses it too).
+    const auto* mask = pixels + colour_bytes;
+    for (Index y = 0; y < h.height; ++y) {
+      const auto* row = mask + std::size_t(h.height - 1 - y) * mask_stride;
+      for (Index x = 0; x < h.width; ++x)
+        img.at(x, y, 3) = has_mask && ((row[x / 8] >> (7 - x % 8)) & 1) ? 0 : 255;
+    }
+  }
+  return img;
+}
+
+std::vector<std::byte> encode_ico_dib(const Image<u8>& rgba) {
+  const Index w = rgba.width(), h = rgba.height();
+  const std::uint64_t mask_stride = (std::uint64_t(w) + 31) / 32 * 4;
+  std::vector<std::byte> out;
+  put_u32le(out, 40);
+  put_u32le(out, std::uint32_t(w));
+  put_u32le(out, std::uint32_t(2 * h));
+  put_u16le(out, 1);
+  put_u16le(out, 32);
+  put_u32le(out, kBiRgb);
+  put_u32le(out, std::uint32_t((std::uint64_t(w) * 4 + mask_stride) * std::uint64_t(h)));
+  for (int i = 0; i < 4; ++i) put_u32le(out, 0);
+  for (Index y = h - 1; y >= 0; --y)
+    for (Index x = 0; x < w; ++x) {
+      const u8* p = rgba.row(y) + 4 * x;
+      out.push_back(std::byte(p[2]));
+      out.push_back(std::byte(p[1]));
+      out.push_back(std::byte(p[0]));
+      out.push_back(std::byte(p[3]));
+    }
+  // The AND mask, for viewers that ignore alpha: transparent where alpha is 0.
+  for (Index y = h - 1; y >= 0; --y) {
+    std::vector<std::byte> row(std::size_t(mask_stride), std::byte(0));
+    for (Index x = 0; x < w; ++x)
+      if (rgba.at(x, y, 3) == 0) row[std::size_t(x / 8)] |= std::byte(0x80 >> (x % 8));
+    out.insert(out.end(), row.begin(), row.end());
+  }
+  return out;
 }
 
 std::vector<std::byte> encode_bmp(const AnyImage& image, const WriteOptions&, const Target& dst) {

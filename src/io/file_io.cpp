@@ -94,17 +94,20 @@ std::vector<std::byte> read_file(const std::string& path, std::size_t limit_byte
 void write_file_atomic(const std::string& path, std::span<const std::byte> bytes) {
   if (path == "-") {
     std::fflush(stdout);  // keep the order of anything already printed through stdio
-    if (const int err = write_all(STDOUT_FILENO, bytes)) io_error("write_file", path, "cannot write", err);
+    if (const int err = write_all(STDOUT_FILENO, bytes))
+      io_error("write_file", path, "cannot write", err);
     return;
   }
-  if (path.empty()) throw Error(ErrorCode::InvalidArgument, "write_file", "argument 'path'", "is empty");
+  if (path.empty())
+    throw Error(ErrorCode::InvalidArgument, "write_file", "argument 'path'", "is empty");
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   std::string tmp = (slash == std::string::npos ? std::string() : dir) + "." + base + ".tmpXXXXXX";
 
   const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) io_error("write_file", path, "cannot create a temporary file in '" + dir + "'", errno);
+  if (fd < 0)
+    io_error("write_file", path, "cannot create a temporary file in '" + dir + "'", errno);
   // mkstemp makes the file 0600; give it the mode a plain open() would (0666 & ~umask), or
   // the mode of the file it replaces.
   struct stat st {};

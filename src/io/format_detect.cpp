@@ -4,31 +4,54 @@
 #include <cctype>
 #include <string>
 
-#include "bmp_codec.hpp"
-#include "jpeg_codec.hpp"
-#include "png_codec.hpp"
-#include "pnm_codec.hpp"
+#include "codec_table.hpp"
 #include "vc/io/image_io.hpp"
 
 namespace vc::io {
 
 std::string_view to_string(ImageFormat f) {
   switch (f) {
-    case ImageFormat::Png: return "png";
-    case ImageFormat::Jpeg: return "jpeg";
-    case ImageFormat::Pnm: return "pnm";
-    case ImageFormat::Bmp: return "bmp";
+    case ImageFormat::Png:
+      return "png";
+    case ImageFormat::Jpeg:
+      return "jpeg";
+    case ImageFormat::Pnm:
+      return "pnm";
+    case ImageFormat::Bmp:
+      return "bmp";
+    case ImageFormat::Tiff:
+      return "tiff";
+    case ImageFormat::Gif:
+      return "gif";
+    case ImageFormat::Webp:
+      return "webp";
+    case ImageFormat::Exr:
+      return "exr";
+    case ImageFormat::Ico:
+      return "ico";
   }
   return "unknown";
 }
 
-std::optional<ImageFormat> parse_image_format(std::string_view name) {
-  std::string n(name);
+namespace {
+std::string lower(std::string_view s) {
+  std::string n(s);
   std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+  return n;
+}
+}  // namespace
+
+std::optional<ImageFormat> parse_image_format(std::string_view name) {
+  const std::string n = lower(name);
   if (n == "png") return ImageFormat::Png;
   if (n == "jpg" || n == "jpeg" || n == "jpe" || n == "jfif") return ImageFormat::Jpeg;
   if (n == "pnm" || n == "pbm" || n == "pgm" || n == "ppm") return ImageFormat::Pnm;
   if (n == "bmp" || n == "dib") return ImageFormat::Bmp;
+  if (n == "tif" || n == "tiff") return ImageFormat::Tiff;
+  if (n == "gif") return ImageFormat::Gif;
+  if (n == "webp") return ImageFormat::Webp;
+  if (n == "exr") return ImageFormat::Exr;
+  if (n == "ico" || n == "cur") return ImageFormat::Ico;
   return std::nullopt;
 }
 
@@ -41,10 +64,52 @@ std::optional<ImageFormat> format_from_extension(std::string_view path) {
 }
 
 std::optional<ImageFormat> detect_format(std::span<const std::byte> head) {
-  if (detail::is_png(head)) return ImageFormat::Png;
-  if (detail::is_jpeg(head)) return ImageFormat::Jpeg;
-  if (detail::is_pnm(head)) return ImageFormat::Pnm;
-  if (detail::is_bmp(head)) return ImageFormat::Bmp;
+  for (const detail::Codec& c : detail::codecs())
+    if (c.detect(head)) return c.format;
+  return std::nullopt;
+}
+
+bool holds_several_images(ImageFormat f) {
+  return detail::codec_for(f).several;
+}
+
+std::string_view to_string(Compression c) {
+  switch (c) {
+    case Compression::Default:
+      return "default";
+    case Compression::None:
+      return "none";
+    case Compression::Lzw:
+      return "lzw";
+    case Compression::Deflate:
+      return "deflate";
+    case Compression::PackBits:
+      return "packbits";
+    case Compression::Jpeg:
+      return "jpeg";
+    case Compression::Rle:
+      return "rle";
+    case Compression::Zips:
+      return "zips";
+    case Compression::Zip:
+      return "zip";
+    case Compression::Piz:
+      return "piz";
+    case Compression::Pxr24:
+      return "pxr24";
+    case Compression::B44:
+      return "b44";
+  }
+  return "unknown";
+}
+
+std::optional<Compression> parse_compression(std::string_view name) {
+  const std::string n = lower(name);
+  for (Compression c :
+       {Compression::Default, Compression::None, Compression::Lzw, Compression::Deflate,
+        Compression::PackBits, Compression::Jpeg, Compression::Rle, Compression::Zips,
+        Compression::Zip, Compression::Piz, Compression::Pxr24, Compression::B44})
+    if (n == to_string(c)) return c;
   return std::nullopt;
 }
 

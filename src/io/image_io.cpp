@@ -1,52 +1,38 @@
-// The public read/write entry points: find the codec, then hand the bytes to it.
+// The public read/write entry points: find the codec, hand it the bytes, and turn the result
+// upright by its EXIF orientation when asked.
 
 #include "vc/io/image_io.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "bmp_codec.hpp"
 #include "codec_common.hpp"
-#include "jpeg_codec.hpp"
-#include "png_codec.hpp"
-#include "pnm_codec.hpp"
+#include "codec_table.hpp"
+#include "exif_block.hpp"
+#include "orientation.hpp"
 
 namespace vc::io {
 namespace {
 
-ImageFormat detect_or_throw(std::span<const std::byte> data, const detail::Source& src) {
+const detail::Codec& detect_or_throw(std::span<const std::byte> data, const detail::Source& src) {
   if (data.empty()) detail::bad_format(src, "the file is empty");
-  if (auto f = detect_format(data)) return *f;
-  detail::fail(ErrorCode::BadFormat, src, "not a PNG, JPEG, PNM or BMP file (unknown magic bytes)");
+  if (auto f = detect_format(data)) return detail::codec_for(*f);
+  detail::fail(ErrorCode::BadFormat, src,
+               "not a PNG, JPEG, PNM, BMP, TIFF, GIF, WebP, EXR or ICO file (unknown magic bytes)");
 }
 
-AnyImage decode_as(ImageFormat f, std::span<const std::byte> data, const detail::Source& src) {
-  switch (f) {
-    case ImageFormat::Png:
-      return detail::decode_png(data, src);
-    case ImageFormat::Jpeg:
-      return detail::decode_jpeg(data, src);
-    case ImageFormat::Pnm:
-      return detail::decode_pnm(data, src);
-    case ImageFormat::Bmp:
-      return detail::decode_bmp(data, src);
-  }
-  detail::bad_format(src, "unknown format");
+detail::Source source(std::string_view op, std::string_view name, const ReadOptions& o) {
+  return {op, name, o.limit_bytes, o.apply_orientation};
 }
 
-std::vector<std::byte> encode_as(const AnyImage& image, ImageFormat f, const WriteOptions& o,
-                                 const detail::Target& dst) {
-  switch (f) {
-    case ImageFormat::Png:
-      return detail::encode_png(image, o, dst);
-    case ImageFormat::Jpeg:
-      return detail::encode_jpeg(image, o, dst);
-    case ImageFormat::Pnm:
-      return detail::encode_pnm(image, o, dst);
-    case ImageFormat::Bmp:
-      return detail::encode_bmp(image, o, dst);
+std::vector<AnyImage> decode_with(const detail::Codec& c, std::span<const std::byte> data,
+                                  const detail::Source& src, bool all) {
+  std::vector<AnyImage> images = c.decode(data, src, all);
+  if (src.orient && c.has_exif) {
+    const int o = detail::exif_orientation(detail::find_exif_block(data, c.format));
+    for (AnyImage& img : images) img = detail::orient_upright(std::move(img), o);
   }
-  detail::fail(ErrorCode::InvalidArgument, dst, "unknown format");
+  return images;
 }
 
 // A file read with a bound: the limit for pixels plus room for headers and compression
@@ -68,62 +54,80 @@ std::string_view display_name(const std::string& path) {
   return path == "-" ? std::string_view("<stdin>") : std::string_view(path);
 }
 
+// The format and options a path asks for: the extension chooses the format unless
+// options.format does; ".pbm" asks for a bitmap and ".cur" for a cursor.
+std::pair<ImageFormat, WriteOptions> target_of(const std::string& path, const WriteOptions& options,
+                                               const detail::Target& dst) {
+  std::optional<ImageFormat> f = options.format;
+  WriteOptions o = options;
+  if (!f) f = format_from_extension(path);
+  if (!options.format && f == ImageFormat::Pnm && ends_with_ci(path, ".pbm")) o.pnm_bitmap = true;
+  if (!options.format && f == ImageFormat::Ico && ends_with_ci(path, ".cur")) o.cursor = true;
+  if (!f)
+    detail::fail(ErrorCode::InvalidArgument, dst,
+                 "unknown image format: use a .png, .jpg, .pnm/.pgm/.ppm/.pbm, .bmp, .tif, .gif, "
+                 ".webp, .exr or .ico/.cur extension");
+  return {*f, o};
+}
+
 }  // namespace
 
 AnyImage decode_image(std::span<const std::byte> data, std::string_view name,
                       const ReadOptions& options) {
-  const detail::Source src{"decode_image", name, options.limit_bytes};
-  return decode_as(detect_or_throw(data, src), data, src);
+  const auto src = source("decode_image", name, options);
+  return std::move(decode_with(detect_or_throw(data, src), data, src, false).front());
+}
+
+std::vector<AnyImage> decode_images(std::span<const std::byte> data, std::string_view name,
+                                    const ReadOptions& options) {
+  const auto src = source("decode_images", name, options);
+  return decode_with(detect_or_throw(data, src), data, src, true);
 }
 
 ImageInfo decode_info(std::span<const std::byte> data, std::string_view name) {
   const detail::Source src{"decode_info", name, kDefaultImageLimitBytes};
-  switch (detect_or_throw(data, src)) {
-    case ImageFormat::Png:
-      return detail::png_info(data, src);
-    case ImageFormat::Jpeg:
-      return detail::jpeg_info(data, src);
-    case ImageFormat::Pnm:
-      return detail::pnm_info(data, src);
-    case ImageFormat::Bmp:
-      return detail::bmp_info(data, src);
-  }
-  detail::bad_format(src, "unknown format");
+  const detail::Codec& c = detect_or_throw(data, src);
+  ImageInfo info = c.info(data, src);
+  if (c.has_exif)
+    info.orientation = detail::exif_orientation(detail::find_exif_block(data, c.format));
+  return info;
 }
 
 AnyImage read_image(const std::string& path, const ReadOptions& options) {
   const auto data = read_file(path, file_limit(options));
-  const detail::Source src{"read_image", display_name(path), options.limit_bytes};
-  return decode_as(detect_or_throw(data, src), data, src);
+  const auto src = source("read_image", display_name(path), options);
+  return std::move(decode_with(detect_or_throw(data, src), data, src, false).front());
 }
 
 std::vector<AnyImage> read_images(const std::string& path, const ReadOptions& options) {
   const auto data = read_file(path, file_limit(options));
-  const detail::Source src{"read_images", display_name(path), options.limit_bytes};
-  const ImageFormat f = detect_or_throw(data, src);
-  if (f == ImageFormat::Pnm) return detail::decode_pnm_all(data, src);
-  std::vector<AnyImage> out;
-  out.push_back(decode_as(f, data, src));
-  return out;
+  const auto src = source("read_images", display_name(path), options);
+  return decode_with(detect_or_throw(data, src), data, src, true);
 }
 
 std::vector<std::byte> encode_image(const AnyImage& image, ImageFormat format,
                                     const WriteOptions& options) {
-  return encode_as(image, format, options, detail::Target{"encode_image", {}});
+  return detail::codec_for(format).encode({&image, 1}, options, detail::Target{"encode_image", {}});
+}
+
+std::vector<std::byte> encode_images(std::span<const AnyImage> images, ImageFormat format,
+                                     const WriteOptions& options) {
+  return detail::codec_for(format).encode(images, options, detail::Target{"encode_images", {}});
 }
 
 void write_image(const std::string& path, const AnyImage& image, const WriteOptions& options) {
   const detail::Target dst{"write_image", path == "-" ? std::string_view("<stdout>") : path};
-  std::optional<ImageFormat> f = options.format;
-  WriteOptions o = options;
-  if (!f) f = format_from_extension(path);
-  if (!options.format && f == ImageFormat::Pnm && ends_with_ci(path, ".pbm"))
-    o.pnm_bitmap = true;  // the extension asks for a bitmap
-  if (!f)
-    detail::fail(ErrorCode::InvalidArgument, dst,
-                 "unknown image format: use a .png, .jpg, .pnm/.pgm/.ppm/.pbm or .bmp extension");
+  const auto [f, o] = target_of(path, options, dst);
   // Encode completely before touching the file system: a failed encode writes nothing.
-  const auto bytes = encode_as(image, *f, o, dst);
+  const auto bytes = detail::codec_for(f).encode({&image, 1}, o, dst);
+  write_file_atomic(path, bytes);
+}
+
+void write_images(const std::string& path, std::span<const AnyImage> images,
+                  const WriteOptions& options) {
+  const detail::Target dst{"write_images", path == "-" ? std::string_view("<stdout>") : path};
+  const auto [f, o] = target_of(path, options, dst);
+  const auto bytes = detail::codec_for(f).encode(images, o, dst);
   write_file_atomic(path, bytes);
 }
 

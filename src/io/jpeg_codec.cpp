@@ -183,8 +183,8 @@ bool is_jpeg(std::span<const std::byte> head) {
 ImageInfo jpeg_info(std::span<const std::byte> data, const Source& src) {
   Decoder d;
   const int channels = open(d, data, src);
-  return {ImageFormat::Jpeg, Index(d.cinfo.image_width), Index(d.cinfo.image_height), channels,
-          d.cinfo.data_precision};
+  return make_info(ImageFormat::Jpeg, Index(d.cinfo.image_width), Index(d.cinfo.image_height),
+                   channels, d.cinfo.data_precision);
 }
 
 AnyImage decode_jpeg(std::span<const std::byte> data, const Source& src) {

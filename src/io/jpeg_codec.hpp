@@ -13,6 +13,6 @@ bool is_jpeg(std::span<const std::byte> head);
 ImageInfo jpeg_info(std::span<const std::byte> data, const Source& src);
 AnyImage decode_jpeg(std::span<const std::byte> data, const Source& src);
 std::vector<std::byte> encode_jpeg(const AnyImage& image, const WriteOptions& options,
-                                  const Target& dst);
+                                   const Target& dst);
 
 }  // namespace vc::io::detail

@@ -187,7 +187,7 @@ ImageInfo png_info(std::span<const std::byte> data, const Source& src) {
   spng_ihdr h{};
   Ctx ctx = open_decoder(data, src, h);
   const Layout l = choose_layout(ctx.get(), h);
-  return {ImageFormat::Png, Index(h.width), Index(h.height), l.channels, int(h.bit_depth)};
+  return make_info(ImageFormat::Png, Index(h.width), Index(h.height), l.channels, int(h.bit_depth));
 }
 
 AnyImage decode_png(std::span<const std::byte> data, const Source& src) {

@@ -167,7 +167,7 @@ ImageInfo pnm_info(std::span<const std::byte> data, const Source& src) {
   const Header h = read_header(r);
   int bits = 1;
   while ((std::uint32_t(1) << bits) - 1 < h.maxval) ++bits;
-  return {ImageFormat::Pnm, h.width, h.height, h.channels, h.bitmap() ? 1 : bits};
+  return make_info(ImageFormat::Pnm, h.width, h.height, h.channels, h.bitmap() ? 1 : bits);
 }
 
 AnyImage decode_pnm(std::span<const std::byte> data, const Source& src) {

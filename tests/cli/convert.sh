@@ -66,7 +66,7 @@ expect_one_error_line
 [ -e "$T/new.png" ] && fail "failed convert created its output"
 expect_exit 2 convert "$card" "$T/new.xyz"
 [ -e "$T/new.xyz" ] && fail "bad usage created the output"
-expect_exit 2 convert "$card" "$T/new.png" --format tiff
+expect_exit 2 convert "$card" "$T/new.png" --format jp2
 [ -e "$T/new.png" ] && fail "bad --format created the output"
 ls "$T" | grep -q '\.tmp' && fail "a temporary file was left behind"
 

@@ -111,12 +111,18 @@ TEST(FileIo, FormatNames) {
   EXPECT_EQ(format_from_extension("x.jpg"), ImageFormat::Jpeg);
   EXPECT_EQ(format_from_extension("x.pgm"), ImageFormat::Pnm);
   EXPECT_EQ(format_from_extension("x.bmp"), ImageFormat::Bmp);
-  EXPECT_EQ(format_from_extension("x.tiff"), std::nullopt);
+  EXPECT_EQ(format_from_extension("x.tiff"), ImageFormat::Tiff);
+  EXPECT_EQ(format_from_extension("x.TIF"), ImageFormat::Tiff);
+  EXPECT_EQ(format_from_extension("x.cur"), ImageFormat::Ico);
+  EXPECT_EQ(format_from_extension("x.jp2"), std::nullopt);
   EXPECT_EQ(format_from_extension("dir.png/noext"), std::nullopt);
   EXPECT_EQ(format_from_extension(".png"), std::nullopt);  // a hidden file, no extension
   EXPECT_EQ(parse_image_format("PPM"), ImageFormat::Pnm);
-  EXPECT_EQ(parse_image_format("gif"), std::nullopt);
-  for (auto f : {ImageFormat::Png, ImageFormat::Jpeg, ImageFormat::Pnm, ImageFormat::Bmp})
+  EXPECT_EQ(parse_image_format("gif"), ImageFormat::Gif);
+  EXPECT_EQ(parse_image_format("heic"), std::nullopt);
+  for (auto f :
+       {ImageFormat::Png, ImageFormat::Jpeg, ImageFormat::Pnm, ImageFormat::Bmp, ImageFormat::Tiff,
+        ImageFormat::Gif, ImageFormat::Webp, ImageFormat::Exr, ImageFormat::Ico})
     EXPECT_EQ(parse_image_format(to_string(f)), f);
 }
 
@@ -129,7 +135,17 @@ TEST(FileIo, DetectFormatFromMagic) {
   EXPECT_EQ(detect_format(b("P6 1 1 255\n")), ImageFormat::Pnm);
   EXPECT_EQ(detect_format(b("BM....")), ImageFormat::Bmp);
   EXPECT_EQ(detect_format(b("P7")), std::nullopt);
-  EXPECT_EQ(detect_format(b("GIF89a")), std::nullopt);
+  EXPECT_EQ(detect_format(b(std::string_view("II*\0", 4))), ImageFormat::Tiff);
+  EXPECT_EQ(detect_format(b(std::string_view("MM\0*", 4))), ImageFormat::Tiff);
+  EXPECT_EQ(detect_format(b("GIF89a")), ImageFormat::Gif);
+  EXPECT_EQ(detect_format(b("GIF87a")), ImageFormat::Gif);
+  EXPECT_EQ(detect_format(b(std::string_view("RIFF\x10\0\0\0WEBPVP8 ", 16))), ImageFormat::Webp);
+  EXPECT_EQ(detect_format(b(std::string_view("RIFF\x10\0\0\0WAVEfmt ", 16))), std::nullopt);
+  EXPECT_EQ(detect_format(b(std::string_view("v/1\x01\x02\0\0\0", 8))), ImageFormat::Exr);
+  EXPECT_EQ(detect_format(b(std::string_view("\0\0\1\0\1\0", 6))), ImageFormat::Ico);
+  EXPECT_EQ(detect_format(b(std::string_view("\0\0\2\0\1\0", 6))), ImageFormat::Ico);
+  EXPECT_EQ(detect_format(b(std::string_view("\0\0\1\0\0\0", 6))), std::nullopt);  // no entries
+  EXPECT_EQ(detect_format(b("GIF88a")), std::nullopt);
   EXPECT_EQ(detect_format({}), std::nullopt);
 }
 
@@ -162,14 +178,14 @@ TEST(FileIo, WriteAndReadEveryFormatByPath) {
   EXPECT_EQ(count_differences<u8>(read_image((dir / "b.pbm").string()).get<u8>().view(), bw.view()),
             0);
   // An unknown extension writes nothing.
-  EXPECT_THROW(write_image((dir / "x.gif").string(), AnyImage(rgb.clone())), Error);
-  EXPECT_FALSE(fs::exists(dir / "x.gif"));
+  EXPECT_THROW(write_image((dir / "x.jp2").string(), AnyImage(rgb.clone())), Error);
+  EXPECT_FALSE(fs::exists(dir / "x.jp2"));
 }
 
 TEST(FileIo, EmptyAndUnknownFilesAreBadFormat) {
   const auto dir = temp_dir("unknown");
   write_file_atomic((dir / "empty.png").string(), {});
-  const std::string gif = "GIF89a....";
+  const std::string gif = "GIF88a....";
   write_file_atomic((dir / "g.png").string(), std::as_bytes(std::span(gif)));
   for (const char* n : {"empty.png", "g.png"}) {
     try {

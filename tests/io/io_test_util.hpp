@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -34,6 +35,36 @@ Image<T> make_pattern(Index w, Index h, int channels, std::uint32_t seed = 1) {
   return img;
 }
 
+// Floats with fractions, negatives and values above 1 (an HDR radiance, say), exact in half
+// precision when `half_exact` (multiples of 1/256 below 8).
+inline Image<f32> make_float_pattern(Index w, Index h, int channels, bool half_exact = false) {
+  Image<f32> img(w, h, channels);
+  for (Index y = 0; y < h; ++y)
+    for (Index x = 0; x < w; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const double v = std::sin(0.37 * double(x) + 0.11 * double(y * (c + 1))) * 3.0 +
+                         0.5 * double(c) + 0.001 * double(x * y);
+        img.at(x, y, c) = half_exact ? float(std::round(v * 256.0) / 256.0) : float(v);
+      }
+  return img;
+}
+
+// Writes bytes to a file of the test's temporary folder and returns its path.
+inline std::string put_file(const std::filesystem::path& dir, const std::string& name,
+                            std::span<const std::byte> bytes) {
+  const auto path = (dir / name).string();
+  write_file_atomic(path, bytes);
+  return path;
+}
+
+// The image of `image`'s type T held by an AnyImage, failing the test when it holds another.
+template <PixelType T>
+const Image<T>& as(const AnyImage& image) {
+  EXPECT_TRUE(image.holds<T>()) << "depth " << to_string(image.depth());
+  static const Image<T> empty;
+  return image.holds<T>() ? image.get<T>() : empty;
+}
+
 // Number of elements that differ (sizes and channels must agree, else a failure).
 template <PixelType T>
 std::int64_t count_differences(ImageView<const T> a, ImageView<const T> b) {
@@ -50,7 +81,11 @@ std::int64_t count_differences(ImageView<const T> a, ImageView<const T> b) {
 // cv::Mat (BGR/BGRA order for 3/4 channels) from a vc image (RGB/RGBA order).
 template <PixelType T>
 cv::Mat to_mat(ImageView<const T> img) {
-  const int depth = std::is_same_v<std::remove_const_t<T>, u8> ? CV_8U : CV_16U;
+  using U = std::remove_const_t<T>;
+  const int depth = std::is_same_v<U, u8>    ? CV_8U
+                    : std::is_same_v<U, u16> ? CV_16U
+                    : std::is_same_v<U, s16> ? CV_16S
+                                             : CV_32F;
   cv::Mat m(int(img.height()), int(img.width()), CV_MAKETYPE(depth, img.channels()));
   for (Index y = 0; y < img.height(); ++y) {
     auto* dst = m.ptr<std::remove_const_t<T>>(int(y));
