@@ -32,10 +32,6 @@ enum class MatchMethod { SqDiff, SqDiffNormed, CCorr, CCorrNormed, CCoeff, CCoef
 
 enum class MatchPath { Auto, Direct, Fft };
 
-// The template area from which Auto took the FFT path up to session 5; Auto now decides by a
-// cost model of both paths (template_match.cpp). Kept for source compatibility.
-inline constexpr Index kMatchFftMinArea = 48 * 48;
-
 template <PixelType T>
 Image<f32> match_template(ImageView<const T> image, ImageView<const T> templ, MatchMethod method,
                           MatchPath path = MatchPath::Auto);
