@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset `fuzz`, clang) and runs each parser's fuzzer for
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
-# PNM, BMP), the mesh readers (OBJ, PLY, STL) and the scene-file reader (JSON). Seeds: the
+# PNM, BMP, TIFF, GIF, WebP, EXR, ICO), EXIF blocks, the mesh readers (OBJ, PLY, STL) and the scene-file reader (JSON). Seeds: the
 # valid files of scripts/make-bad-corpus.sh and small mesh and scene files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
@@ -10,7 +10,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp obj ply stl scene"
+formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl scene"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -27,10 +27,18 @@ for format in $formats; do
     jpeg) exts="jpg" ;;
     pnm) exts="pbm pgm ppm" ;;
     bmp) exts="bmp" ;;
+    tiff) exts="tif" ;;
+    gif) exts="gif" ;;
+    webp) exts="webp" ;;
+    exr) exts="exr" ;;
+    ico) exts="ico" ;;
     *) exts="" ;;
   esac
   for e in $exts; do cp "$build"/seeds/valid/*."$e" "$build/seeds/$format"/ 2> /dev/null || true; done
 done
+# EXIF blocks: an orientation, and camera, exposure and GPS tags in EXIF and GPS sub-IFDs.
+seed exif orientation.bin 'Exif\x00\x00II*\x00\x08\x00\x00\x00\x01\x00\x12\x01\x03\x00\x01\x00\x00\x00\x06\x00\x00\x00\x00\x00\x00\x00'
+seed exif camera.bin 'MM\x00*\x00\x00\x00\x08\x00\x03\x01\x0f\x00\x02\x00\x00\x00\x04Nik\x00\x87\x69\x00\x04\x00\x00\x00\x01\x00\x00\x00\x32\x88\x25\x00\x04\x00\x00\x00\x01\x00\x00\x00\x50\x00\x00\x00\x00\x00\x02\x82\x9a\x00\x05\x00\x00\x00\x01\x00\x00\x00\x60\x88\x27\x00\x03\x00\x00\x00\x01\x01\x90\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x02\x00\x00\x00\x02S\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x7d'
 seed obj quad.obj 'o q\nv 0 0 0\nv 1 0 0\nv 1 1 0 0.5 0.5 0.5\nv 0 1 0\nvt 0 0\nvn 0 0 1\ng side\nusemtl m\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf -1//1 -2//1 -3//1\n'
 seed ply ascii.ply 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'
 seed stl ascii.stl 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n'

@@ -324,8 +324,55 @@ std::vector<std::byte> encode_ico_dib(const Image<u8>& rgba) {
   return out;
 }
 
-std::vector<std::byte> encode_bmp(const AnyImage& image, const WriteOptions&, const Target& dst) {
+namespace {
+
+// A 1/4/8-bit palette BMP of an image of at most 256 colours (BMP palettes have no alpha).
+std::vector<std::byte> encode_bmp_indexed(const Image<u8>& img, const Target& dst) {
+  const std::optional<Palette> pal = exact_palette(img);
+  if (!pal) too_many_colours(dst, "BMP", 256);
+  for (const auto& c : pal->colours)
+    if (c[3] != 255) fail(ErrorCode::Unsupported, dst, "a BMP palette has no alpha");
+  const int bits = index_bits(pal->colours.size());
+  const std::uint64_t stride = (std::uint64_t(img.width()) * std::uint64_t(bits) + 31) / 32 * 4;
+  const std::uint32_t colours = std::uint32_t(pal->colours.size());
+  const std::uint32_t offset = 14 + 40 + 4 * colours;
+  const std::uint64_t file_size = offset + stride * std::uint64_t(img.height());
+  if (file_size > 0xffffffffu || img.width() > 0x7fffffff || img.height() > 0x7fffffff)
+    fail(ErrorCode::Unsupported, dst, "image too large for a BMP file (4 GiB)");
+  std::vector<std::byte> out;
+  out.reserve(std::size_t(file_size));
+  put_text(out, "BM");
+  put_u32le(out, std::uint32_t(file_size));
+  put_u32le(out, 0);
+  put_u32le(out, offset);
+  put_u32le(out, 40);
+  put_u32le(out, std::uint32_t(img.width()));
+  put_u32le(out, std::uint32_t(img.height()));
+  put_u16le(out, 1);
+  put_u16le(out, std::uint32_t(bits));
+  put_u32le(out, kBiRgb);
+  put_u32le(out, std::uint32_t(stride * std::uint64_t(img.height())));
+  put_u32le(out, 2835);
+  put_u32le(out, 2835);
+  put_u32le(out, colours);
+  put_u32le(out, 0);
+  for (const auto& c : pal->colours)
+    put_u32le(out, std::uint32_t(c[2]) | std::uint32_t(c[1]) << 8 | std::uint32_t(c[0]) << 16);
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(stride), 0);
+  for (Index y = img.height() - 1; y >= 0; --y) {
+    pack_indices(pal->indices.data() + std::size_t(y) * std::size_t(img.width()), img.width(), bits,
+                 row.data());
+    for (std::uint8_t b : row) out.push_back(std::byte(b));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::byte> encode_bmp(const AnyImage& image, const WriteOptions& options,
+                                  const Target& dst) {
   check_encodable(image, dst, "BMP", false);
+  if (options.indexed) return encode_bmp_indexed(image.get<u8>(), dst);
   const int ch = image.channels();
   if (ch == 2) fail(ErrorCode::Unsupported, dst, "BMP holds grey, RGB or RGBA, not grey+alpha");
   const Image<u8>& img = image.get<u8>();

@@ -1,5 +1,6 @@
 #include "codec_common.hpp"
 
+#include <cstring>
 #include <string>
 
 #include "vc/core/limits.hpp"
@@ -65,11 +66,23 @@ std::optional<Palette> exact_palette(const Image<u8>& image, int max_colours) {
   return p;
 }
 
+int index_bits(std::size_t colours) {
+  return colours <= 2 ? 1 : colours <= 4 ? 2 : colours <= 16 ? 4 : 8;
+}
+
+void pack_indices(const std::uint8_t* indices, Index width, int bits, std::uint8_t* out) {
+  const std::size_t bytes = (std::size_t(width) * std::size_t(bits) + 7) / 8;
+  std::memset(out, 0, bytes);
+  for (Index x = 0; x < width; ++x) {
+    const std::size_t bit = std::size_t(x) * std::size_t(bits);
+    out[bit / 8] |= std::uint8_t(indices[x] << (8 - bits - int(bit % 8)));
+  }
+}
+
 void too_many_colours(const Target& dst, std::string_view format, int max_colours) {
   fail(ErrorCode::Unsupported, dst,
        std::string(format) + " palette holds at most " + std::to_string(max_colours) +
-           " colours and the image has more; quantise it first (viscomp quantise, or "
-           "convert --palette N)");
+           " colours and the image has more; quantise it first");
 }
 
 void put_u16le(std::vector<std::byte>& out, std::uint32_t v) {

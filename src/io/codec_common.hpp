@@ -140,6 +140,11 @@ struct Palette {
   std::vector<std::uint8_t> indices;  // width × height
 };
 std::optional<Palette> exact_palette(const Image<u8>& image, int max_colours = 256);
+// The fewest bits per index (1, 2, 4 or 8) that hold `colours` entries.
+int index_bits(std::size_t colours);
+// Packs `width` indices into a row of `bits`-bit fields, most significant first, zero padded
+// to a whole byte (PNG, BMP and TIFF palette rows).
+void pack_indices(const std::uint8_t* indices, Index width, int bits, std::uint8_t* out);
 [[noreturn]] void too_many_colours(const Target& dst, std::string_view format, int max_colours);
 
 }  // namespace vc::io::detail

@@ -13,6 +13,7 @@
 
 #include "exr_codec.hpp"
 
+#include <Imath/half.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -104,18 +105,21 @@ Layout choose_channels(const exr_attr_chlist_t* list, const Source& src) {
 struct Decoder {
   exr_decode_pipeline_t p = EXR_DECODE_PIPELINE_INITIALIZER;
   exr_const_context_t ctxt = nullptr;
+  std::vector<float> planes;  // the chunk, one plane per output channel
   ~Decoder() {
     if (p.channels) exr_decoding_destroy(ctxt, &p);
   }
 };
 
-// Decodes one chunk straight into its rectangle of the image.
-void decode_chunk(exr_context_t ctxt, int part, const exr_chunk_info_t& ci, Decoder& d,
-                  const Layout& l, Image<f32>& img, const exr_attr_box2i_t& dw, const Stream& s,
+// Decodes one chunk into planes of floats (OpenEXRCore's generic unpacker; its interleaving
+// fast paths are not used), then copies them into the chunk's rectangle of the image.
+// (x0, y0): the chunk's first pixel relative to the data window (a tiled chunk's start_x/y
+// are tile numbers, a scanline chunk's are coordinates).
+void decode_chunk(exr_context_t ctxt, int part, const exr_chunk_info_t& ci, int64_t x0, int64_t y0,
+                  Decoder& d, const Layout& l, Image<f32>& img, const Stream& s,
                   const Source& src) {
-  if (ci.start_x < dw.min.x || ci.start_y < dw.min.y || ci.width <= 0 || ci.height <= 0 ||
-      int64_t(ci.start_x) + ci.width > int64_t(dw.max.x) + 1 ||
-      int64_t(ci.start_y) + ci.height > int64_t(dw.max.y) + 1)
+  if (x0 < 0 || y0 < 0 || ci.width <= 0 || ci.height <= 0 || x0 + ci.width > img.width() ||
+      y0 + ci.height > img.height())
     bad_format(src, "EXR chunk lies outside the data window");
   exr_result_t rv;
   const bool first = d.p.channels == nullptr;
@@ -124,18 +128,22 @@ void decode_chunk(exr_context_t ctxt, int part, const exr_chunk_info_t& ci, Deco
   if (rv != EXR_ERR_SUCCESS) bad_format(src, reason(s, rv, "chunk"));
   d.ctxt = ctxt;
   const int ch = img.channels();
+  const std::size_t plane = std::size_t(ci.width) * std::size_t(ci.height);
+  // Planes 0..ch-1 are the image's channels; channels the image does not use are decoded into
+  // planes of their own after them (OpenEXRCore 3.1 would skip a null pointer, but some of its
+  // unpackers write through it: a crash found by fuzz_exr).
+  d.planes.assign(plane * std::size_t(ch + d.p.channel_count), 0.f);
+  int spare = ch;
   for (int c = 0; c < d.p.channel_count; ++c) {
     exr_coding_channel_info_t& out = d.p.channels[c];
-    out.decode_to_ptr = nullptr;
-    for (int k = 0; k < ch; ++k)
-      if (l.names[std::size_t(k)] == out.channel_name) {
-        out.decode_to_ptr = reinterpret_cast<uint8_t*>(
-            &img.at(Index(ci.start_x - dw.min.x), Index(ci.start_y - dw.min.y), k));
-        out.user_pixel_stride = int32_t(sizeof(f32)) * ch;
-        out.user_line_stride = int32_t(img.stride_bytes());
-        out.user_data_type = EXR_PIXEL_FLOAT;
-        out.user_bytes_per_element = sizeof(f32);
-      }
+    int k = 0;
+    while (k < ch && l.names[std::size_t(k)] != out.channel_name) ++k;
+    if (k == ch) k = spare++;
+    out.decode_to_ptr = reinterpret_cast<uint8_t*>(d.planes.data() + plane * std::size_t(k));
+    out.user_pixel_stride = int32_t(sizeof(f32));
+    out.user_line_stride = int32_t(sizeof(f32)) * ci.width;
+    out.user_data_type = EXR_PIXEL_FLOAT;
+    out.user_bytes_per_element = sizeof(f32);
   }
   if (first) {
     rv = exr_decoding_choose_default_routines(ctxt, part, &d.p);
@@ -143,6 +151,13 @@ void decode_chunk(exr_context_t ctxt, int part, const exr_chunk_info_t& ci, Deco
   }
   rv = exr_decoding_run(ctxt, part, &d.p);
   if (rv != EXR_ERR_SUCCESS) bad_format(src, reason(s, rv, "chunk data"));
+  for (int32_t y = 0; y < ci.height; ++y) {
+    f32* row = &img.at(Index(x0), Index(y0 + y));
+    for (int32_t x = 0; x < ci.width; ++x)
+      for (int k = 0; k < ch; ++k)
+        row[x * ch + k] = d.planes[plane * std::size_t(k) + std::size_t(y) * std::size_t(ci.width) +
+                                   std::size_t(x)];
+  }
 }
 
 struct PartInfo {
@@ -189,7 +204,8 @@ AnyImage decode_part(exr_context_t ctxt, int part, const Stream& s, ImageBudget&
       exr_chunk_info_t ci{};
       rv = exr_read_scanline_chunk_info(ctxt, part, int(y), &ci);
       if (rv != EXR_ERR_SUCCESS) bad_format(src, reason(s, rv, "scanline chunk"));
-      decode_chunk(ctxt, part, ci, d, pi.layout, img, pi.dw, s, src);
+      decode_chunk(ctxt, part, ci, int64_t(ci.start_x) - pi.dw.min.x,
+                   int64_t(ci.start_y) - pi.dw.min.y, d, pi.layout, img, s, src);
     }
   } else {
     uint32_t tw = 0, th = 0;
@@ -202,7 +218,7 @@ AnyImage decode_part(exr_context_t ctxt, int part, const Stream& s, ImageBudget&
         exr_chunk_info_t ci{};
         rv = exr_read_tile_chunk_info(ctxt, part, int(tx), int(ty), 0, 0, &ci);
         if (rv != EXR_ERR_SUCCESS) bad_format(src, reason(s, rv, "tile chunk"));
-        decode_chunk(ctxt, part, ci, d, pi.layout, img, pi.dw, s, src);
+        decode_chunk(ctxt, part, ci, tx * tw, ty * th, d, pi.layout, img, s, src);
       }
   }
   return AnyImage(std::move(img));
@@ -310,22 +326,40 @@ std::vector<std::byte> encode_exr(std::span<const AnyImage> images, const WriteO
   if (image.empty()) fail(ErrorCode::InvalidArgument, dst, "the image is empty");
   if (image.width() > 0x7fffffff || image.height() > 0x7fffffff)
     fail(ErrorCode::Unsupported, dst, "EXR width and height must be below 2^31");
-  if (o.png_compression < 0 || o.png_compression > 9)
-    fail(ErrorCode::InvalidArgument, dst, "EXR zip level must be in 0..9");
+  if (o.zip_level < -1 || o.zip_level > 9)
+    fail(ErrorCode::InvalidArgument, dst, "EXR zip level must be in 0..9 (or -1: the default)");
   const Image<f32>& img = image.get<f32>();
   const int ch = img.channels();
   static const char* names[5][4] = {{}, {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
   try {
     Imf::Header header(int(img.width()), int(img.height()));
     header.compression() = exr_compression(o.compression, dst);
-    header.zipCompressionLevel() = o.png_compression;
+    if (o.zip_level >= 0) header.zipCompressionLevel() = o.zip_level;
     const Imf::PixelType type = o.exr_half ? Imf::HALF : Imf::FLOAT;
+    // OpenEXR's writer converts no pixel types: halves are made here (Imath's round to
+    // nearest even), one plane per channel.
+    const std::size_t n = std::size_t(img.width()) * std::size_t(img.height());
+    std::vector<half> halves(o.exr_half ? n * std::size_t(ch) : 0);
+    if (o.exr_half)
+      for (Index y = 0; y < img.height(); ++y) {
+        const f32* row = img.row(y);
+        half* out = halves.data() + std::size_t(y) * std::size_t(img.width());
+        for (Index x = 0; x < img.width(); ++x)
+          for (int c = 0; c < ch; ++c)
+            out[std::size_t(c) * n + std::size_t(x)] = half(row[x * ch + c]);
+      }
     Imf::FrameBuffer fb;
     for (int c = 0; c < ch; ++c) {
       header.channels().insert(names[ch][c], Imf::Channel(type));
-      fb.insert(names[ch][c],
-                Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<f32*>(&img.at(0, 0, c))),
-                           sizeof(f32) * std::size_t(ch), std::size_t(img.stride_bytes())));
+      if (o.exr_half)
+        fb.insert(names[ch][c],
+                  Imf::Slice(Imf::HALF, reinterpret_cast<char*>(halves.data() + n * std::size_t(c)),
+                             sizeof(half), sizeof(half) * std::size_t(img.width())));
+      else
+        fb.insert(
+            names[ch][c],
+            Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<f32*>(&img.at(0, 0, c))),
+                       sizeof(f32) * std::size_t(ch), std::size_t(img.stride_bytes())));
     }
     MemoryOStream out;
     {

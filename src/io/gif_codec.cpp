@@ -24,11 +24,11 @@
 #include <gif_lib.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
-#include <unordered_map>
 
 namespace vc::io::detail {
 namespace {
@@ -74,7 +74,7 @@ bool is_grey(const ColorMapObject* map) {
 // The state of one pass over the file.
 struct Decoded {
   int width = 0, height = 0;
-  std::vector<Image<u8>> frames;  // RGBA canvases
+  std::vector<Image<u8>> frames;  // the canvases as shown
   std::vector<int> delays_ms;
   int loop_count = 0;
   int images = 0;
@@ -87,7 +87,7 @@ struct Decoded {
 // first walk that decodes nothing) says whether the canvas starts and is cleared to
 // transparent or to the background colour.
 Decoded walk(std::span<const std::byte> data, const Source& src, int decode_frames,
-             bool file_transparent) {
+             bool file_transparent, int ch) {
   Reader reader{data};
   int err = 0;
   Decoder g(DGifOpen(&reader, read_func, &err));
@@ -111,6 +111,24 @@ Decoded walk(std::span<const std::byte> data, const Source& src, int decode_fram
   };
 
   Image<u8> canvas, previous;
+  int last_disposal = DISPOSAL_UNSPECIFIED;
+  Rect last_rect;
+  // Transparent when the file uses transparency (what browsers do), else the background
+  // colour of the global table (black without one).
+  const auto background = [&]() -> Rgba {
+    if (file_transparent) return {0, 0, 0, 0};
+    if (g->SColorMap && g->SBackGroundColor < g->SColorMap->ColorCount) {
+      const GifColorType& c = g->SColorMap->Colors[g->SBackGroundColor];
+      return {c.Red, c.Green, c.Blue, 255};
+    }
+    return {0, 0, 0, 255};
+  };
+  const auto fill = [&](Image<u8>& img, Rect r, Rgba c) {
+    const u8 v[4] = {c.r, c.g, c.b, c.a};
+    for (Index y = std::max<Index>(0, r.y); y < std::min<Index>(d.height, r.y + r.height); ++y)
+      for (Index x = std::max<Index>(0, r.x); x < std::min<Index>(d.width, r.x + r.width); ++x)
+        for (int k = 0; k < ch; ++k) img.row(y)[ch * x + k] = ch == 1 ? v[0] : v[k];
+  };
   GraphicsControlBlock gcb{DISPOSAL_UNSPECIFIED, false, 0, NO_TRANSPARENT_COLOR};
   bool pending_gcb = false;
   std::vector<GifPixelType> line;
@@ -172,26 +190,32 @@ Decoded walk(std::span<const std::byte> data, const Source& src, int decode_fram
     }
 
     if (canvas.empty()) {
-      budget.take(d.width, d.height, 4, 1);  // the canvas
-      canvas = Image<u8>::zeros(d.width, d.height, 4);
-      // The background colour when the file has one and nothing is transparent.
-      if (!file_transparent && g->SColorMap && g->SBackGroundColor < g->SColorMap->ColorCount) {
-        const GifColorType& bg = g->SColorMap->Colors[g->SBackGroundColor];
-        for (Index y = 0; y < d.height; ++y)
-          for (Index x = 0; x < d.width; ++x) {
-            u8* p = canvas.row(y) + 4 * x;
-            p[0] = bg.Red, p[1] = bg.Green, p[2] = bg.Blue, p[3] = 255;
-          }
+      budget.take(d.width, d.height, ch, 1);  // the canvas
+      const bool covered = desc.Left <= 0 && desc.Top <= 0 && desc.Left + desc.Width >= d.width &&
+                           desc.Top + desc.Height >= d.height &&
+                           transparent == NO_TRANSPARENT_COLOR;
+      canvas = Image<u8>(d.width, d.height, ch);  // a first frame that covers it all fills it
+      if (!covered) fill(canvas, {0, 0, d.width, d.height}, background());
+    } else {
+      // The previous frame is shown as it is now; then its disposal is applied.
+      d.frames.push_back(canvas.clone());
+      if (last_disposal == DISPOSE_BACKGROUND) {
+        fill(canvas, last_rect, background());
+      } else if (last_disposal == DISPOSE_PREVIOUS) {
+        canvas = std::move(previous);
       }
     }
-    budget.take(d.width, d.height, 4, 1);  // the frame as shown
+    budget.take(d.width, d.height, ch, 1);  // the frame as shown
     if (disposal == DISPOSE_PREVIOUS) previous = canvas.clone();
+    last_disposal = disposal;
+    last_rect = {desc.Left, desc.Top, desc.Width, desc.Height};
 
     line.resize(std::size_t(desc.Width));
     // Interlaced rows come in four passes: every 8th from 0, every 8th from 4, every 4th
     // from 2, every 2nd from 1.
     static constexpr int start[4] = {0, 4, 2, 1}, step[4] = {8, 8, 4, 2};
     const int passes = desc.Interlace ? 4 : 1;
+    const int x0 = std::max(0, desc.Left), x1 = std::min(d.width, desc.Left + desc.Width);
     for (int pass = 0; pass < passes; ++pass)
       for (int r = desc.Interlace ? start[pass] : 0; r < desc.Height;
            r += desc.Interlace ? step[pass] : 1) {
@@ -199,63 +223,28 @@ Decoded walk(std::span<const std::byte> data, const Source& src, int decode_fram
         const int y = desc.Top + r;
         if (y < 0 || y >= d.height) continue;  // outside the screen: clipped, as viewers do
         u8* row = canvas.row(y);
-        for (int i = 0; i < desc.Width; ++i) {
-          const int x = desc.Left + i;
-          const int index = line[std::size_t(i)];
-          if (x < 0 || x >= d.width || index == transparent) continue;
-          u8* p = row + 4 * x;
-          if (index < map->ColorCount) {
-            const GifColorType& c = map->Colors[index];
-            p[0] = c.Red, p[1] = c.Green, p[2] = c.Blue;
-          } else {
-            p[0] = p[1] = p[2] = 0;
-          }
-          p[3] = 255;
+        for (int x = x0; x < x1; ++x) {
+          const int index = line[std::size_t(x - desc.Left)];
+          if (index == transparent) continue;
+          u8* p = row + ch * x;
+          static constexpr GifColorType black{0, 0, 0};
+          const GifColorType& c = index < map->ColorCount ? map->Colors[index] : black;
+          p[0] = c.Red;
+          if (ch >= 3) p[1] = c.Green, p[2] = c.Blue;
+          if (ch == 4) p[3] = 255;
         }
       }
-    d.frames.push_back(canvas.clone());
     d.delays_ms.push_back(delay_ms);
     ++d.images;
-
-    if (disposal == DISPOSE_BACKGROUND) {
-      // Restore the frame's rectangle to the background: transparent when the file uses
-      // transparency (what browsers do), else the background colour.
-      Rgba bg{0, 0, 0, 0};
-      if (!file_transparent && g->SColorMap && g->SBackGroundColor < g->SColorMap->ColorCount) {
-        const GifColorType& c = g->SColorMap->Colors[g->SBackGroundColor];
-        bg = {c.Red, c.Green, c.Blue, 255};
-      }
-      for (int y = std::max(0, desc.Top); y < std::min(d.height, desc.Top + desc.Height); ++y)
-        for (int x = std::max(0, desc.Left); x < std::min(d.width, desc.Left + desc.Width); ++x) {
-          u8* p = canvas.row(y) + 4 * x;
-          p[0] = bg.r, p[1] = bg.g, p[2] = bg.b, p[3] = bg.a;
-        }
-    } else if (disposal == DISPOSE_PREVIOUS) {
-      canvas = std::move(previous);
-    }
   }
+  if (!canvas.empty()) d.frames.push_back(std::move(canvas));
   if (d.images == 0) bad_format(src, "GIF has no image");
   return d;
 }
 
-// The decoded canvases in the channels the whole file needs.
 std::vector<AnyImage> finish(Decoded&& d) {
   std::vector<AnyImage> out;
-  const int ch = d.transparent ? 4 : d.grey ? 1 : 3;
-  for (Image<u8>& f : d.frames) {
-    if (ch == 4) {
-      out.emplace_back(std::move(f));
-      continue;
-    }
-    Image<u8> img(f.width(), f.height(), ch);
-    for (Index y = 0; y < f.height(); ++y) {
-      const u8* s = f.row(y);
-      u8* o = img.row(y);
-      for (Index x = 0; x < f.width(); ++x)
-        for (int c = 0; c < ch; ++c) o[x * ch + c] = s[4 * x + c];
-    }
-    out.emplace_back(std::move(img));
-  }
+  for (Image<u8>& f : d.frames) out.emplace_back(std::move(f));
   return out;
 }
 
@@ -294,20 +283,34 @@ std::uint32_t key_at(const u8* p, int ch) {
   return 1u << 24 | r << 16 | g << 8 | b;
 }
 
-// Keys to palette indices; the transparent key (if any) gets the last index used.
+// Keys to palette indices (open addressing in 1024 slots for at most 256 keys); the
+// transparent key, when present, is one of them.
 struct GifPalette {
-  std::unordered_map<std::uint32_t, int> index;
+  std::array<std::uint32_t, 1024> slot_key{};
+  std::array<std::int16_t, 1024> slot_index;
   std::vector<std::uint32_t> keys;
-  bool add(std::uint32_t k) {
-    if (index.count(k)) return true;
-    if (keys.size() == 256) return false;
-    index.emplace(k, int(keys.size()));
+  GifPalette() { slot_index.fill(-1); }
+  static std::size_t hash(std::uint32_t k) { return (k * 2654435761u) >> 22; }
+  int find(std::uint32_t k) const {
+    for (std::size_t h = hash(k);; h = (h + 1) & 1023) {
+      if (slot_index[h] < 0) return -1;
+      if (slot_key[h] == k) return slot_index[h];
+    }
+  }
+  // The key's index, added if new; -1 when the palette is full.
+  int add(std::uint32_t k) {
+    std::size_t h = hash(k);
+    for (; slot_index[h] >= 0; h = (h + 1) & 1023)
+      if (slot_key[h] == k) return slot_index[h];
+    if (keys.size() == 256) return -1;
+    slot_key[h] = k;
+    slot_index[h] = std::int16_t(keys.size());
     keys.push_back(k);
-    return true;
+    return slot_index[h];
   }
   int transparent() const {
-    const auto it = index.find(kTransparentKey);
-    return it == index.end() ? NO_TRANSPARENT_COLOR : it->second;
+    const int i = find(kTransparentKey);
+    return i < 0 ? NO_TRANSPARENT_COLOR : i;
   }
   ColorMap map() const {
     int size = 2;
@@ -319,12 +322,19 @@ struct GifPalette {
   }
 };
 
-bool add_frame(GifPalette& p, const Image<u8>& f) {
+// Adds a frame's colours to a palette and gives each pixel its index; false when they do
+// not fit.
+bool add_frame(GifPalette& p, const Image<u8>& f, std::vector<GifPixelType>& indices) {
   const int ch = f.channels();
+  indices.resize(std::size_t(f.width()) * std::size_t(f.height()));
+  std::size_t i = 0;
   for (Index y = 0; y < f.height(); ++y) {
     const u8* row = f.row(y);
-    for (Index x = 0; x < f.width(); ++x)
-      if (!p.add(key_at(row + x * ch, ch))) return false;
+    for (Index x = 0; x < f.width(); ++x) {
+      const int k = p.add(key_at(row + x * ch, ch));
+      if (k < 0) return false;
+      indices[i++] = GifPixelType(k);
+    }
   }
   return true;
 }
@@ -349,7 +359,7 @@ bool is_gif(std::span<const std::byte> head) {
 }
 
 ImageInfo gif_info(std::span<const std::byte> data, const Source& src) {
-  Decoded d = walk(data, src, 0, false);
+  Decoded d = walk(data, src, 0, false, 4);
   ImageInfo info = make_info(ImageFormat::Gif, d.width, d.height,
                              d.transparent ? 4
                              : d.grey      ? 1
@@ -362,8 +372,11 @@ ImageInfo gif_info(std::span<const std::byte> data, const Source& src) {
 }
 
 std::vector<AnyImage> decode_gif(std::span<const std::byte> data, const Source& src, bool all) {
-  const bool transparent = walk(data, src, 0, false).transparent;
-  return finish(walk(data, src, all ? std::numeric_limits<int>::max() : 1, transparent));
+  // A first walk that decodes nothing says what the whole file needs: transparency (RGBA,
+  // and a transparent canvas), or only grey colour tables (grey).
+  const Decoded look = walk(data, src, 0, false, 4);
+  const int ch = look.transparent ? 4 : look.grey ? 1 : 3;
+  return finish(walk(data, src, all ? std::numeric_limits<int>::max() : 1, look.transparent, ch));
 }
 
 std::vector<std::byte> encode_gif(std::span<const AnyImage> frames, const WriteOptions& o,
@@ -383,13 +396,15 @@ std::vector<std::byte> encode_gif(std::span<const AnyImage> frames, const WriteO
   GifPalette global;
   bool use_global = true;
   bool any_transparent = false;
-  for (const AnyImage& f : frames)
-    if (use_global && !add_frame(global, f.get<u8>())) use_global = false;
+  std::vector<std::vector<GifPixelType>> indices(frames.size());
+  for (std::size_t i = 0; i < frames.size() && use_global; ++i)
+    use_global = add_frame(global, frames[i].get<u8>(), indices[i]);
   std::vector<GifPalette> locals;
   if (!use_global) {
-    for (const AnyImage& f : frames) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
       locals.emplace_back();
-      if (!add_frame(locals.back(), f.get<u8>())) too_many_colours(dst, "GIF", 256);
+      if (!add_frame(locals.back(), frames[i].get<u8>(), indices[i]))
+        too_many_colours(dst, "GIF", 256);
       any_transparent |= locals.back().transparent() != NO_TRANSPARENT_COLOR;
     }
   } else {
@@ -418,7 +433,6 @@ std::vector<std::byte> encode_gif(std::span<const AnyImage> frames, const WriteO
     check(EGifPutExtensionBlock(g.get(), 3, loop), "loop block");
     check(EGifPutExtensionTrailer(g.get()), "loop block");
   }
-  std::vector<GifPixelType> line(static_cast<std::size_t>(width));
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const GifPalette& pal = use_global ? global : locals[i];
     const int transparent = pal.transparent();
@@ -435,14 +449,9 @@ std::vector<std::byte> encode_gif(std::span<const AnyImage> frames, const WriteO
     }
     ColorMap local_map = use_global ? nullptr : pal.map();
     check(EGifPutImageDesc(g.get(), 0, 0, width, height, false, local_map.get()), "frame");
-    const Image<u8>& f = frames[i].get<u8>();
-    const int ch = f.channels();
-    for (Index y = 0; y < f.height(); ++y) {
-      const u8* row = f.row(y);
-      for (Index x = 0; x < f.width(); ++x)
-        line[std::size_t(x)] = GifPixelType(pal.index.at(key_at(row + x * ch, ch)));
-      check(EGifPutLine(g.get(), line.data(), width), "row");
-    }
+    for (int y = 0; y < height; ++y)
+      check(EGifPutLine(g.get(), indices[i].data() + std::size_t(y) * std::size_t(width), width),
+            "row");
   }
   GifFileType* raw = g.release();
   if (EGifCloseFile(raw, &err) == GIF_ERROR)

@@ -176,6 +176,63 @@ struct BufferFree {
   void operator()(void* p) const { std::free(p); }
 };
 
+// A palette PNG (colour type 3) of an image of at most 256 colours: PLTE, a tRNS chunk when
+// some colour is not opaque, and indices of the fewest bits that hold them.
+std::vector<std::byte> encode_png_indexed(const AnyImage& image, const WriteOptions& options,
+                                          const Target& dst) {
+  if (image.depth() != Depth::U8)
+    fail(ErrorCode::Unsupported, dst, "a PNG palette image is written from u8 pixels");
+  const Image<u8>& img = image.get<u8>();
+  const std::optional<Palette> pal = exact_palette(img);
+  if (!pal) too_many_colours(dst, "PNG", 256);
+  Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
+  if (!ctx) fail(ErrorCode::LimitExceeded, dst, "out of memory for the PNG encoder");
+  spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.png_compression);
+  auto check = [&](int e, std::string_view stage) {
+    if (e)
+      fail(ErrorCode::Io, dst,
+           std::string("PNG encoder: ") + std::string(stage) + ": " + spng_strerror(e));
+  };
+  const int bits = index_bits(pal->colours.size());
+  spng_ihdr h{};
+  h.width = std::uint32_t(img.width());
+  h.height = std::uint32_t(img.height());
+  h.bit_depth = std::uint8_t(bits);
+  h.color_type = SPNG_COLOR_TYPE_INDEXED;
+  check(spng_set_ihdr(ctx.get(), &h), "header");
+  spng_plte plte{};
+  spng_trns trns{};
+  plte.n_entries = std::uint32_t(pal->colours.size());
+  bool alpha = false;
+  for (std::size_t i = 0; i < pal->colours.size(); ++i) {
+    plte.entries[i] = {pal->colours[i][0], pal->colours[i][1], pal->colours[i][2], 255};
+    trns.type3_alpha[i] = pal->colours[i][3];
+    alpha |= pal->colours[i][3] != 255;
+  }
+  check(spng_set_plte(ctx.get(), &plte), "palette");
+  if (alpha) {
+    trns.n_type3_entries = plte.n_entries;
+    check(spng_set_trns(ctx.get(), &trns), "transparency");
+  }
+  check(spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
+                          SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
+        "start");
+  std::vector<std::uint8_t> row((std::size_t(img.width()) * std::size_t(bits) + 7) / 8);
+  for (Index y = 0; y < img.height(); ++y) {
+    pack_indices(pal->indices.data() + std::size_t(y) * std::size_t(img.width()), img.width(), bits,
+                 row.data());
+    const int e = spng_encode_row(ctx.get(), row.data(), row.size());
+    if (e != 0 && !(e == SPNG_EOI && y + 1 == img.height())) check(e, "row");
+  }
+  std::size_t len = 0;
+  int err = 0;
+  std::unique_ptr<void, BufferFree> buf(spng_get_png_buffer(ctx.get(), &len, &err));
+  if (!buf || err) check(err ? err : SPNG_EINTERNAL, "output");
+  const auto* p = static_cast<const std::byte*>(buf.get());
+  return std::vector<std::byte>(p, p + len);
+}
+
 }  // namespace
 
 bool is_png(std::span<const std::byte> head) {
@@ -210,6 +267,7 @@ std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& opt
     fail(ErrorCode::InvalidArgument, dst, "PNG compression level must be in 0..9");
   if (image.width() > 0x7fffffff || image.height() > 0x7fffffff)
     fail(ErrorCode::Unsupported, dst, "PNG width and height must be below 2^31");
+  if (options.indexed) return encode_png_indexed(image, options, dst);
 
   Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) fail(ErrorCode::LimitExceeded, dst, "out of memory for the PNG encoder");

@@ -31,6 +31,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "orientation.hpp"
 
@@ -307,8 +308,10 @@ Page read_page(TIFF* tif, const MemoryFile& f, const Source& src) {
   if (p.kind == Kind::Palette) {
     if (p.depth != Depth::U8) unsupported_depth();
     p.depth = Depth::U8;
-    // As libtiff's RGBA interface: a map whose entries all fit in 8 bits is an old-style
-    // 8-bit map; otherwise entries are 16-bit and scale by 255/65535.
+    // A map whose entries all fit in 8 bits is an old-style 8-bit map (as libtiff's RGBA
+    // interface takes it); otherwise entries are 16-bit and their high byte is the colour.
+    // (Writers store c * 257 or c << 8; the high byte gives c for both, as Pillow reads it.
+    // libtiff's RGBA interface scales by 255/65535 and gives c - 1 for c << 8.)
     const std::size_t n = std::size_t(1) << p.bps;
     p.palette_16bit = false;
     for (std::size_t i = 0; i < n; ++i)
@@ -338,7 +341,7 @@ std::uint64_t max_expansion(std::uint16_t compression) {
 // bytes, times the most the compression can expand, must reach the raster's size.
 void check_data_present(TIFF* tif, const Page& p, std::span<const std::byte> data,
                         const Source& src) {
-  const std::uint32_t n = TIFFNumberOfStrips(tif);
+  const std::uint32_t n = p.tiled ? TIFFNumberOfTiles(tif) : TIFFNumberOfStrips(tif);
   if (n == 0) bad_format(src, "TIFF has no strips or tiles");
   // Each strip or tile needs an offset and a byte count in the file.
   if (std::uint64_t(n) > data.size() / 2 + 1)
@@ -367,6 +370,11 @@ void store_row(const Page& p, const std::uint8_t* src_row, Index x0, Index count
   const int ch = img.channels();
   const int samples = p.planar == PLANARCONFIG_SEPARATE ? 1 : p.spp;
   T* out = img.row(y);
+  // The common case: the file's samples are the image's, in the same layout.
+  if (samples == ch && p.kind != Kind::Palette && !p.min_is_white && p.bps == 8 * sizeof(T)) {
+    std::memcpy(out + x0 * ch, src_row, std::size_t(count) * std::size_t(ch) * sizeof(T));
+    return;
+  }
   for (Index i = 0; i < count; ++i) {
     const Index x = x0 + i;
     for (int s = 0; s < samples; ++s) {
@@ -381,9 +389,7 @@ void store_row(const Page& p, const std::uint8_t* src_row, Index x0, Index count
           v = (src_row[bit / 8] >> (8 - p.bps - bit % 8)) & ((1u << p.bps) - 1);
         }
         if (p.kind == Kind::Palette) {
-          const auto cvt = [&](std::uint16_t e) {
-            return u8(p.palette_16bit ? (std::uint32_t(e) * 255u) / 65535u : e);
-          };
+          const auto cvt = [&](std::uint16_t e) { return u8(p.palette_16bit ? e >> 8 : e); };
           out[3 * x + 0] = cvt(p.red[v]);
           out[3 * x + 1] = cvt(p.green[v]);
           out[3 * x + 2] = cvt(p.blue[v]);
@@ -545,8 +551,7 @@ void write_page(TIFF* tif, const AnyImage& image, const WriteOptions& o, std::ui
     for (const auto& c : palette->colours)
       if (c[3] != 255)
         fail(ErrorCode::Unsupported, dst, "a TIFF palette has no alpha; write RGBA instead");
-    const std::size_t n = palette->colours.size();
-    bps = n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
+    bps = index_bits(palette->colours.size());
   }
   if (compression == COMPRESSION_JPEG &&
       (image.depth() != Depth::U8 || palette || (ch != 1 && ch != 3)))
@@ -589,8 +594,8 @@ void write_page(TIFF* tif, const AnyImage& image, const WriteOptions& o, std::ui
     TIFFSetField(tif, TIFFTAG_JPEGQUALITY, o.quality);
     if (ch == 3) TIFFSetField(tif, TIFFTAG_JPEGCOLORMODE, JPEGCOLORMODE_RGB);
   }
-  if (compression == COMPRESSION_ADOBE_DEFLATE)
-    TIFFSetField(tif, TIFFTAG_ZIPQUALITY, std::max(1, o.png_compression));
+  if (compression == COMPRESSION_ADOBE_DEFLATE && o.zip_level >= 0)
+    TIFFSetField(tif, TIFFTAG_ZIPQUALITY, std::clamp(o.zip_level, 1, 9));
   if ((compression == COMPRESSION_LZW || compression == COMPRESSION_ADOBE_DEFLATE) && !palette)
     TIFFSetField(tif, TIFFTAG_PREDICTOR,
                  image.depth() == Depth::F32 ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL);
@@ -605,12 +610,7 @@ void write_page(TIFF* tif, const AnyImage& image, const WriteOptions& o, std::ui
       (std::uint64_t(w) * std::uint64_t(spp) * std::uint64_t(bps) + 7) / 8;
   auto fill_row = [&](std::uint8_t* out, Index y) {
     if (palette) {
-      std::memset(out, 0, std::size_t(row_bytes));
-      const std::uint8_t* idx = palette->indices.data() + std::size_t(y) * w;
-      for (std::uint32_t x = 0; x < w; ++x) {
-        const std::size_t bit = std::size_t(x) * std::size_t(bps);
-        out[bit / 8] |= std::uint8_t(idx[x] << (8 - bps - bit % 8));
-      }
+      pack_indices(palette->indices.data() + std::size_t(y) * w, Index(w), bps, out);
       return;
     }
     image.visit([&](const auto& img) { std::memcpy(out, img.row(y), std::size_t(row_bytes)); });
@@ -664,6 +664,31 @@ void write_page(TIFF* tif, const AnyImage& image, const WriteOptions& o, std::ui
   check(TIFFWriteDirectory(tif) == 1, "directory");
 }
 
+// The current directory must lie whole in the file, its pointer to the next one included
+// (libtiff takes a cut pointer for "no next directory"), and must not be one already read
+// (a loop of directories). Returns the offset of the next directory (0: the last).
+std::uint64_t check_directory(TIFF* tif, std::span<const std::byte> data,
+                              std::vector<std::uint64_t>& seen, const Source& src) {
+  const std::uint64_t at = TIFFCurrentDirOffset(tif);
+  if (std::find(seen.begin(), seen.end(), at) != seen.end())
+    bad_format(src, "TIFF directories form a loop");
+  seen.push_back(at);
+  const bool big = TIFFIsBigTIFF(tif), be = TIFFIsBigEndian(tif);
+  auto read = [&](std::uint64_t pos, int bytes) -> std::uint64_t {
+    if (pos > data.size() || std::uint64_t(bytes) > data.size() - pos)
+      bad_format(src, "truncated TIFF directory");
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) {
+      const std::uint64_t b = std::uint64_t(data[std::size_t(pos) + std::size_t(i)]);
+      v |= be ? b << (8 * (bytes - 1 - i)) : b << (8 * i);
+    }
+    return v;
+  };
+  const std::uint64_t count = read(at, big ? 8 : 2);
+  const std::uint64_t next_at = at + (big ? 8 : 2) + count * (big ? 20 : 12);
+  return read(next_at, big ? 8 : 4);
+}
+
 }  // namespace
 
 bool is_tiff(std::span<const std::byte> head) {
@@ -695,13 +720,16 @@ std::vector<AnyImage> decode_tiff(std::span<const std::byte> data, const Source&
   if (!tif) bad_format(src, libtiff_reason(f, "header not read"));
   ImageBudget budget(src);
   std::vector<AnyImage> out;
-  do {
+  std::vector<std::uint64_t> seen;
+  for (;;) {
+    const std::uint64_t next = check_directory(tif.get(), data, seen, src);
     const Page p = read_page(tif.get(), f, src);
     out.push_back(decode_page(tif.get(), p, f, data, budget));
+    if (!all || next == 0) break;
     f.error.clear();
-  } while (all && TIFFReadDirectory(tif.get()));
-  // A chain of directories that ends in a corrupt one is an error, not a silent stop.
-  if (all && !f.error.empty()) bad_format(src, libtiff_reason(f, "directory not read"));
+    // A chain of directories that ends in a corrupt one is an error, not a silent stop.
+    if (!TIFFReadDirectory(tif.get())) bad_format(src, libtiff_reason(f, "directory not read"));
+  }
   return out;
 }
 

@@ -12,6 +12,8 @@ width: 2
 height: 1
 channels: 3
 bit_depth: 8
+file_bytes: 28
+bits_per_pixel: 112.000
 channel 0 (R): min=0 max=255 mean=127.500
 channel 1 (G): min=0 max=255 mean=127.500
 channel 2 (B): min=0 max=0 mean=0.000

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per decoder (configure with the `fuzz` preset: clang, VC_FUZZ=ON).
+# libFuzzer targets, one per decoder and one for EXIF blocks (configure with the `fuzz` preset: clang, VC_FUZZ=ON).
 # The image library is built with coverage instrumentation and ASan so that the fuzzer sees
 # its branches and its memory errors; the system codec libraries are not instrumented.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -9,7 +9,7 @@ foreach(lib vc_core vc_io)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
 endforeach()
 
-foreach(format png jpeg pnm bmp)
+foreach(format png jpeg pnm bmp tiff gif webp exr ico)
   add_executable(fuzz_${format} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_decoder.cpp)
   string(SUBSTRING ${format} 0 1 first)
   string(TOUPPER ${first} first)
@@ -19,6 +19,12 @@ foreach(format png jpeg pnm bmp)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address)
   target_link_libraries(fuzz_${format} PRIVATE vc::io)
 endforeach()
+
+# EXIF blocks (libexif and our reading of its tags).
+add_executable(fuzz_exif ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_exif.cpp)
+target_compile_options(fuzz_exif PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_exif PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_exif PRIVATE vc::io)
 
 # Mesh readers (the mesh engineer's): fuzz_obj, fuzz_ply, fuzz_stl.
 target_compile_options(vc_mesh PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)

@@ -1,8 +1,11 @@
-// libFuzzer entry point for one decoder (VC_FUZZ_FORMAT = Png, Jpeg, Pnm or Bmp): decode_info
-// and decode_image with a small allocation limit. vc::Error is the expected answer to bad
-// input; anything else (a crash, an ASan report, another exception, a hang) is a finding.
-// A decoded PNG/PNM/BMP image is encoded again in its format and must decode to the same
-// pixels (a lossless round trip), which checks the decoders against the encoders.
+// libFuzzer entry point for one decoder (VC_FUZZ_FORMAT = Png, Jpeg, Pnm, Bmp, Tiff, Gif, Webp,
+// Exr or Ico): decode_info, decode_image and decode_images (every page or frame) with a small
+// allocation limit. vc::Error is the expected answer to bad input; anything else (a crash, an
+// ASan report, another exception, a hang) is a finding. A decoded image of a lossless format
+// is encoded again in its format (WebP losslessly, EXR as float) and must decode to the same
+// pixels, which checks the decoders against the encoders; an encoder may refuse with
+// vc::Error what its format cannot hold (a GIF canvas of over 256 colours, an ICO entry over
+// 256 pixels).
 
 #include <cstdint>
 #include <cstdlib>
@@ -16,9 +19,19 @@ namespace {
 constexpr vc::io::ImageFormat kFormat = vc::io::ImageFormat::VC_FUZZ_FORMAT;
 
 bool same_pixels(const vc::AnyImage& a, const vc::AnyImage& b) {
-  if (a.depth() != b.depth() || a.width() != b.width() || a.height() != b.height() ||
-      a.channels() != b.channels())
-    return false;
+  if (a.depth() != b.depth() || a.width() != b.width() || a.height() != b.height()) return false;
+  if (a.channels() == 3 && b.channels() == 1 && a.holds<std::uint8_t>()) {
+    // GIF reads an image whose colour tables are all grey as grey: an RGB image of grey
+    // colours comes back with one channel of the same values.
+    const auto& ia = a.get<std::uint8_t>();
+    const auto& ib = b.get<std::uint8_t>();
+    for (vc::Index y = 0; y < ia.height(); ++y)
+      for (vc::Index x = 0; x < ia.width(); ++x)
+        for (int c = 0; c < 3; ++c)
+          if (ia.at(x, y, c) != ib.at(x, y)) return false;
+    return true;
+  }
+  if (a.channels() != b.channels()) return false;
   return a.visit([&](const auto& ia) {
     using I = std::remove_cvref_t<decltype(ia)>;
     const I& ib = b.get<typename I::value_type>();
@@ -42,14 +55,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const vc::Error&) {
   }
   try {
-    const vc::AnyImage img = vc::io::decode_image(bytes, "fuzz", options);
-    if (img.empty()) std::abort();  // a decoder must not return an empty image
-    if constexpr (kFormat != vc::io::ImageFormat::Jpeg) {
-      const auto again = vc::io::encode_image(img, kFormat);
-      const vc::AnyImage back = vc::io::decode_image(again, "fuzz-again", options);
-      if (!same_pixels(img, back)) std::abort();
-    }
+    for (const vc::AnyImage& img : vc::io::decode_images(bytes, "fuzz", options))
+      if (img.empty()) std::abort();
   } catch (const vc::Error&) {
+  }
+  vc::AnyImage img;
+  try {
+    img = vc::io::decode_image(bytes, "fuzz", options);
+    if (img.empty()) std::abort();  // a decoder must not return an empty image
+  } catch (const vc::Error&) {
+    return 0;
+  }
+  if constexpr (kFormat != vc::io::ImageFormat::Jpeg) {
+    vc::io::WriteOptions w;
+    w.lossless = true;   // WebP
+    w.exr_half = false;  // EXR: the decoded floats exactly
+    std::vector<std::byte> again;
+    try {
+      again = vc::io::encode_image(img, kFormat, w);
+    } catch (const vc::Error&) {
+      return 0;  // a valid image this format's encoder does not write
+    }
+    vc::io::ReadOptions o = options;
+    o.apply_orientation = false;  // our encoders write no orientation
+    const vc::AnyImage back = vc::io::decode_image(again, "fuzz-again", o);
+    if (!same_pixels(img, back)) std::abort();
   }
   return 0;
 }

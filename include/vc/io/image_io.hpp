@@ -65,7 +65,9 @@ struct ReadOptions {
 struct WriteOptions {
   std::optional<ImageFormat> format;  // default: from the extension
   int quality = 95;                   // JPEG and lossy WebP quality 1..100; TIFF JPEG too
-  int png_compression = 6;            // zlib level 0..9: PNG, TIFF Deflate, EXR ZIP/ZIPS
+  int png_compression = 6;            // PNG: zlib level 0..9
+  int zip_level = -1;  // TIFF Deflate and EXR ZIP/ZIPS: zlib level 1..9; -1: the library's own
+                       // default (libtiff 6, OpenEXR 4)
   Compression compression = Compression::Default;  // TIFF and EXR method
   bool lossless = false;                           // WebP: lossless (the pixels come back exactly)
   bool pnm_ascii = false;                          // P1/P2/P3 instead of P4/P5/P6
