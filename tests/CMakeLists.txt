@@ -3,6 +3,8 @@ include(GoogleTest)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(glm REQUIRED)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
+# freeglut: its bitmap and stroke font tables are exported data symbols the font tests read.
+pkg_check_modules(FREEGLUT REQUIRED IMPORTED_TARGET glut)
 
 # One test executable per module: tests/<module>/*.cpp. Oracle tests link the peer they
 # compare against (OpenCV, GLM, OSMesa).
@@ -21,9 +23,10 @@ set_source_files_properties(pipeline/interpolation_test.cpp pipeline/osmesa_orac
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 vc_test(core vc::core ${OpenCV_LIBS})
 vc_test(math vc::math glm::glm)
-vc_test(raster vc::raster ${OpenCV_LIBS})
+vc_test(raster vc::raster ${OpenCV_LIBS} PkgConfig::FREEGLUT)
 vc_test(mesh vc::mesh)
-vc_test(io vc::io ${OpenCV_LIBS})
+vc_test(io vc::io ${OpenCV_LIBS} PkgConfig::TIFF PkgConfig::GIF PkgConfig::WEBP PkgConfig::OPENEXR
+  PkgConfig::SPNG ZLIB::ZLIB nlohmann_json::nlohmann_json)
 vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS})
 vc_test(pipeline vc::pipeline vc::io PkgConfig::OSMESA)
 vc_test(gl vc::gl vc::io PkgConfig::OSMESA)
@@ -35,6 +38,11 @@ foreach(t core raster imgproc io)
     target_include_directories(test_${t} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   endif()
 endforeach()
+
+# The committed font tables are what scripts/gen-fonts.py makes from the installed Debian font
+# packages (deps/debian.txt).
+add_test(NAME raster.font_data_is_current
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_font_data.sh ${PROJECT_SOURCE_DIR})
 
 # The CLI: shell tests in tests/cli/*.sh run against the built viscomp.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -48,3 +56,46 @@ foreach(t ${cli_tests})
     set_tests_properties(cli.${n} PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# The C API (src/capi): each tests/capi/*.c program is built twice, as C, against viscomp's
+# headers and library and against the system's Mesa (libOSMesa), and the two runs' records are
+# compared (tests/capi/record.h, compare_records.cpp). Plus the header compile checks and the
+# check that GL/gl.h is what the generator writes from gl.xml.
+if(TARGET viscomp_gl)
+  add_executable(capi_compare_records capi/compare_records.cpp)
+  pkg_check_modules(OSMESA_ONLY IMPORTED_TARGET osmesa)
+  file(GLOB capi_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*.c)
+  list(REMOVE_ITEM capi_programs ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers_check.c)
+  foreach(src ${capi_programs})
+    get_filename_component(n ${src} NAME_WE)
+    foreach(side vc mesa)
+      add_executable(capi_${n}_${side} ${src})
+      set_target_properties(capi_${n}_${side} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+      target_compile_options(capi_${n}_${side} PRIVATE -Wall -Wextra -Wno-unused-function
+        $<$<BOOL:${VC_WERROR}>:-Werror>)
+      target_include_directories(capi_${n}_${side} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
+    endforeach()
+    target_link_libraries(capi_${n}_vc PRIVATE vc::GL m)
+    target_link_libraries(capi_${n}_mesa PRIVATE PkgConfig::OSMESA_ONLY m)
+    add_test(NAME capi.${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/run_pair.sh
+      $<TARGET_FILE:capi_${n}_vc> $<TARGET_FILE:capi_${n}_mesa> $<TARGET_FILE:capi_compare_records>)
+    set_tests_properties(capi.${n} PROPERTIES TIMEOUT 120)
+  endforeach()
+  # Programs that check viscomp alone (what Mesa cannot be held to), tests/capi/self/*.c.
+  file(GLOB capi_self CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/self/*.c)
+  foreach(src ${capi_self})
+    get_filename_component(n ${src} NAME_WE)
+    add_executable(capi_${n} ${src})
+    set_target_properties(capi_${n} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+    target_compile_options(capi_${n} PRIVATE -Wall -Wextra $<$<BOOL:${VC_WERROR}>:-Werror>)
+    target_link_libraries(capi_${n} PRIVATE vc::GL)
+    add_test(NAME capi.${n} COMMAND capi_${n})
+  endforeach()
+  add_test(NAME capi.headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers.sh
+    ${PROJECT_SOURCE_DIR}/include/viscomp-gl)
+  find_program(VC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(VC_PYTHON3 AND EXISTS /usr/share/khronos-api/gl.xml)
+    add_test(NAME capi.generated_header COMMAND ${VC_PYTHON3}
+      ${PROJECT_SOURCE_DIR}/scripts/gen-gl-header.py --check --root ${PROJECT_SOURCE_DIR})
+  endif()
+endif()

@@ -17,7 +17,7 @@ struct Options {
 };
 
 const bool registered = register_command(
-    {"blobs",
+    {"blobs", Chapter::Regions,
      "Blob filtering: keep blobs with area in [--min-area, --max-area], --fill-holes; writes "
      "the 0/255 mask",
      "viscomp blobs mask.png --min-area 50 --fill-holes -o clean.png", [](CLI::App& app) -> Runner {

@@ -22,7 +22,7 @@ struct Options : ip1::IoOptions {
 };
 
 const bool registered = register_command(
-    {"floodfill",
+    {"floodfill", Chapter::Regions,
      "Flood fill from a seed (as cv::floodFill): floating or fixed range, 4/8-connected; prints "
      "the area and bounding box",
      "viscomp floodfill photo.png filled.png --seed 10,20 --low 5 --high 5 --value 0,0,255",

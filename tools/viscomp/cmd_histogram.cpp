@@ -10,10 +10,11 @@ namespace {
 struct Options : ip1::IoOptions {
   int bins = 256;
   bool cumulative = false, csv = false;
-  std::string size = "512x256";
+  std::string size = "512x320";
 };
 const bool registered = register_command(
-    {"histogram", "Histogram per channel: a plot (OUT) or the counts as CSV (--csv)",
+    {"histogram", Chapter::Point,
+     "Histogram per channel: a plot (OUT) or the counts as CSV (--csv)",
      "viscomp histogram in.png hist.png --bins 64 --cumulative   |   viscomp histogram in.png "
      "--csv",
      [](CLI::App& app) -> Runner {
@@ -23,7 +24,7 @@ const bool registered = register_command(
        app.add_flag("--cumulative", o->cumulative,
                     "Plot: overlay the cumulative curve; CSV: print cumulative counts");
        app.add_flag("--csv", o->csv, "Print bin,lo,hi,count per channel to stdout instead");
-       app.add_option("--plot-size", o->size, "Plot size WxH (default 512x256)");
+       app.add_option("--plot-size", o->size, "Plot size WxH (default 512x320, at least 160x160)");
        return [o] {
          apply_common_options(o->common);
          if (o->csv == !o->out.empty())

@@ -68,7 +68,7 @@ imgproc::StructuringElement element(const Options& o, CLI::Option* anchor_opt) {
 }
 
 const bool registered = register_command(
-    {"morph",
+    {"morph", Chapter::Regions,
      "Morphology (as cv::morphologyEx): erode, dilate, open, close, gradient, tophat, "
      "blackhat, hitmiss, boundary",
      "viscomp morph mask.png opened.png --op open --shape ellipse --size 5x5 --iterations 2",
