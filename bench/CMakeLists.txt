@@ -10,4 +10,7 @@ foreach(b ${benches})
   target_include_directories(${n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(${n} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(${n} PRIVATE vc::vc ${OpenCV_LIBS} benchmark::benchmark PkgConfig::OSMESA)
+  if(n STREQUAL "codec_bench")
+    target_link_libraries(${n} PRIVATE PkgConfig::GIF)  # giflib called directly, the GIF peer
+  endif()
 endforeach()

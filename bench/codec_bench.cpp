@@ -1,17 +1,23 @@
-// Codec and conversion speed against OpenCV, measured in the same run: PNG and JPEG decode and
-// encode (ours: libspng / libjpeg-turbo through vc::io; OpenCV: imdecode / imencode) and the
-// u8 <-> f32 conversion (vc::convert vs Mat::convertTo), on a 1920x1080 RGB picture with
-// photo-like content, at 1 and 2 threads. Prints the median of several runs of each and the
-// ratio ours / OpenCV (below 1: ours is faster).
+// Codec and conversion speed against OpenCV, measured in the same run: PNG, JPEG, TIFF (LZW),
+// WebP (lossy, quality 90) and OpenEXR (half, ZIP) decode and encode (ours: libspng,
+// libjpeg-turbo, libtiff, libwebp, OpenEXR through vc::io; OpenCV: imdecode / imencode over
+// the same libraries), GIF against giflib called directly (OpenCV 4.6 has no GIF codec:
+// DGifSlurp / EGifSpew of the same 256-colour picture), and the u8 <-> f32 conversion
+// (vc::convert vs Mat::convertTo), on a 1920x1080 RGB picture with photo-like content, at 1
+// and 2 threads. Prints the median of several runs of each and the ratio ours / peer (below
+// 1: ours is faster).
 //
 //   codec_bench [--runs N]
+#include <gif_lib.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <opencv2/core.hpp>
+
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <string>
@@ -20,6 +26,7 @@
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
+#include "vc/imgproc/palette.hpp"
 #include "vc/io/image_io.hpp"
 #include "vc/raster/draw.hpp"
 
@@ -77,6 +84,41 @@ double median_ms(int runs, F&& fn) {
   return ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
 }
 
+// giflib on its own: the peer of our GIF codec (the same library, without vc::io around it).
+struct GifBuffer {
+  std::vector<unsigned char> bytes;
+  std::size_t pos = 0;
+};
+int gif_read(GifFileType* g, GifByteType* buf, int n) {
+  auto* b = static_cast<GifBuffer*>(g->UserData);
+  const std::size_t k = std::min<std::size_t>(std::size_t(n), b->bytes.size() - b->pos);
+  std::memcpy(buf, b->bytes.data() + b->pos, k);
+  b->pos += k;
+  return int(k);
+}
+int gif_write(GifFileType* g, const GifByteType* buf, int n) {
+  auto* b = static_cast<GifBuffer*>(g->UserData);
+  b->bytes.insert(b->bytes.end(), buf, buf + n);
+  return n;
+}
+void giflib_decode(const std::vector<unsigned char>& bytes) {
+  GifBuffer in{bytes};
+  int err = 0;
+  GifFileType* g = DGifOpen(&in, gif_read, &err);
+  DGifSlurp(g);
+  DGifCloseFile(g, &err);
+}
+void giflib_encode(const std::vector<GifByteType>& indices, int w, int h, ColorMapObject* map) {
+  GifBuffer out;
+  int err = 0;
+  GifFileType* g = EGifOpen(&out, gif_write, &err);
+  EGifPutScreenDesc(g, w, h, 8, 0, map);
+  EGifPutImageDesc(g, 0, 0, w, h, false, nullptr);
+  for (int y = 0; y < h; ++y)
+    EGifPutLine(g, const_cast<GifByteType*>(indices.data()) + std::size_t(y) * std::size_t(w), w);
+  EGifCloseFile(g, &err);
+}
+
 void row(const std::string& op, int threads, double ours, double theirs) {
   std::printf("%-22s %7d %10.3f %10.3f %7.2f\n", op.c_str(), threads, ours, theirs, ours / theirs);
   std::fflush(stdout);
@@ -114,7 +156,46 @@ int main(int argc, char** argv) {
   std::printf("sizes: PNG level 6 ours %zu B, OpenCV %zu B; JPEG q95 ours %zu B, OpenCV %zu B\n",
               png.size(), cv_png_bytes.size(), jpg.size(), cv_jpg_bytes.size());
   std::printf("decoders read the same bytes (ours' encoding); encoders use the same settings\n\n");
-  std::printf("%-22s %7s %10s %10s %7s\n", "op", "threads", "ours_ms", "opencv_ms", "ratio");
+
+  // TIFF (LZW), WebP (lossy q90), EXR (half, ZIP), GIF (256 colours).
+  vc::io::WriteOptions webp_opts;
+  webp_opts.quality = 90;
+  const std::vector<int> cv_tiff{cv::IMWRITE_TIFF_COMPRESSION, 5};
+  const std::vector<int> cv_webp{cv::IMWRITE_WEBP_QUALITY, 90};
+  const std::vector<int> cv_exr{cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_HALF};
+  const auto tif = vc::io::encode_image(photo, vc::io::ImageFormat::Tiff);
+  const auto webp = vc::io::encode_image(photo, vc::io::ImageFormat::Webp, webp_opts);
+  vc::AnyImage photo_f(vc::convert_to<vc::f32, vc::u8>(px.cview(), 1.f / 255.f));
+  const auto exr = vc::io::encode_image(photo_f, vc::io::ImageFormat::Exr);
+  cv::Mat mat_f;
+  mat.convertTo(mat_f, CV_32F, 1.0 / 255.0);
+  std::vector<uchar> cv_tif_bytes, cv_webp_bytes, cv_exr_bytes;
+  cv::imencode(".tiff", mat, cv_tif_bytes, cv_tiff);
+  cv::imencode(".webp", mat, cv_webp_bytes, cv_webp);
+  cv::imencode(".exr", mat_f, cv_exr_bytes, cv_exr);
+  const auto q = vc::imgproc::median_cut(px.cview(), 256);
+  vc::AnyImage photo_256(vc::imgproc::palette_colours(q.indices.cview(), q.palette));
+  const auto gif = vc::io::encode_image(photo_256, vc::io::ImageFormat::Gif);
+  std::vector<GifByteType> gif_indices(std::size_t(w * h));
+  for (vc::Index y = 0; y < h; ++y)
+    for (vc::Index x = 0; x < w; ++x) gif_indices[std::size_t(y * w + x)] = q.indices.at(x, y);
+  std::vector<GifColorType> colours(256, GifColorType{0, 0, 0});
+  for (std::size_t i = 0; i < q.palette.colours.size(); ++i)
+    colours[i] = {q.palette.colours[i][0], q.palette.colours[i][1], q.palette.colours[i][2]};
+  ColorMapObject* gif_map = GifMakeMapObject(256, colours.data());
+  std::printf(
+      "sizes: TIFF LZW ours %zu B, OpenCV %zu B; WebP q90 ours %zu B, OpenCV %zu B; "
+      "EXR half ZIP ours %zu B, OpenCV %zu B; GIF ours %zu B\n",
+      tif.size(), cv_tif_bytes.size(), webp.size(), cv_webp_bytes.size(), exr.size(),
+      cv_exr_bytes.size(), gif.size());
+  auto as_uchars = [](const std::vector<std::byte>& b) {
+    return std::vector<uchar>(reinterpret_cast<const uchar*>(b.data()),
+                              reinterpret_cast<const uchar*>(b.data()) + b.size());
+  };
+  const auto tif_u = as_uchars(tif), webp_u = as_uchars(webp), exr_u = as_uchars(exr),
+             gif_u = as_uchars(gif);
+  ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 1);
+  std::printf("%-22s %7s %10s %10s %7s\n", "op", "threads", "ours_ms", "peer_ms", "ratio");
 
   const std::vector<uchar> png_u(reinterpret_cast<const uchar*>(png.data()),
                                  reinterpret_cast<const uchar*>(png.data()) + png.size());
@@ -149,6 +230,40 @@ int main(int argc, char** argv) {
           std::vector<uchar> b;
           cv::imencode(".jpg", mat, b, cv_jpg);
         }));
+    row("tiff_decode", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(tif, "bench.tif"); }),
+        median_ms(runs, [&] { (void)cv::imdecode(tif_u, cv::IMREAD_UNCHANGED); }));
+    row("tiff_encode", threads,
+        median_ms(runs, [&] { (void)vc::io::encode_image(photo, vc::io::ImageFormat::Tiff); }),
+        median_ms(runs, [&] {
+          std::vector<uchar> b;
+          cv::imencode(".tiff", mat, b, cv_tiff);
+        }));
+    row("webp_decode", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(webp, "bench.webp"); }),
+        median_ms(runs, [&] { (void)cv::imdecode(webp_u, cv::IMREAD_UNCHANGED); }));
+    row("webp_encode", threads,
+        median_ms(runs,
+                  [&] { (void)vc::io::encode_image(photo, vc::io::ImageFormat::Webp, webp_opts); }),
+        median_ms(runs, [&] {
+          std::vector<uchar> b;
+          cv::imencode(".webp", mat, b, cv_webp);
+        }));
+    row("exr_decode", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(exr, "bench.exr"); }),
+        median_ms(runs, [&] { (void)cv::imdecode(exr_u, cv::IMREAD_UNCHANGED); }));
+    row("exr_encode", threads,
+        median_ms(runs, [&] { (void)vc::io::encode_image(photo_f, vc::io::ImageFormat::Exr); }),
+        median_ms(runs, [&] {
+          std::vector<uchar> b;
+          cv::imencode(".exr", mat_f, b, cv_exr);
+        }));
+    row("gif_decode (giflib)", threads,
+        median_ms(runs, [&] { (void)vc::io::decode_image(gif, "bench.gif"); }),
+        median_ms(runs, [&] { giflib_decode(gif_u); }));
+    row("gif_encode (giflib)", threads,
+        median_ms(runs, [&] { (void)vc::io::encode_image(photo_256, vc::io::ImageFormat::Gif); }),
+        median_ms(runs, [&] { giflib_encode(gif_indices, int(w), int(h), gif_map); }));
     // Conversions write into existing buffers on both sides (no allocation timed).
     row("convert_u8_f32", threads,
         median_ms(3 * runs,
@@ -158,5 +273,6 @@ int main(int argc, char** argv) {
         median_ms(3 * runs, [&] { vc::convert<vc::f32, vc::u8>(f.cview(), back.view(), 255.f); }),
         median_ms(3 * runs, [&] { cv_f.convertTo(cv_back, CV_8U, 255.0); }));
   }
+  GifFreeMapObject(gif_map);
   return 0;
 }

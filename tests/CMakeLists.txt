@@ -25,7 +25,7 @@ vc_test(raster vc::raster ${OpenCV_LIBS})
 vc_test(mesh vc::mesh)
 vc_test(io vc::io ${OpenCV_LIBS} PkgConfig::TIFF PkgConfig::GIF PkgConfig::WEBP PkgConfig::OPENEXR
   PkgConfig::SPNG ZLIB::ZLIB nlohmann_json::nlohmann_json)
-vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS})
+vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 vc_test(pipeline vc::pipeline vc::io PkgConfig::OSMESA)
 vc_test(gl vc::gl vc::io PkgConfig::OSMESA)
 vc_test(glu vc::glu vc::io PkgConfig::OSMESA)

@@ -82,7 +82,7 @@ void pack_indices(const std::uint8_t* indices, Index width, int bits, std::uint8
 void too_many_colours(const Target& dst, std::string_view format, int max_colours) {
   fail(ErrorCode::Unsupported, dst,
        std::string(format) + " palette holds at most " + std::to_string(max_colours) +
-           " colours and the image has more; quantise it first");
+           " colours and the image has more; quantise it first (viscomp convert --palette N)");
 }
 
 void put_u16le(std::vector<std::byte>& out, std::uint32_t v) {

@@ -103,7 +103,7 @@ Layout choose_channels(const exr_attr_chlist_t* list, const Source& src) {
 }
 
 struct Decoder {
-  exr_decode_pipeline_t p = EXR_DECODE_PIPELINE_INITIALIZER;
+  exr_decode_pipeline_t p{};  // EXR_DECODE_PIPELINE_INITIALIZER: all zero
   exr_const_context_t ctxt = nullptr;
   std::vector<float> planes;  // the chunk, one plane per output channel
   ~Decoder() {

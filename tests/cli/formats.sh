@@ -1,5 +1,5 @@
 # viscomp convert and info on the formats chapter: TIFF, GIF, WebP, EXR, ICO/CUR round trips,
-# several images per file, EXIF on info and on read, PBM packing
+# palettes with dithering, several images per file, EXIF on info and on read, PBM packing
 # and ASCII vs binary sizes, and bad usage.
 source "$(dirname "$0")/testlib.bash"
 
@@ -28,11 +28,47 @@ expect_exit 0 info "$T/c.exr"
 expect_grep '^format: exr$' "$T/out"
 expect_grep '^bit_depth: 32$' "$T/out"
 
-# GIF holds a palette of at most 256 colours: more is an error that writes nothing.
+# A palette: GIF needs one, PNG/TIFF/BMP write one when asked; the colours are at most N.
 expect_exit 1 convert "$card" "$T/many.gif"   # over 256 colours
 expect_one_error_line
 expect_grep 'quantise' "$T/err"
 [ -e "$T/many.gif" ] && fail "failed convert wrote a GIF"
+for ext in gif png tif bmp; do
+  expect_exit 0 convert "$card" "$T/p16.$ext" --palette 16 --dither fs
+  expect_exit 0 convert "$T/p16.$ext" "$T/p16_$ext.ppm"
+done
+cmp -s "$T/p16_gif.ppm" "$T/p16_png.ppm" || fail "GIF and PNG palettes differ"
+cmp -s "$T/p16_gif.ppm" "$T/p16_bmp.ppm" || fail "GIF and BMP palettes differ"
+expect_exit 0 info "$T/p16.png"
+expect_grep '^bit_depth: 4$' "$T/out"   # 16 colours: 4-bit indices
+[ "$(stat -c %s "$T/p16.png")" -lt "$(stat -c %s "$card")" ] || fail "palette PNG not smaller"
+expect_exit 0 convert "$card" "$T/bayer.png" --palette 8 --dither bayer4
+expect_exit 0 convert "$card" "$T/none.png" --palette 8
+cmp -s "$T/bayer.png" "$T/none.png" && fail "dithering changed nothing"
+
+# Several images: a PPM stream of three different frames becomes a three-page TIFF, then a
+# GIF animation (one palette for all the frames) with its delays and loop count, then an
+# animated WebP that keeps them; a format of one image takes the first and says so (below).
+for i in 0 1 2; do
+  printf 'P6\n4 3\n255\n'
+  for p in $(seq 12); do printf "\\$(printf %03o $(( (p * 20 + i * 70) % 256 )))\\$(printf %03o $((i * 100)))\\000"; done
+done >"$T/three.ppm"
+expect_exit 0 convert "$T/three.ppm" "$T/three.tif"
+expect_exit 0 info "$T/three.tif"
+expect_grep '^images: 3$' "$T/out"
+expect_exit 0 convert "$T/three.tif" "$T/anim.gif" --palette 32 --dither fs --delay 50,60,70 --loop 3
+expect_exit 0 info "$T/anim.gif"
+expect_grep '^images: 3$' "$T/out"
+expect_grep '^delays_ms: 50 60 70$' "$T/out"
+expect_grep '^loop_count: 3$' "$T/out"
+expect_exit 0 convert "$T/anim.gif" "$T/anim.webp" --lossless
+expect_exit 0 info "$T/anim.webp"
+expect_grep '^delays_ms: 50 60 70$' "$T/out"
+expect_grep '^loop_count: 3$' "$T/out"
+expect_exit 0 convert "$card" "$T/two.ico" --sizes 16,32
+expect_exit 1 convert "$T/two.ico" "$T/two.gif" --palette 8
+expect_one_error_line
+[ -e "$T/two.gif" ] && fail "failed convert wrote a GIF"
 
 # ICO with several sizes, PNG for 256; CUR with a hot spot.
 expect_exit 0 convert "$card" "$T/i.ico" --sizes 16,32,256
@@ -102,9 +138,12 @@ cmp -s "$T/a_back.pgm" "$T/b_back.pgm" || fail "ASCII and binary PBM differ"
 [ "$(stat -c %s "$T/a.pbm")" -eq $((head_bytes + 3 * (19 + 1))) ] || fail "P1 is not a digit a pixel"
 
 # Bad usage: exit 2, nothing written.
+expect_exit 2 convert "$card" "$T/x.png" --dither fs
 expect_exit 2 convert "$card" "$T/x.png" --sizes 16
 expect_exit 2 convert "$card" "$T/x.tif" --compression lz4
 expect_exit 2 convert "$card" "$T/x.tif" --compression deflate:12
+expect_exit 2 convert "$card" "$T/x.png" --palette 0
+expect_exit 2 convert "$card" "$T/x.png" --palette 300
 [ -e "$T/x.png" ] || [ -e "$T/x.tif" ] && fail "bad usage wrote a file"
 expect_exit 1 convert "$T/i.ico" "$T/y.png" --page 9
 expect_one_error_line

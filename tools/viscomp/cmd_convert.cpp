@@ -1,5 +1,5 @@
 // viscomp convert IN OUT: change file format (any of PNG, JPEG, PNM, BMP, TIFF, GIF, WebP, EXR,
-// ICO/CUR to any), bit depth or to grey. Files of
+// ICO/CUR to any), bit depth, colours (a palette of N, with dithering) or to grey. Files of
 // several images (TIFF pages, GIF/WebP frames, ICO entries) stay several when the output
 // format holds several.
 #include <fmt/format.h>
@@ -13,6 +13,8 @@
 #include "vc/core/convert.hpp"
 #include "vc/core/error.hpp"
 #include "vc/imgproc/colour.hpp"
+#include "vc/imgproc/dither.hpp"
+#include "vc/imgproc/palette.hpp"
 #include "vc/imgproc/resize.hpp"
 
 namespace vc::cli::cmd_convert {
@@ -26,6 +28,9 @@ struct ConvertOptions {
   std::string format;
   std::string compression;
   bool lossless = false;
+  int palette = 0;  // 0: no palette
+  std::string dither = "none";
+  bool serpentine = false;
   bool ascii = false;
   int tile = 0;
   bool float32 = false;
@@ -83,6 +88,16 @@ AnyImage to_depth(AnyImage image, int bits) {
   return image;
 }
 
+std::optional<imgproc::Dither> parse_dither(const std::string& s) {
+  if (s == "none") return imgproc::Dither::None;
+  if (s == "fs" || s == "floyd-steinberg") return imgproc::Dither::FloydSteinberg;
+  if (s == "atkinson") return imgproc::Dither::Atkinson;
+  if (s == "bayer2") return imgproc::Dither::Bayer2;
+  if (s == "bayer4") return imgproc::Dither::Bayer4;
+  if (s == "bayer8") return imgproc::Dither::Bayer8;
+  return std::nullopt;
+}
+
 // --compression: a zlib level 0..9, a method name, or METHOD:LEVEL.
 void parse_compression(const std::string& s, io::WriteOptions& w) {
   if (s.empty()) return;
@@ -106,6 +121,40 @@ void parse_compression(const std::string& s, io::WriteOptions& w) {
                      "or a level 0..9)");
   w.compression = *c;
   if (!level.empty()) set_level(level);
+}
+
+// A palette of `colours` for all the images together (median cut over them stacked), and
+// each image mapped to it with the dithering asked for.
+std::vector<AnyImage> reduce_colours(std::vector<AnyImage> images, int colours,
+                                     const imgproc::DitherOptions& dither) {
+  Index w = 0, h = 0;
+  int ch = images[0].channels();
+  for (const AnyImage& img : images) {
+    if (!img.holds<u8>())
+      throw Error(ErrorCode::Unsupported, "convert", "--palette",
+                  "a palette is made from 8-bit images; add --depth 8");
+    w = std::max(w, img.width());
+    h += img.height();
+    ch = std::max(ch, img.channels() >= 3 ? 3 : 1);
+  }
+  Image<u8> stack = Image<u8>::zeros(w, h, 3);
+  Index y0 = 0;
+  for (const AnyImage& any : images) {
+    const Image<u8>& img = any.get<u8>();
+    for (Index y = 0; y < img.height(); ++y)
+      for (Index x = 0; x < img.width(); ++x)
+        for (int c = 0; c < 3; ++c)
+          stack.at(x, y0 + y, c) = img.at(x, y, img.channels() >= 3 ? c : 0);
+    // Columns past a narrower image repeat its last pixel, so they add no new colour.
+    for (Index y = 0; y < img.height(); ++y)
+      for (Index x = img.width(); x < w; ++x)
+        for (int c = 0; c < 3; ++c) stack.at(x, y0 + y, c) = stack.at(img.width() - 1, y0 + y, c);
+    y0 += img.height();
+  }
+  const imgproc::Palette palette = imgproc::median_cut(stack.cview(), colours).palette;
+  for (AnyImage& img : images)
+    img = imgproc::dither_to_palette(img.get<u8>().cview(), palette, dither);
+  return images;
 }
 
 // ICO entries of the given sizes, each resized from the largest image (area averaging when
@@ -136,8 +185,8 @@ std::vector<AnyImage> icon_sizes(const std::vector<AnyImage>& images,
 const bool registered = register_command(
     {"convert", Chapter::Files,
      "Convert an image between formats (PNG, JPEG, PNM, BMP, TIFF, GIF, WebP, EXR, ICO), bit "
-     "depths and to grey",
-     "viscomp convert photo.jpg photo.tif --compression deflate:9\n"
+     "depths, palettes and to grey",
+     "viscomp convert photo.png photo.gif --palette 64 --dither fs\n"
      "  viscomp convert scan.tif scan.webp --lossless; viscomp convert a.png a.ico --sizes "
      "16,32,256",
      [](CLI::App& app) -> Runner {
@@ -161,6 +210,14 @@ const bool registered = register_command(
        app.add_option("--format", o->format,
                       "Output format: png, jpg, pnm (pbm/pgm/ppm), bmp, tif, gif, webp, exr, "
                       "ico, cur (default: from OUT)");
+       app.add_option("--palette", o->palette,
+                      "Reduce to N colours (median cut) and write a palette image where the "
+                      "format has one (PNG, BMP, TIFF, GIF)")
+           ->check(CLI::Range(1, 256));
+       app.add_option("--dither", o->dither,
+                      "With --palette: none (default), fs (Floyd-Steinberg), atkinson, bayer2, "
+                      "bayer4, bayer8");
+       app.add_flag("--serpentine", o->serpentine, "Error diffusion in alternate directions");
        app.add_flag("--ascii", o->ascii, "PNM: ASCII (P1/P2/P3) instead of binary");
        app.add_option("--tile", o->tile, "TIFF: tiles of N x N pixels (a multiple of 16)");
        app.add_flag("--float32", o->float32, "EXR: 32-bit float samples (default: half)");
@@ -194,6 +251,10 @@ const bool registered = register_command(
            w.hotspot_y = o->hotspot[1];
          }
          parse_compression(o->compression, w);
+         const auto dither = parse_dither(o->dither);
+         if (!dither) throw UsageError("unknown --dither '" + o->dither + "'");
+         if (*dither != imgproc::Dither::None && o->palette == 0)
+           throw UsageError("--dither needs --palette N");
          std::optional<io::ImageFormat> format;
          if (!o->format.empty()) {
            format = io::parse_image_format(o->format);
@@ -247,6 +308,10 @@ const bool registered = register_command(
              if (*format == io::ImageFormat::Exr && !r2.holds<f32>())
                r2 = to_depth(std::move(r2), 32);
              out.push_back(std::move(r2));
+           }
+           if (o->palette > 0) {
+             out = reduce_colours(std::move(out), o->palette, {*dither, o->serpentine});
+             w.indexed = true;
            }
            if (!o->sizes.empty()) out = icon_sizes(out, o->sizes);
            return out;
