@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+list(REMOVE_ITEM benches ${CMAKE_CURRENT_SOURCE_DIR}/capi_bench.cpp)
 foreach(b ${benches})
   get_filename_component(n ${b} NAME_WE)
   add_executable(${n} ${b})
@@ -14,3 +15,12 @@ foreach(b ${benches})
     target_link_libraries(${n} PRIVATE PkgConfig::GIF)  # giflib called directly, the GIF peer
   endif()
 endforeach()
+
+# The C API against libOSMesa: both libraries are opened with dlopen (they export the same
+# names), so the bench links neither.
+if(TARGET viscomp_gl)
+  add_executable(capi_bench capi_bench.cpp)
+  target_compile_definitions(capi_bench PRIVATE VC_CAPI_LIBRARY="$<TARGET_FILE:viscomp_gl>")
+  target_link_libraries(capi_bench PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(capi_bench viscomp_gl)
+endif()

@@ -62,6 +62,8 @@ TEST_P(TiffRoundTrip, EveryDepthAndLayout) {
       case Depth::F32:
         expect_round_trip<f32>(ch, o);
         break;
+      case Depth::S32:  // not a file depth (vc/core/pixel.hpp); no parameter names it
+        break;
     }
   }
 }
