@@ -233,6 +233,9 @@ TEST(ColourReduction, Bayer4OnQuarterGreyLightsTheTopFourThresholds) {
     lit_before = lit;
   }
   EXPECT_EQ(b2.at(0, 0) + b2.at(1, 0), 0);
+  // A palette of one colour has no spacing: every pixel is that colour.
+  const Image<u8> one = dither_indices(ramp.cview(), Palette{{{128, 128, 128}}}, {Dither::Bayer8});
+  for (Index x = 0; x < 256; ++x) EXPECT_EQ(one.at(x, 1), 0);
   EXPECT_EQ(b2.at(254, 1) + b2.at(255, 1), 2);
 }
 
@@ -276,7 +279,7 @@ TEST(ColourReduction, BadArgumentsNameTheOperation) {
             std::string::npos);
   EXPECT_NE(message([&] { median_cut(Image<u8>().cview(), 4); }).find("median_cut"),
             std::string::npos);
-  Image<u8> idx(2, 1, 1);
+  Image<u8> idx = Image<u8>::zeros(2, 1, 1);
   idx.at(1, 0) = 3;
   EXPECT_NE(message([&] {
               palette_colours(idx.cview(), Palette{{{1, 2, 3}}});

@@ -2,6 +2,7 @@
 // The RGB of a pixel of a grey, grey+alpha, RGB or RGBA u8 row (alpha ignored), shared by the
 // colour-reduction operations.
 
+#include "vc/core/parallel.hpp"
 #include "vc/imgproc/palette.hpp"
 
 namespace vc::imgproc::detail {
@@ -29,6 +30,22 @@ inline int nearest(const Palette& p, int r, int g, int b) {
     if (d < best_d) best_d = d, best = int(i);
   }
   return best;
+}
+
+// A 1-channel image of index_of(x, y, rgb) for every pixel of src, rows in parallel (each
+// pixel on its own, so the result does not depend on the thread count).
+template <class F>
+Image<u8> map_pixels(ImageView<const u8> src, F index_of) {
+  Image<u8> out(src.width(), src.height(), 1);
+  const int ch = src.channels();
+  parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
+    for (Index y = y0; y < y1; ++y) {
+      const u8* row = src.row(y);
+      u8* o = out.row(y);
+      for (Index x = 0; x < src.width(); ++x) o[x] = u8(index_of(x, y, rgb_at(row, x, ch)));
+    }
+  });
+  return out;
 }
 
 void check_palette_source(std::string_view op, ImageView<const u8> src);

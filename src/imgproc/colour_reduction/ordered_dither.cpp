@@ -10,7 +10,6 @@
 #include <cmath>
 
 #include "colour_pixels.hpp"
-#include "vc/core/parallel.hpp"
 
 namespace vc::imgproc::detail {
 
@@ -35,26 +34,17 @@ std::vector<int> bayer_matrix(int n) {
 Image<u8> ordered_indices(ImageView<const u8> src, const Palette& palette, int n) {
   const std::vector<int> m = bayer_matrix(n);
   const double k = double(palette.colours.size());
-  const double levels = is_grey(palette) ? k : std::max(2.0, std::cbrt(k));
+  const double levels =
+      std::max(2.0, is_grey(palette) ? k : std::cbrt(k));  // 1 colour: no spread to divide
   const double spread = 255.0 / (levels - 1.0);
   std::vector<int> offset(m.size());
   for (std::size_t i = 0; i < m.size(); ++i)
     offset[i] = int(std::lround(((double(m[i]) + 0.5) / double(n * n) - 0.5) * spread));
-  Image<u8> out(src.width(), src.height(), 1);
-  const int ch = src.channels();
-  parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const u8* row = src.row(y);
-      u8* o = out.row(y);
-      for (Index x = 0; x < src.width(); ++x) {
-        const int d = offset[std::size_t((y % n) * n + x % n)];
-        const Rgb8 c = rgb_at(row, x, ch);
-        o[x] = u8(nearest(palette, std::clamp(c[0] + d, 0, 255), std::clamp(c[1] + d, 0, 255),
-                          std::clamp(c[2] + d, 0, 255)));
-      }
-    }
+  return map_pixels(src, [&](Index x, Index y, const Rgb8& c) {
+    const int d = offset[std::size_t((y % n) * n + x % n)];
+    return nearest(palette, std::clamp(c[0] + d, 0, 255), std::clamp(c[1] + d, 0, 255),
+                   std::clamp(c[2] + d, 0, 255));
   });
-  return out;
 }
 
 }  // namespace vc::imgproc::detail

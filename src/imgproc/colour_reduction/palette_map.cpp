@@ -4,7 +4,6 @@
 
 #include "checks.hpp"
 #include "colour_pixels.hpp"
-#include "vc/core/parallel.hpp"
 
 namespace vc::imgproc {
 namespace detail {
@@ -24,19 +23,8 @@ void check_palette(std::string_view op, const Palette& palette) {
 Image<u8> nearest_indices(ImageView<const u8> src, const Palette& palette) {
   detail::check_palette_source("nearest_indices", src);
   detail::check_palette("nearest_indices", palette);
-  Image<u8> out(src.width(), src.height(), 1);
-  const int ch = src.channels();
-  parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const u8* row = src.row(y);
-      u8* o = out.row(y);
-      for (Index x = 0; x < src.width(); ++x) {
-        const Rgb8 c = detail::rgb_at(row, x, ch);
-        o[x] = u8(detail::nearest(palette, c[0], c[1], c[2]));
-      }
-    }
-  });
-  return out;
+  return detail::map_pixels(
+      src, [&](Index, Index, const Rgb8& c) { return detail::nearest(palette, c[0], c[1], c[2]); });
 }
 
 Image<u8> palette_colours(ImageView<const u8> indices, const Palette& palette, bool grey,
