@@ -25,6 +25,19 @@ template <class T>
 Image<T> remap(ImageView<const T> src, ImageView<const f32> map_x, ImageView<const f32> map_y,
                const RemapOptions& options = {});
 
+// Remap with OpenCV's fixed-point maps (CV_16SC2 + CV_16UC1, as cv::convertMaps and
+// cv::initUndistortRectifyMap make them): map_xy (2 channels) holds the integer source
+// position (x, y) and map_frac the fraction index fy · 32 + fx in 1/32 pixel (only its low
+// 10 bits count). Nearest rounds the position with the fraction, as OpenCV; map_frac may be
+// empty for Nearest, and the integer positions are then taken as they are. Gives cv::remap's
+// pixels with these maps.
+template <class T>
+void remap(ImageView<const T> src, ImageView<T> dst, ImageView<const s16> map_xy,
+           ImageView<const u16> map_frac, const RemapOptions& options = {});
+template <class T>
+Image<T> remap(ImageView<const T> src, ImageView<const s16> map_xy, ImageView<const u16> map_frac,
+               const RemapOptions& options = {});
+
 namespace detail {
 // The scalar reference of remap: positions by the scalar formula and every pixel through
 // the generic sampler; the SIMD bilinear u8 path is tested against it bit for bit.

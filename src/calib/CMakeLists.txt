@@ -1,0 +1,1 @@
+vc_module(calib PUBLIC vc::imgproc vc::math vc::core)
