@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset `fuzz`, clang) and runs each parser's fuzzer for
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
-# PNM, BMP), the mesh readers (OBJ, PLY, STL), the scene-file reader (JSON) and put_text. Seeds: the
-# valid files of scripts/make-bad-corpus.sh and small mesh and scene files written below.
+# PNM, BMP), the mesh readers (OBJ, PLY, STL), the scene-file and camera-file readers (JSON)
+# and put_text. Seeds: the valid files of scripts/make-bad-corpus.sh and small mesh, scene
+# and camera files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
 #   scripts/run-fuzzers.sh [SECONDS]
@@ -10,7 +11,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp obj ply stl scene text"
+formats="png jpeg pnm bmp obj ply stl scene camera text"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -35,6 +36,7 @@ seed obj quad.obj 'o q\nv 0 0 0\nv 1 0 0\nv 1 1 0 0.5 0.5 0.5\nv 0 1 0\nvt 0 0\n
 seed ply ascii.ply 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'
 seed stl ascii.stl 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n'
 seed text ascii.txt '\x03\x40\x01\x02\x04\x10Hello, world! 0123 \xc3\xa9\xe2\x82\xac'
+seed camera camera.json '{"camera_matrix": [612.4, 0, 322.7, 0, 608.9, 236.1, 0, 0, 1],\n "distortion": [-0.28, 0.11, 0.0012, -0.0007, -0.021], "image_size": [640, 480], "rms": 0.2,\n "views": [{"file": "a.png", "found": true, "rms": 0.19}, {"file": "b.png", "found": false}]}\n'
 seed scene scene.json '{"camera": {"eye": [1, 2, 3], "fov": 40}, "render": {"size": [8, 8], "shading": "phong"},\n "lights": [{"position": [1, 1, 1, 0], "colour": [1, 0.5, 0.5], "spot_cutoff": 30}],\n "objects": [{"shape": "cube", "material": {"diffuse": [1, 0, 0], "shininess": 20},\n   "transform": [{"translate": [1, 0, 0]}, {"rotate": [30, 0, 1, 0]}, {"scale": 2}]}]}\n'
 
 run_one() {

@@ -47,3 +47,12 @@ add_executable(fuzz_text ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_text.cpp)
 target_compile_options(fuzz_text PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_text PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_text PRIVATE vc::raster)
+
+# Camera files (JSON): the reader and the writer's round trip. Built from the three files it
+# needs, so that the image-processing library (calib's dependency) need not be built here.
+add_executable(fuzz_camera ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/calib/camera_file.cpp ${PROJECT_SOURCE_DIR}/src/calib/intrinsics.cpp
+  ${PROJECT_SOURCE_DIR}/src/calib/distortion.cpp)
+target_compile_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_camera PRIVATE vc::io nlohmann_json::nlohmann_json)
