@@ -92,10 +92,61 @@ UndistortMap init_undistort_rectify_map(const Intrinsics& k, const Distortion& d
         } else {
           const int iu = round_sat(u * imgproc::kInterTabSize);
           const int iv = round_sat(v * imgproc::kInterTabSize);
-          mxy[2 * j] = s16(iu >> imgproc::kInterBits);
-          mxy[2 * j + 1] = s16(iv >> imgproc::kInterBits);
+          mxy[2 * j] = s16(std::clamp(iu >> imgproc::kInterBits, -32768, 32767));  // saturate
+          mxy[2 * j + 1] = s16(std::clamp(iv >> imgproc::kInterBits, -32768, 32767));
           mf[j] = u16((iv & (imgproc::kInterTabSize - 1)) * imgproc::kInterTabSize +
                       (iu & (imgproc::kInterTabSize - 1)));
+        }
+      }
+    }
+  });
+  return m;
+}
+
+UndistortMap init_distort_map(const Intrinsics& k, const Distortion& d,
+                              const std::optional<Intrinsics>& ideal, Size2 size, MapType type) {
+  constexpr const char* op = "init_distort_map";
+  check_intrinsics(k, op);
+  check_size(size, op, "size");
+  const Intrinsics p = ideal ? *ideal : k;
+  check_intrinsics(p, op);
+  UndistortMap m;
+  m.type = type;
+  if (type == MapType::Float) {
+    m.map_x = Image<f32>(size.width, size.height, 1);
+    m.map_y = Image<f32>(size.width, size.height, 1);
+  } else {
+    m.map_xy = Image<s16>(size.width, size.height, 2);
+    m.map_frac = Image<u16>(size.width, size.height, 1);
+  }
+  constexpr double kTolerance = 1e-4;
+  UndistortPointsOptions uo;
+  uo.criteria = {50, kTolerance};
+  uo.p = p.matrix();
+  parallel_rows(size.height, size.width * 64, [&](Index y0, Index y1) {
+    std::vector<math::Vec2d> row(static_cast<std::size_t>(size.width));
+    for (Index i = y0; i < y1; ++i) {
+      for (Index j = 0; j < size.width; ++j) row[std::size_t(j)] = {double(j), double(i)};
+      const auto ideal_px = undistort_points(row, k, d, uo);
+      // Checked through the ideal camera back to the lens's pixels.
+      std::vector<math::Vec2d> norm(ideal_px.size());
+      for (std::size_t j = 0; j < norm.size(); ++j) norm[j] = to_normalised(p, ideal_px[j]);
+      for (Index j = 0; j < size.width; ++j) {
+        const math::Vec2d back = to_pixel(k, distort_normalised(d, norm[std::size_t(j)]));
+        const bool ok = std::hypot(back.x - double(j), back.y - double(i)) <= 2 * kTolerance;
+        // Unconverged: far outside any source (the border value is drawn).
+        const double u = ok ? ideal_px[std::size_t(j)].x : -1e6;
+        const double v = ok ? ideal_px[std::size_t(j)].y : -1e6;
+        if (type == MapType::Float) {
+          m.map_x.row(i)[j] = f32(u);
+          m.map_y.row(i)[j] = f32(v);
+        } else {
+          const int iu = round_sat(u * imgproc::kInterTabSize);
+          const int iv = round_sat(v * imgproc::kInterTabSize);
+          m.map_xy.row(i)[2 * j] = s16(std::clamp(iu >> imgproc::kInterBits, -32768, 32767));
+          m.map_xy.row(i)[2 * j + 1] = s16(std::clamp(iv >> imgproc::kInterBits, -32768, 32767));
+          m.map_frac.row(i)[j] = u16((iv & (imgproc::kInterTabSize - 1)) * imgproc::kInterTabSize +
+                                     (iu & (imgproc::kInterTabSize - 1)));
         }
       }
     }

@@ -236,3 +236,37 @@ TEST(UndistortMap, BadInputThrows) {
   math::Mat3d zero;
   EXPECT_THROW(init_undistort_rectify_map(k, d, zero, std::nullopt, {10, 10}), Error);
 }
+
+// The distortion map inverts the undistortion one: each pixel it gives, distorted, lands on
+// the pixel it was made for; an image distorted then undistorted comes back inside the
+// region both maps keep.
+TEST(DistortMap, InvertsTheLensAndRoundTripsAnImage) {
+  const Intrinsics k{150, 149, 80.3, 59.6, 0};  // small: the map iterates per pixel
+  const Distortion d = webcam_lens();
+  const Size2 size{161, 121};
+  const auto m = init_distort_map(k, d, std::nullopt, size);
+  for (Index v = 0; v < size.height; v += 3)
+    for (Index u = 0; u < size.width; u += 3) {
+      const math::Vec2d ideal{m.map_x.at(u, v), m.map_y.at(u, v)};
+      const auto back = distort_points(std::span(&ideal, 1), k, d);
+      // The map holds floats: 2^-24 relative of ~150 px is 1e-5 px, plus the 1e-4 tolerance.
+      EXPECT_NEAR(back[0].x, double(u), 2e-4) << u << "," << v;
+      EXPECT_NEAR(back[0].y, double(v), 2e-4) << u << "," << v;
+    }
+  const auto src = picture(161, 121, 1);
+  const auto fixed = init_distort_map(k, d, std::nullopt, size, MapType::Fixed);
+  const auto seen = apply_map<u8>(src.cview(), fixed);
+  const auto flat = undistort<u8>(seen.cview(), k, d);
+  // Two bilinear resamplings of a smooth picture: within 3 levels away from the border.
+  int worst = 0;
+  for (Index y = 20; y < 100; ++y)
+    for (Index x = 25; x < 135; ++x)
+      worst = std::max(worst, std::abs(int(flat.at(x, y)) - src.at(x, y)));
+  EXPECT_LE(worst, 3);
+  // A barrel lens that folds the image (x (1 - 2 r²) turns back at r² = 1/6): the corners
+  // have no ideal point, and map outside (the border).
+  const Distortion fold{-2.0, 0, 0, 0, 0};
+  const auto fm = init_distort_map({30, 30, 16, 12, 0}, fold, std::nullopt, {33, 25});
+  EXPECT_LT(fm.map_x.at(0, 0), -1000);
+  EXPECT_THROW(init_distort_map(k, d, std::nullopt, {0, 5}), Error);
+}

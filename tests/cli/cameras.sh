@@ -1,4 +1,4 @@
-# viscomp undistort: a camera file's lens removed, --alpha's output camera, and bad cameras,
+# viscomp undistort and distort: a camera file's lens removed and applied, --alpha's output camera, and bad cameras,
 # sizes and options (exit 1 or 2, one line, nothing written).
 source "$(dirname "$0")/testlib.bash"
 
@@ -40,6 +40,21 @@ awk -v a="$f0" -v b="$f1" 'BEGIN { exit !(b < a && b > 0) }' || fail "alpha 1 fo
 expect_grep '^camera_matrix: ' "$T/err"
 expect_exit 0 info "$T/pipe.png"
 
+# distort is undistort's inverse: the card through the lens and back is the card again, up
+# to what the lens loses — it shrinks the corners by 19 % (1 - 0.3 r²), and the card's sharp
+# edges do not survive that and two bilinear resamplings. Compared at a quarter of the size:
+# PSNR 27 dB (the lens applied twice instead gives 8).
+expect_exit 0 distort "$card" "$T/d.png" --camera "$T/cam.json"
+expect_exit 0 undistort "$T/d.png" "$T/du.png" --camera "$T/cam.json"
+expect_exit 0 convert "$card" "$T/card_grey.png" --grey
+expect_exit 0 convert "$T/du.png" "$T/du_grey.png" --grey
+expect_exit 0 resize "$T/card_grey.png" "$T/c_small.png" --size 128x96 --interp area
+expect_exit 0 resize "$T/du_grey.png" "$T/du_small.png" --size 128x96 --interp area
+expect_exit 0 compare "$T/c_small.png" "$T/du_small.png"
+expect_grep '^psnr: (2[5-9]|[3-9][0-9])\.' "$T/out"
+expect_exit 0 compare "$card" "$T/d.png"
+expect_grep '^mse: [1-9][0-9]*\.' "$T/out"
+
 # Bad input: exit 1 (runtime) or 2 (usage), one line, no output file.
 check_fails() {  # check_fails CODE ARGS...
   rm -f "$T/bad.png"
@@ -63,6 +78,11 @@ camera "-0.3, 0.1, 0, 0, 0"
 check_fails 2 undistort "$card" "$T/bad.png" --camera "$T/cam.json" --alpha 2
 check_fails 2 undistort "$card" "$T/bad.png" --camera "$T/cam.json" --interp area
 check_fails 2 undistort "$card" "$T/bad.png"
+check_fails 2 distort "$card" "$T/bad.png"
+camera "-0.3, 0.1, 0, 0, 0" "640, 480"
+check_fails 1 distort "$card" "$T/bad.png" --camera "$T/cam.json"
+expect_exit 0 distort --help
+expect_grep 'viscomp distort render.png' "$T/out"
 expect_exit 0 undistort --help
 expect_grep 'viscomp undistort photo.png' "$T/out"
 

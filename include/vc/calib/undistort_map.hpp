@@ -41,6 +41,16 @@ UndistortMap init_undistort_rectify_map(const Intrinsics& k, const Distortion& d
                                         const std::optional<Intrinsics>& new_camera, Size2 size,
                                         MapType type = MapType::Float);
 
+// The inverse: the distortion map. For each pixel (u, v) of the image seen through the lens,
+// the position in the ideal image of camera `ideal` (default K) that it shows: undistort_points
+// of (u, v) with P = ideal, iterated until the re-distorted point is within 1e-4 px (at most
+// 50 iterations). Where the iteration does not get there (a distortion that folds the image)
+// the map points outside the source, so the border value is drawn. What `viscomp distort`
+// applies: an ideal render through it is what the lens would see.
+UndistortMap init_distort_map(const Intrinsics& k, const Distortion& d,
+                              const std::optional<Intrinsics>& ideal, Size2 size,
+                              MapType type = MapType::Float);
+
 // dst = src sampled through the map (vc::imgproc::remap with the map's type).
 template <class T>
 Image<T> apply_map(ImageView<const T> src, const UndistortMap& map,
