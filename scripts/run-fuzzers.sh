@@ -2,8 +2,9 @@
 # Builds the libFuzzer targets (preset `fuzz`, clang) and runs each parser's fuzzer for
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
 # PNM, BMP, TIFF, GIF, WebP, EXR, ICO), EXIF blocks, the mesh readers (OBJ, PLY, STL), the
-# scene-file reader (JSON), put_text and the structuring-element text of viscomp morph.
-# Seeds: the valid files of scripts/make-bad-corpus.sh and small mesh and scene files written below.
+# scene-file and camera-file readers (JSON), put_text and the structuring-element text of
+# viscomp morph. Seeds: the valid files of scripts/make-bad-corpus.sh and small mesh, scene
+# and camera files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
 #   scripts/run-fuzzers.sh [SECONDS]
@@ -11,7 +12,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl scene text element"
+formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl scene camera text element"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -46,6 +47,7 @@ seed stl ascii.stl 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nverte
 seed text ascii.txt '\x03\x40\x01\x02\x04\x10Hello, world! 0123 \xc3\xa9\xe2\x82\xac'
 seed element cross.txt 'anchor 1 1\n// a cross\n.#.\n###\n.#.\n'
 seed element hitmiss.txt '0, 1, 0\n1 -1 1\n0 1 0\n'
+seed camera camera.json '{"camera_matrix": [612.4, 0, 322.7, 0, 608.9, 236.1, 0, 0, 1],\n "distortion": [-0.28, 0.11, 0.0012, -0.0007, -0.021], "image_size": [640, 480], "rms": 0.2,\n "views": [{"file": "a.png", "found": true, "rms": 0.19}, {"file": "b.png", "found": false}]}\n'
 seed scene scene.json '{"camera": {"eye": [1, 2, 3], "fov": 40}, "render": {"size": [8, 8], "shading": "phong"},\n "lights": [{"position": [1, 1, 1, 0], "colour": [1, 0.5, 0.5], "spot_cutoff": 30}],\n "objects": [{"shape": "cube", "material": {"diffuse": [1, 0, 0], "shininess": 20},\n   "transform": [{"translate": [1, 0, 0]}, {"rotate": [30, 0, 1, 0]}, {"scale": 2}]}]}\n'
 
 run_one() {

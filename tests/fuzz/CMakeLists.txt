@@ -62,3 +62,11 @@ target_include_directories(fuzz_element PRIVATE ${PROJECT_SOURCE_DIR}/src/imgpro
 target_compile_options(fuzz_element PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_element PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_element PRIVATE vc::core vc::raster)
+# Camera files (JSON): the reader and the writer's round trip. Built from the three files it
+# needs, so that the image-processing library (calib's dependency) need not be built here.
+add_executable(fuzz_camera ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/calib/camera_file.cpp ${PROJECT_SOURCE_DIR}/src/calib/intrinsics.cpp
+  ${PROJECT_SOURCE_DIR}/src/calib/distortion.cpp)
+target_compile_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_camera PRIVATE vc::io nlohmann_json::nlohmann_json)
