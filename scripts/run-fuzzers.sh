@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset `fuzz`, clang) and runs each parser's fuzzer for
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
-# PNM, BMP), the mesh readers (OBJ, PLY, STL), the scene-file reader (JSON) and put_text. Seeds: the
-# valid files of scripts/make-bad-corpus.sh and small mesh and scene files written below.
+# PNM, BMP), the mesh readers (OBJ, PLY, STL, OFF, MTL), the scene-file reader (JSON) and
+# put_text. Seeds: the valid files of scripts/make-bad-corpus.sh and small mesh and scene
+# files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
 #   scripts/run-fuzzers.sh [SECONDS]
@@ -10,7 +11,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp obj ply stl scene text"
+formats="png jpeg pnm bmp obj ply stl off mtl scene text"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -34,6 +35,11 @@ done
 seed obj quad.obj 'o q\nv 0 0 0\nv 1 0 0\nv 1 1 0 0.5 0.5 0.5\nv 0 1 0\nvt 0 0\nvn 0 0 1\ng side\nusemtl m\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf -1//1 -2//1 -3//1\n'
 seed ply ascii.ply 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'
 seed stl ascii.stl 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n'
+seed ply blender24.ply 'ply\nformat ascii 1.0\nCreated by Blender3D 249\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float s\nproperty float t\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n'
+seed off cube.off 'OFF\n# cube\n8 6 12\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n4 0 2 3 1\n4 4 5 7 6 255 0 0\n4 0 1 5 4 0.5 0.5 0.5 1.0\n4 2 6 7 3 3\n4 0 4 6 2\n2 1 3\n'
+seed off all.off 'STCN4OFF 3 1 0\n0 0 0 1 0 0 1 255 0 0 255 0 0\n1 0 0 1 0 0 1 0 1.0 0 1 1 0\n0 1 0 2 0 0 1 0 0 1 0.5 0 1\n3 0 1 2\n'
+seed off ndim.off 'nOFF\n3\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n'
+seed mtl m.mtl 'newmtl\nKa 0.1\nKd 1 0 0\nKs 1 1 1\nNs 50\nd -halo 0.5\nTr 0.2\nillum 2\nmap_Kd -o 0.5 0.5 -s 2 2 1 -clamp on wood grain.png\nmap_d -imfchan m a.png\nbump -bm 0.5 b.png\nnorm n.png\nNi 1.5\nPBR 1\nnewmtl b\nmap_Ka -mm 0 1 -texres 64 -blendu off x.png\n'
 seed text ascii.txt '\x03\x40\x01\x02\x04\x10Hello, world! 0123 \xc3\xa9\xe2\x82\xac'
 seed scene scene.json '{"camera": {"eye": [1, 2, 3], "fov": 40}, "render": {"size": [8, 8], "shading": "phong"},\n "lights": [{"position": [1, 1, 1, 0], "colour": [1, 0.5, 0.5], "spot_cutoff": 30}],\n "objects": [{"shape": "cube", "material": {"diffuse": [1, 0, 0], "shininess": 20},\n   "transform": [{"translate": [1, 0, 0]}, {"rotate": [30, 0, 1, 0]}, {"scale": 2}]}]}\n'
 

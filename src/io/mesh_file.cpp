@@ -36,8 +36,9 @@ MeshFile read_mesh(const std::string& path, const MeshReadOptions& options) {
   if (ext == ".obj") return read_obj(path, options);
   if (ext == ".ply") return read_ply(path, options);
   if (ext == ".stl") return read_stl(path, options);
+  if (ext == ".off") return read_off(path, options);
   throw Error(ErrorCode::Unsupported, "read_mesh", path,
-              "unknown mesh format '" + ext + "' (use .obj, .ply or .stl)");
+              "unknown mesh format '" + ext + "' (use .obj, .ply, .stl or .off)");
 }
 
 }  // namespace vc::io

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vc/core/error.hpp"
 
@@ -96,6 +97,22 @@ bool parse_int(std::string_view tok, I& out) {
 [[noreturn]] inline void bad_line(std::string_view op, std::string_view name, std::size_t line,
                                   std::string_view reason) {
   throw Error(ErrorCode::BadFormat, op, std::string(name) + ":" + std::to_string(line), reason);
+}
+
+// Appends the shortest text that reads back as the same float (std::to_chars' guarantee).
+inline void put_float(std::string& s, float f) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, f);
+  s.append(buf, r.ptr);
+}
+
+// Appends "op: name:line: reason" to warnings (when not null): input accepted as the common
+// readers accept it, but not as written.
+inline void warn_line(std::vector<std::string>* warnings, std::string_view op,
+                      std::string_view name, std::size_t line, std::string_view reason) {
+  if (!warnings) return;
+  warnings->push_back(std::string(op) + ": " + std::string(name) + ":" + std::to_string(line) +
+                      ": " + std::string(reason));
 }
 
 }  // namespace vc::io::detail

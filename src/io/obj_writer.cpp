@@ -2,21 +2,11 @@
 #include <charconv>
 #include <filesystem>
 
+#include "mesh_text.hpp"
 #include "vc/io/image_io.hpp"
 #include "vc/io/mesh_io.hpp"
 
 namespace vc::io {
-
-namespace {
-
-// Shortest text that reads back as the same float (std::to_chars' guarantee).
-void put(std::string& s, float f) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, f);
-  s.append(buf, r.ptr);
-}
-
-}  // namespace
 
 std::string encode_obj(const MeshFile& file, std::string_view mtllib) {
   const mesh::PolygonMesh& m = file.mesh;
@@ -26,15 +16,16 @@ std::string encode_obj(const MeshFile& file, std::string_view mtllib) {
   s.reserve(s.size() + std::size_t(m.vertex_count()) * 80 + m.indices.size() * 24);
   for (Index i = 0; i < m.vertex_count(); ++i) {
     s += 'v';
-    for (int c = 0; c < 3; ++c) s += ' ', put(s, m.positions[i][c]);
+    for (int c = 0; c < 3; ++c) s += ' ', detail::put_float(s, m.positions[i][c]);
     if (m.has_colours())
-      for (int c = 0; c < 4; ++c) s += ' ', put(s, m.colours[i][c]);
+      for (int c = 0; c < 4; ++c) s += ' ', detail::put_float(s, m.colours[i][c]);
     s += '\n';
   }
-  for (const auto& t : m.texcoords) s += "vt ", put(s, t.x), s += ' ', put(s, t.y), s += '\n';
+  for (const auto& t : m.texcoords)
+    s += "vt ", detail::put_float(s, t.x), s += ' ', detail::put_float(s, t.y), s += '\n';
   for (const auto& n : m.normals) {
     s += "vn";
-    for (int c = 0; c < 3; ++c) s += ' ', put(s, n[c]);
+    for (int c = 0; c < 3; ++c) s += ' ', detail::put_float(s, n[c]);
     s += '\n';
   }
   // Group starts by face index; faces outside any group are written before the first.

@@ -186,6 +186,7 @@ MeshFile decode_ply(std::span<const std::byte> data, std::string_view name,
   body_start = body_start == std::string_view::npos ? text.size() : body_start + 1;
   std::optional<Format> format;
   std::vector<Element> elements;
+  std::vector<std::string> warnings;
   detail::LineReader lines(text.substr(0, body_start), false);
   std::string_view line;
   std::size_t header_lines = 0;
@@ -229,7 +230,11 @@ MeshFile decode_ply(std::span<const std::byte> data, std::string_view name,
       p.name = std::string(next_token(rest));
       elements.back().props.push_back(std::move(p));
     } else {
-      bad_line(kOp, name, ln, "unknown header line '" + std::string(kw) + "'");
+      // Blender 2.4x and assimp 3.0 wrote "Created by ..." without `comment`; the common
+      // readers skip such a line.
+      detail::warn_line(
+          &warnings, kOp, name, ln,
+          "unknown header line '" + std::string(detail::trim(line).substr(0, 60)) + "' ignored");
     }
   }
   if (!format) throw Error(ErrorCode::BadFormat, kOp, name, "no format line in the header");
@@ -252,6 +257,7 @@ MeshFile decode_ply(std::span<const std::byte> data, std::string_view name,
   }
 
   MeshFile out;
+  out.warnings = std::move(warnings);
   mesh::PolygonMesh& m = out.mesh;
   BodyReader r(data.subspan(body_start), body_start, *format, header_lines + 1, name);
   std::vector<std::uint32_t> face;

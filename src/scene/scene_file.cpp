@@ -222,7 +222,7 @@ Material from_mtl(const io::Material& m) {
 }
 
 Object read_object(const Reader& r, const Json& j, const std::string& p,
-                   const std::filesystem::path& base_dir) {
+                   const std::filesystem::path& base_dir, std::vector<std::string>& warnings) {
   r.expect_object(j, p, {"name", "shape", "mesh", "material", "transform"});
   Object o;
   if (j.contains("name")) o.name = r.string(j["name"], p + ".name");
@@ -244,6 +244,7 @@ Object read_object(const Reader& r, const Json& j, const std::string& p,
     const std::filesystem::path path = rel.is_absolute() ? rel : base_dir / rel;
     io::MeshFile file = io::read_mesh(path.string());  // its errors name the mesh file
     o.mesh = std::move(file.mesh);
+    warnings.insert(warnings.end(), file.warnings.begin(), file.warnings.end());
     if (!j.contains("material"))
       for (const io::MeshGroup& g : file.groups) {
         if (g.material.empty()) continue;
@@ -331,7 +332,8 @@ SceneFile parse_scene(std::string_view text, const std::string& name,
   const Json& objects = j["objects"];
   if (!objects.is_array() || objects.empty()) r.fail("objects", "expected a non-empty array");
   for (std::size_t i = 0; i < objects.size(); ++i)
-    s.objects.push_back(read_object(r, objects[i], Reader::index("objects", i), base_dir));
+    s.objects.push_back(
+        read_object(r, objects[i], Reader::index("objects", i), base_dir, f.warnings));
   return f;
 }
 

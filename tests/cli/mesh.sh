@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# viscomp mesh: info on built-in shapes and written files, convert round trip, strip counts, and
-# the broken mesh corpus (exit 1, exactly one line on stderr naming the file, nothing written).
+# viscomp mesh: info on built-in shapes and written files, convert round trips through every
+# writer, exporters' quirks (a warning), strip counts, and the broken mesh corpus (exit 1,
+# exactly one line on stderr naming the file, nothing written).
 #   bash mesh.sh /path/to/viscomp /path/to/tests/data
 set -uo pipefail
 viscomp="$1"
@@ -52,9 +53,31 @@ done
 "$viscomp" mesh info "$work/ico.obj" > "$work/info" || fail "info of converted"
 [ "$(field faces "$work/info")" = 20 ] || fail "converted faces"
 [ "$(field positions "$work/info")" = 12 ] || fail "converted positions $(field positions "$work/info")"
-"$viscomp" mesh convert "$work/cube.obj" "$work/out.ply" > /dev/null 2>&1
-[ $? -eq 2 ] || fail "convert to .ply should be a usage error (2)"
-[ -e "$work/out.ply" ] && fail "convert to .ply wrote a file"
+# Through every writer and back: OFF, PLY, STL keep the cube's 6 faces (STL as 12 triangles).
+for e in off ply stl obj; do
+  "$viscomp" mesh convert "$work/cube.obj" "$work/cube2.$e" 2> "$work/err" || fail "convert to .$e: $(cat "$work/err")"
+  "$viscomp" mesh info "$work/cube2.$e" > "$work/info" 2> "$work/err" || fail "info .$e: $(cat "$work/err")"
+  want=6; [ $e = stl ] && want=12
+  [ "$(field faces "$work/info")" = $want ] || fail ".$e faces $(field faces "$work/info")"
+  [ "$(field euler_characteristic "$work/info")" = 2 ] || fail ".$e euler"
+  [ "$(field volume "$work/info")" = 1 ] || fail ".$e volume: $(field volume "$work/info")"
+done
+head -1 "$work/cube2.off" | grep -qx 'NOFF' || fail "cube2.off header: $(head -1 "$work/cube2.off")"
+"$viscomp" mesh convert "$work/cube.obj" "$work/out.3ds" > /dev/null 2>&1
+[ $? -eq 2 ] || fail "convert to .3ds should be a usage error (2)"
+[ -e "$work/out.3ds" ] && fail "convert to .3ds wrote a file"
+
+# Exporters' quirks: accepted, one warning line naming the file and line, the mesh read.
+printf 'ply\nformat ascii 1.0\nCreated by Blender3D 249 - www.blender.org\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/blender.ply"
+printf 'newmtl\nKd 1 0 0\n' > "$work/noname.mtl"
+printf 'mtllib noname.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl\nf 1 2 3\n' > "$work/noname.obj"
+for f in blender.ply:3 noname.obj:1; do
+  file="${f%%:*}"; ln="${f##*:}"
+  "$viscomp" mesh info "$work/$file" > "$work/info" 2> "$work/err" || fail "$file: $(cat "$work/err")"
+  [ "$(field faces "$work/info")" = 1 ] || fail "$file faces"
+  [ "$(wc -l < "$work/err")" -eq 1 ] || fail "$file: want one warning: $(cat "$work/err")"
+  grep -q "^warning: .*${file%.obj}.*:$ln: " "$work/err" || fail "$file warning: $(cat "$work/err")"
+done
 
 # strip: a triangle list of T triangles costs 3T vertices, strips fewer.
 "$viscomp" mesh strip shape:sphere > "$work/strip" || fail "strip"
@@ -76,7 +99,12 @@ printf 'solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1
 # A binary STL claiming 1000 triangles in 100 bytes.
 { head -c 80 /dev/zero; printf '\350\003\000\000'; head -c 16 /dev/zero; } > "$work/zeros.stl"
 printf 'not a mesh' > "$work/plain.off"
-for f in range zero nan two nomtl truncated huge.ply short.ply cut.stl zeros.stl plain.off; do
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n' > "$work/range.off"
+printf 'OFF\n100000000000 1 0\n0 0 0\n' > "$work/bomb.off"
+printf 'COFF\n3 1 0\n0 0 0 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n' > "$work/colour.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n' > "$work/nofaces.off"
+for f in range zero nan two nomtl truncated huge.ply short.ply cut.stl zeros.stl plain.off \
+    range.off bomb.off colour.off nofaces.off; do
   case $f in *.*) path="$work/$f" ;; *) path="$work/$f.obj" ;; esac
   rm -f "$work/out.obj"
   timeout 10 "$viscomp" mesh convert "$path" "$work/out.obj" > /dev/null 2> "$work/err"

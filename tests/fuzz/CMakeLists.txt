@@ -20,10 +20,10 @@ foreach(format png jpeg pnm bmp)
   target_link_libraries(fuzz_${format} PRIVATE vc::io)
 endforeach()
 
-# Mesh readers (the mesh engineer's): fuzz_obj, fuzz_ply, fuzz_stl.
+# Mesh readers: fuzz_obj, fuzz_ply, fuzz_stl, fuzz_off and the material libraries, fuzz_mtl.
 target_compile_options(vc_mesh PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
 set(vc_mesh_fuzz_index 0)
-foreach(format obj ply stl)
+foreach(format obj ply stl off mtl)
   add_executable(fuzz_${format} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh.cpp)
   target_compile_definitions(fuzz_${format} PRIVATE VC_FUZZ_MESH=${vc_mesh_fuzz_index})
   target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)

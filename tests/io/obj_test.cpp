@@ -127,7 +127,7 @@ MeshFile sample_file() {
   mat.name = "mat one";
   mat.diffuse = {0.5f, 0.25f, 0.125f};
   mat.shininess = 32;
-  mat.diffuse_map = "tex ture.png";
+  mat.diffuse_map.path = "tex ture.png";
   f.materials = {mat};
   return f;
 }
@@ -177,7 +177,7 @@ TEST(Obj, WriteObjAlsoWritesItsMtlAndReadsItBack) {
   EXPECT_EQ(b.materials[0].name, "mat one");
   EXPECT_EQ(b.materials[0].diffuse, Vec3(0.5f, 0.25f, 0.125f));
   EXPECT_EQ(b.materials[0].shininess, 32);
-  EXPECT_EQ(b.materials[0].diffuse_map, "tex ture.png");
+  EXPECT_EQ(b.materials[0].diffuse_map.path, "tex ture.png");
   EXPECT_EQ(b.material_libraries, std::vector<std::string>{"model.mtl"});
 }
 
@@ -194,7 +194,8 @@ TEST(Obj, MtllibRelativePathsWithSpaces) {
   ASSERT_EQ(m.materials.size(), 3u);
   EXPECT_EQ(m.materials[0].name, "shiny");
   EXPECT_EQ(m.materials[0].diffuse, Vec3(1, 0, 0));
-  EXPECT_EQ(m.materials[0].diffuse_map, "a b.png");
+  EXPECT_EQ(m.materials[0].diffuse_map.path, "a b.png");
+  EXPECT_TRUE(m.materials[0].diffuse_map.clamp);
   EXPECT_EQ(m.materials[1].diffuse, Vec3(0.1f));
   EXPECT_EQ(m.materials[2].name, "x");
 }

@@ -1,4 +1,5 @@
-// viscomp mesh info|convert|strip: what a mesh file holds, OBJ conversion, stripification.
+// viscomp mesh info|convert|strip: what a mesh file holds, conversion between the mesh
+// formats, stripification.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -29,7 +30,10 @@ io::MeshFile load(const std::string& path, bool triangulate = false) {
     io::finish_mesh(f, {.triangulate = triangulate});
     return f;
   }
-  return io::read_mesh(path, {.triangulate = triangulate});
+  io::MeshFile f = io::read_mesh(path, {.triangulate = triangulate});
+  // What the reader accepted but did not read as written (exporters' quirks).
+  for (const std::string& w : f.warnings) std::cerr << "warning: " << w << "\n";
+  return f;
 }
 
 std::string info(const std::string& path) {
@@ -65,8 +69,8 @@ std::string info(const std::string& path) {
 
 const bool registered = register_command(
     {"mesh", Chapter::Meshes,
-     "Mesh files: info (counts, bounds, manifoldness), convert (to OBJ), strip",
-     "viscomp mesh info model.obj   |   viscomp mesh convert in.ply out.obj   |   viscomp mesh "
+     "Mesh files: info (counts, bounds, manifoldness), convert (OBJ, PLY, STL, OFF), strip",
+     "viscomp mesh info model.off   |   viscomp mesh convert in.ply out.obj   |   viscomp mesh "
      "strip shape:teapot",
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<MeshOptions>();
@@ -76,25 +80,29 @@ const bool registered = register_command(
            "Vertex/face/edge counts, boundary edges, manifoldness, Euler characteristic, "
            "bounds, area and volume");
        info_cmd
-           ->add_option("FILE", o->in, "OBJ, PLY or STL file, or shape:NAME (teapot, sphere, ...)")
+           ->add_option("FILE", o->in,
+                        "OBJ, PLY, STL or OFF file, or shape:NAME (teapot, sphere, ...)")
            ->required();
-       CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to OBJ (+ MTL)");
-       convert_cmd->add_option("IN", o->in, "OBJ, PLY or STL file, or shape:NAME")->required();
-       convert_cmd->add_option("OUT", o->out, "Output .obj file")->required();
+       CLI::App* convert_cmd = app.add_subcommand(
+           "convert",
+           "Convert a mesh file to the format OUT's extension names: .obj (+ .mtl), .ply "
+           "(binary), .stl (binary), .off");
+       convert_cmd->add_option("IN", o->in, "OBJ, PLY, STL or OFF file, or shape:NAME")->required();
+       convert_cmd->add_option("OUT", o->out, "Output .obj, .ply, .stl or .off file")->required();
        convert_cmd->add_flag("--triangulate", o->triangulate, "Split polygons into triangles");
        convert_cmd->add_option("--weld", o->weld, "Merge vertices closer than this distance")
            ->check(CLI::NonNegativeNumber);
        CLI::App* strip_cmd = app.add_subcommand(
            "strip", "Triangle strips: vertex counts as a triangle list and as strips");
-       strip_cmd->add_option("FILE", o->in, "OBJ, PLY or STL file, or shape:NAME")->required();
+       strip_cmd->add_option("FILE", o->in, "OBJ, PLY, STL or OFF file, or shape:NAME")->required();
        return [o, info_cmd, convert_cmd, strip_cmd] {
          if (info_cmd->parsed()) {
            std::cout << info(o->in);
          } else if (convert_cmd->parsed()) {
            std::string ext = std::filesystem::path(o->out).extension().string();
            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-           if (ext != ".obj")
-             throw UsageError("OUT must be an .obj file (OBJ is the one mesh writer)");
+           if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off")
+             throw UsageError("OUT must be an .obj, .ply, .stl or .off file, not '" + o->out + "'");
            io::MeshFile f = load(o->in, o->triangulate);
            if (o->weld >= 0.0f) {
              // Welding renumbers vertices but keeps faces in order, so groups stay valid.
@@ -105,7 +113,7 @@ const bool registered = register_command(
                            "the tolerance collapses " + std::to_string(w.removed_faces) + " faces");
              f.mesh = std::move(w.mesh);
            }
-           io::write_obj(o->out, f);
+           io::write_mesh(o->out, f);
            std::cerr << fmt::format("wrote {}: {} vertices, {} faces\n", o->out,
                                     f.mesh.vertex_count(), f.mesh.face_count());
          } else if (strip_cmd->parsed()) {

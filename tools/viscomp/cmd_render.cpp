@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -71,10 +72,13 @@ mesh::PolygonMesh load_model(const std::string& name) {
     if (name == s) return shapes::solid_by_name(name);
   std::string ext = std::filesystem::path(name).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".obj" && ext != ".ply" && ext != ".stl" && !std::filesystem::exists(name))
+  if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off" &&
+      !std::filesystem::exists(name))
     throw UsageError(fmt::format("'{}' is neither a built-in shape ({}), a mesh file nor a scene",
                                  name, fmt::join(shapes::shape_names(), ", ")));
-  return io::read_mesh(name).mesh;
+  io::MeshFile f = io::read_mesh(name);
+  for (const std::string& w : f.warnings) std::cerr << "warning: " << w << "\n";
+  return std::move(f.mesh);
 }
 
 scene::RenderOptions size_option(const std::string& size, scene::RenderOptions o) {
@@ -150,7 +154,7 @@ const bool registered = register_command(
      [](CLI::App& app) -> Runner {
        auto o = std::make_shared<RenderArgs>();
        app.add_option("MODEL", o->model,
-                      "Mesh file (.obj .ply .stl), scene file (.json) or shape: teapot sphere "
+                      "Mesh file (.obj .ply .stl .off), scene file (.json) or shape: teapot sphere "
                       "torus cube cone cylinder tetrahedron octahedron dodecahedron icosahedron")
            ->required();
        app.add_option("-o,--output", o->out, "Output image (PNG unless the extension says)")
@@ -195,6 +199,7 @@ const bool registered = register_command(
          scene::RenderOptions ro;
          if (is_scene_file(o->model)) {
            scene::SceneFile f = scene::read_scene(o->model);
+           for (const std::string& w : f.warnings) std::cerr << "warning: " << w << "\n";
            sc = std::move(f.scene);
            ro = f.options;
          } else {

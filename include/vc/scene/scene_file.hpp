@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vc/scene/renderer.hpp"
 #include "vc/scene/scene.hpp"
@@ -34,6 +35,8 @@ namespace vc::scene {
 struct SceneFile {
   Scene scene;
   RenderOptions options;
+  // The mesh readers' warnings (io::MeshFile::warnings) for the files the scene names.
+  std::vector<std::string> warnings;
 };
 
 // Parses scene JSON. `name` names it in messages; `base_dir` resolves relative mesh paths.
