@@ -183,8 +183,10 @@ void load_materials(const Parsed& p, std::string_view name, const std::string& b
         bad_line(kOp, name, p.mtllib_lines[i], "material library '" + f + "' not found");
       const std::vector<std::byte> bytes = read_file(path.string(), std::size_t(64) << 20);
       const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-      for (Material& m : decode_mtl(text, path.string(), &out.warnings))
+      for (Material& m : decode_mtl(text, path.string(), &out.warnings)) {
+        m.library = path.string();
         out.materials.push_back(std::move(m));
+      }
     }
   }
 }

@@ -198,11 +198,33 @@ void Renderer::draw() {
       gl_.material_emission(gl::Face::FrontAndBack, m.emission);
       gl_.material_shininess(gl::Face::FrontAndBack, m.shininess);
     }
+    bind_texture(p.material);
     gl_.draw_vertices(
         gl::Mode::Triangles, g.vertices,
         std::span<const std::uint32_t>(g.indices).subspan(p.first_index, p.index_count));
   }
   if (current != std::size_t(-1)) gl_.pop_matrix();
+  gl_.disable(gl::Cap::Texture2D);
+}
+
+void Renderer::bind_texture(const Material& m) {
+  if (!m.texture) {
+    gl_.disable(gl::Cap::Texture2D);
+    return;
+  }
+  pipeline::Sampler sampler;
+  sampler.wrap_s = sampler.wrap_t =
+      m.texture_clamp ? pipeline::Wrap::ClampToEdge : pipeline::Wrap::Repeat;
+  sampler.mag_filter = sampler.min_filter = pipeline::Filter::Linear;
+  sampler.mipmap = pipeline::MipmapMode::Linear;  // GL_LINEAR_MIPMAP_LINEAR
+  gl_.bind_texture(m.texture, sampler);
+  gl_.tex_env(gl::TexEnv::Modulate);
+  gl_.enable(gl::Cap::Texture2D);
+  gl_.matrix_mode(gl::MatrixMode::Texture);
+  gl_.load_identity();
+  gl_.translate(m.texture_offset.x, m.texture_offset.y, 0.f);
+  gl_.scale(m.texture_scale.x, m.texture_scale.y, 1.f);
+  gl_.matrix_mode(gl::MatrixMode::Modelview);
 }
 
 Index Renderer::triangle_count() const {

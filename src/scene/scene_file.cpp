@@ -8,6 +8,7 @@
 #include "vc/io/image_io.hpp"
 #include "vc/io/mesh_io.hpp"
 #include "vc/math/transform.hpp"
+#include "vc/scene/mesh_object.hpp"
 #include "vc/shapes/shapes.hpp"
 
 namespace vc::scene {
@@ -210,19 +211,9 @@ math::Mat4 read_transform(const Reader& r, const Json& j, const std::string& p) 
   return m;
 }
 
-Material from_mtl(const io::Material& m) {
-  Material g;
-  g.ambient = Vec4(m.ambient, 1.f);
-  g.diffuse = Vec4(m.diffuse, m.opacity);
-  g.specular = Vec4(m.specular, 1.f);
-  g.emission = Vec4(m.emission, 1.f);
-  // MTL's Ns runs 0–1000, GL's shininess 0–128.
-  g.shininess = std::clamp(m.shininess * 0.128f, 0.f, 128.f);
-  return g;
-}
-
 Object read_object(const Reader& r, const Json& j, const std::string& p,
-                   const std::filesystem::path& base_dir, std::vector<std::string>& warnings) {
+                   const std::filesystem::path& base_dir, std::vector<std::string>& warnings,
+                   TextureCache& textures) {
   r.expect_object(j, p, {"name", "shape", "mesh", "material", "transform"});
   Object o;
   if (j.contains("name")) o.name = r.string(j["name"], p + ".name");
@@ -243,17 +234,13 @@ Object read_object(const Reader& r, const Json& j, const std::string& p,
     const std::filesystem::path rel = r.string(j["mesh"], p + ".mesh");
     const std::filesystem::path path = rel.is_absolute() ? rel : base_dir / rel;
     io::MeshFile file = io::read_mesh(path.string());  // its errors name the mesh file
-    o.mesh = std::move(file.mesh);
     warnings.insert(warnings.end(), file.warnings.begin(), file.warnings.end());
-    if (!j.contains("material"))
-      for (const io::MeshGroup& g : file.groups) {
-        if (g.material.empty()) continue;
-        for (const io::Material& m : file.materials)
-          if (m.name == g.material) {
-            o.ranges.push_back({g.first_face, g.face_count, from_mtl(m)});
-            break;
-          }
-      }
+    if (j.contains("material")) {
+      o.mesh = std::move(file.mesh);  // the object's material replaces the MTL's
+    } else {
+      o = mesh_object(std::move(file), warnings, textures);
+      if (j.contains("name")) o.name = r.string(j["name"], p + ".name");
+    }
     if (o.name.empty()) o.name = rel.stem().string();
   }
   if (j.contains("material")) o.material = read_material(r, j["material"], p + ".material");
@@ -331,9 +318,10 @@ SceneFile parse_scene(std::string_view text, const std::string& name,
   if (!j.contains("objects")) r.fail("", "missing key \"objects\"");
   const Json& objects = j["objects"];
   if (!objects.is_array() || objects.empty()) r.fail("objects", "expected a non-empty array");
+  TextureCache textures;
   for (std::size_t i = 0; i < objects.size(); ++i)
     s.objects.push_back(
-        read_object(r, objects[i], Reader::index("objects", i), base_dir, f.warnings));
+        read_object(r, objects[i], Reader::index("objects", i), base_dir, f.warnings, textures));
   return f;
 }
 

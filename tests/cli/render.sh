@@ -36,6 +36,21 @@ grep -qE '^bench: render median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ runs=3 
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > "$work/tet.obj"
 "$viscomp" render "$work/tet.obj" -o "$work/tet.png" --size 50x40 2> "$work/err" || fail "obj: $(cat "$work/err")"
 
+# A textured OBJ: map_Kd relative to the MTL, in another case; without the texture it renders
+# untextured with one warning naming it.
+mkdir -p "$work/tex/maps"
+printf 'P3\n2 1\n255\n255 0 0 0 255 0\n' > "$work/tex/maps/RG.ppm"
+printf 'newmtl t\nKd 1 1 1\nmap_Kd maps\\rg.PPM\n' > "$work/tex/m.mtl"
+printf 'mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl t\nf 1/1 2/2 3/3 4/4\n' > "$work/tex/q.obj"
+view=(--size 24x24 --eye 0,0,5 --center 0,0,0 --ortho 1.2 --no-lighting --quiet)
+"$viscomp" render "$work/tex/q.obj" -o "$work/tex1.png" "${view[@]}" 2> "$work/err" || fail "textured: $(cat "$work/err")"
+[ -s "$work/err" ] && fail "textured: unexpected stderr: $(cat "$work/err")"
+mv "$work/tex/maps/RG.ppm" "$work/tex/maps/gone.ppm"
+"$viscomp" render "$work/tex/q.obj" -o "$work/tex2.png" "${view[@]}" 2> "$work/err" || fail "untextured: $(cat "$work/err")"
+[ "$(wc -l < "$work/err")" = 1 ] && grep -q "^warning: read_mtl: .*m.mtl: texture 'maps.rg.PPM' not found" "$work/err" \
+  || fail "missing texture warning: $(cat "$work/err")"
+cmp -s "$work/tex1.png" "$work/tex2.png" && fail "the texture changed nothing"
+
 # A scene file: its size and objects; a mesh path relative to the file's folder; --size wins.
 mkdir -p "$work/scenes/models"
 cp "$work/tet.obj" "$work/scenes/models/tet.obj"

@@ -32,14 +32,14 @@ foreach(format obj ply stl off mtl)
   math(EXPR vc_mesh_fuzz_index "${vc_mesh_fuzz_index} + 1")
 endforeach()
 
-# Scene files: the JSON reader alone (scene_file.cpp, not the renderer, so that the gl layer
-# need not be built with clang here).
+# Scene files: the JSON reader and the mesh objects it makes (scene_file.cpp, mesh_object.cpp;
+# not the renderer, so that the gl layer need not be built with clang here).
 target_compile_options(vc_shapes PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
 add_executable(fuzz_scene ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_scene.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/scene_file.cpp)
+  ${PROJECT_SOURCE_DIR}/src/scene/scene_file.cpp ${PROJECT_SOURCE_DIR}/src/scene/mesh_object.cpp)
 target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address)
-target_link_libraries(fuzz_scene PRIVATE vc::io vc::shapes nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_scene PRIVATE vc::io vc::shapes vc::pipeline nlohmann_json::nlohmann_json)
 
 # Text: put_text and text_size on arbitrary bytes (the UTF-8 decoder, the font tables).
 target_compile_options(vc_raster PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)

@@ -13,6 +13,7 @@
 #include "progress.hpp"
 #include "vc/core/error.hpp"
 #include "vc/io/mesh_io.hpp"
+#include "vc/scene/mesh_object.hpp"
 #include "vc/scene/renderer.hpp"
 #include "vc/scene/scene_file.hpp"
 #include "vc/shapes/shapes.hpp"
@@ -67,9 +68,15 @@ bool is_scene_file(const std::string& name) {
   return ext == ".json";
 }
 
-mesh::PolygonMesh load_model(const std::string& name) {
+// A built-in shape, or a mesh file with its MTL materials and textures; the readers'
+// warnings go to stderr.
+scene::Object load_model(const std::string& name) {
   for (std::string_view s : shapes::shape_names())
-    if (name == s) return shapes::solid_by_name(name);
+    if (name == s) {
+      scene::Object o;
+      o.mesh = shapes::solid_by_name(name);
+      return o;
+    }
   std::string ext = std::filesystem::path(name).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off" &&
@@ -77,8 +84,11 @@ mesh::PolygonMesh load_model(const std::string& name) {
     throw UsageError(fmt::format("'{}' is neither a built-in shape ({}), a mesh file nor a scene",
                                  name, fmt::join(shapes::shape_names(), ", ")));
   io::MeshFile f = io::read_mesh(name);
-  for (const std::string& w : f.warnings) std::cerr << "warning: " << w << "\n";
-  return std::move(f.mesh);
+  std::vector<std::string> warnings = f.warnings;
+  scene::TextureCache textures;
+  scene::Object o = scene::mesh_object(std::move(f), warnings, textures);
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+  return o;
 }
 
 scene::RenderOptions size_option(const std::string& size, scene::RenderOptions o) {
@@ -204,9 +214,8 @@ const bool registered = register_command(
            ro = f.options;
          } else {
            ro = size_option(o->size, ro);
-           scene::Object obj;
+           scene::Object obj = load_model(o->model);
            obj.name = o->model;
-           obj.mesh = load_model(o->model);
            sc.objects.push_back(std::move(obj));
          }
          apply_options(*o, *parsed, sc, ro);

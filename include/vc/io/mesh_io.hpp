@@ -61,6 +61,7 @@ struct Material {
   TextureMap alpha_map;                               // map_d
   TextureMap bump_map;                                // map_Bump, bump: a height field
   TextureMap normal_map;                              // norm: a tangent-space normal map
+  std::string library;  // the MTL file it was read from (its maps are relative to its folder)
 };
 
 // A run of consecutive faces with one object name, group name and material.
@@ -99,6 +100,11 @@ MeshFile decode_obj(std::string_view text, std::string_view name, const std::str
 // Warnings (unknown statements, a nameless newmtl) are appended to `warnings` when given.
 std::vector<Material> decode_mtl(std::string_view text, std::string_view name,
                                  std::vector<std::string>* warnings = nullptr);
+
+// The file a texture map names: `written` relative to `directory` (the MTL's folder) unless
+// absolute, with `\` read as `/` (files made on Windows), and when that does not exist, each
+// component matched case-insensitively ("Wood.JPG" for wood.jpg). Empty when nothing matches.
+std::string find_texture(const std::string& directory, std::string_view written);
 
 // Writes OBJ text: v (with colours when the mesh has them), vt, vn, f as v/vt/vn with
 // 1-based indices, o/g/usemtl at group starts, floats in shortest round-trip form, so reading

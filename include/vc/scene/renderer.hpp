@@ -54,6 +54,7 @@ class Renderer {
     Material material;
   };
   void set_up_frame();
+  void bind_texture(const Material& m);  // GL_TEXTURE_2D state for a part: on with m.texture
 
   const Scene& scene_;
   RenderOptions options_;

@@ -4,6 +4,7 @@
 // OpenGL 1.x's meaning and, where GL has one, GL's default, so that a scene reads like the
 // gluLookAt / gluPerspective / glLight / glMaterial calls that would draw it.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "vc/math/vec.hpp"
 #include "vc/mesh/bounds.hpp"
 #include "vc/mesh/mesh.hpp"
+#include "vc/pipeline/texture.hpp"
 
 namespace vc::scene {
 
@@ -47,6 +49,13 @@ struct Material {
   math::Vec4 specular{0.f, 0.f, 0.f, 1.f};
   math::Vec4 emission{0.f, 0.f, 0.f, 1.f};
   float shininess = 0.f;  // [0, 128]
+  // When set, drawn with GL_TEXTURE_2D and GL_MODULATE (the texel times the lit colour, or
+  // the diffuse colour without lighting), mipmapped trilinear (GL_LINEAR_MIPMAP_LINEAR).
+  std::shared_ptr<const pipeline::Texture2D> texture;
+  // The texture matrix: st' = st * scale + offset (MTL -s and -o); clamp: GL_CLAMP_TO_EDGE
+  // instead of GL_REPEAT (MTL -clamp on).
+  math::Vec2 texture_scale{1.f, 1.f}, texture_offset{0.f, 0.f};
+  bool texture_clamp = false;
 };
 
 // A run of the mesh's faces drawn with one material (from an OBJ's usemtl groups).
