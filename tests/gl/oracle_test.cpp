@@ -475,5 +475,65 @@ TEST(GlOracle, IncompleteTextureDisablesTexturing) {
   });
 }
 
+// What the scene renderer sets for an OBJ's map_Kd: a 32×32 texture with its box-filtered
+// mipmaps (uploaded level by level to Mesa, so that only the sampling is compared),
+// GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT, GL_MODULATE over a lit sphere, and a texture matrix
+// (MTL -o and -s) that repeats it 3×2 times: minified near the silhouette, trilinear.
+void mipmapped_texture(GlSide&, const pipeline::Texture2D& t) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  for (int l = 0; l < t.levels(); ++l)
+    glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA, GLsizei(t.width(l)), GLsizei(t.height(l)), 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, t.texels8(l));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+void mipmapped_texture(Context& c, const pipeline::Texture2D& t) {
+  pipeline::Sampler s;
+  s.mag_filter = s.min_filter = pipeline::Filter::Linear;
+  s.mipmap = pipeline::MipmapMode::Linear;
+  c.bind_texture(std::make_shared<pipeline::Texture2D>(t), s);
+}
+
+TEST(GlOracle, MipmappedTextureModulatesALitSphere) {
+  pipeline::Texture2D t(pipeline::TextureFormat::RGBA8, 32, 32);
+  std::vector<u8> texels(32 * 32 * 4);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      u8* p = &texels[std::size_t(y * 32 + x) * 4];
+      const bool on = (((x >> 2) ^ (y >> 2)) & 1) != 0;
+      p[0] = on ? 240 : 40, p[1] = u8(x * 8), p[2] = u8(255 - y * 8), p[3] = 255;
+    }
+  t.set_level(0, texels.data(), texels.size());
+  t.generate_mipmaps();
+  expect_same("tex_mipmap_lit_sphere", [&](auto& c) {
+    lit_setup(c);
+    c.light_position(0, Vec4(1.f, 1.f, 2.f, 0.f));
+    mipmapped_texture(c, t);
+    c.tex_env(TexEnv::Modulate);
+    c.enable(Cap::Texture2D);
+    c.matrix_mode(MatrixMode::Texture);
+    c.translate(0.25f, 0.1f, 0.f);
+    c.scale(3.f, 2.f, 1.f);
+    c.matrix_mode(MatrixMode::Modelview);
+    const float pi = std::numbers::pi_v<float>;
+    const int slices = 32, stacks = 20;
+    for (int j = 0; j < stacks; ++j) {
+      c.begin(Mode::QuadStrip);
+      for (int i = 0; i <= slices; ++i)
+        for (int k = 1; k >= 0; --k) {
+          const float th = pi * float(j + k) / float(stacks), ph = 2.f * pi * float(i) / slices;
+          const float x = std::sin(th) * std::cos(ph), y = std::cos(th),
+                      z = std::sin(th) * std::sin(ph);
+          c.tex_coord(float(i) / slices, 1.f - float(j + k) / stacks);
+          c.normal(x, y, z);
+          c.vertex(x, y, z);
+        }
+      c.end();
+    }
+  });
+}
+
 }  // namespace
 }  // namespace vc::gl::test
