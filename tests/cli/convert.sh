@@ -53,7 +53,7 @@ cmp -s "$T/t1.ppm" "$T/t2.ppm" || fail "--threads 1 and 2 differ"
 
 # --bench: one line on stderr, output still written.
 expect_exit 0 convert "$card" "$T/bench.png" --grey --bench 3
-expect_grep '^bench: convert median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ runs=3$' "$T/err"
+expect_grep '^bench: convert median_ms=[0-9.]+ min_ms=[0-9.]+ max_ms=[0-9.]+ first_ms=[0-9.]+ runs=3$' "$T/err"
 [ -f "$T/bench.png" ] || fail "--bench did not write the output"
 
 # Failures write nothing and leave an existing output alone.
@@ -66,7 +66,7 @@ expect_one_error_line
 [ -e "$T/new.png" ] && fail "failed convert created its output"
 expect_exit 2 convert "$card" "$T/new.xyz"
 [ -e "$T/new.xyz" ] && fail "bad usage created the output"
-expect_exit 2 convert "$card" "$T/new.png" --format tiff
+expect_exit 2 convert "$card" "$T/new.png" --format jp2
 [ -e "$T/new.png" ] && fail "bad --format created the output"
 ls "$T" | grep -q '\.tmp' && fail "a temporary file was left behind"
 
