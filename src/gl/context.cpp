@@ -6,7 +6,9 @@
 #include <numbers>
 #include <string>
 
+#include "general_program.hpp"
 #include "programs.hpp"
+#include "record.hpp"
 #include "vc/core/error.hpp"
 #include "vc/math/projection.hpp"
 #include "vc/math/transform.hpp"
@@ -49,29 +51,14 @@ Context::Context(Index width, Index height)
 Context::~Context() = default;
 
 void Context::resize(Index width, Index height, bool depth, bool stencil,
-                     pipeline::ColourFormat format) {
+                     pipeline::ColourFormat format, bool accum) {
   check_outside_begin("gl::resize");
   flush();
   pipeline::FramebufferDesc desc{width, height, {format}};
   desc.depth = depth;
   desc.stencil = stencil;
   fb_ = pipeline::Framebuffer(desc);
-}
-
-// A call that changes state draws the gathered batches first, then records itself (below).
-template <class F>
-bool Context::record(F&& f) {
-  if (s_->batch.active) flush();
-  return record_call(std::forward<F>(f));
-}
-
-// While a list is being compiled (and not while one is being called), f joins it; true when
-// the call must not run now (GL_COMPILE).
-template <class F>
-bool Context::record_call(F&& f) {
-  if (s_->list_name == 0 || s_->list_depth > 0) return false;
-  s_->list_new->commands.emplace_back(std::forward<F>(f));
-  return !s_->list_execute;
+  accum_.assign(accum ? std::size_t(width) * std::size_t(height) * 4 : 0, 0);
 }
 
 // --- display lists (GL 2.1 §5.4) ---
@@ -545,18 +532,50 @@ void Context::shade_model(ShadeModel m) {
   s_->shade = m;
 }
 
-// --- texturing ---
+// --- fog, alpha test, logic op, stipples ---
 
-void Context::bind_texture(std::shared_ptr<const pipeline::Texture2D> texture,
-                           const pipeline::Sampler& sampler) {
-  if (record([=](Context& ctx) { ctx.bind_texture(texture, sampler); })) return;
-  check_outside_begin("gl::bind_texture");
-  s_->texture_image = std::move(texture);
-  s_->sampler = sampler;
+void Context::fog_mode(FogMode mode) {
+  if (record([=](Context& ctx) { ctx.fog_mode(mode); })) return;
+  s_->fog.mode = mode;
 }
-void Context::tex_env(TexEnv mode) {
-  if (record([=](Context& ctx) { ctx.tex_env(mode); })) return;
-  s_->env = mode;
+void Context::fog_density(float density) {
+  if (record([=](Context& ctx) { ctx.fog_density(density); })) return;
+  check_arg(density >= 0.f && std::isfinite(density), "gl::fog_density", "density",
+            "must be finite and >= 0");
+  s_->fog.density = density;
+}
+void Context::fog_range(float start, float end) {
+  if (record([=](Context& ctx) { ctx.fog_range(start, end); })) return;
+  check_finite({start, end}, "gl::fog_range", "start/end");
+  s_->fog.start = start;
+  s_->fog.end = end;
+}
+void Context::fog_colour(const math::Vec4& c) {
+  if (record([=](Context& ctx) { ctx.fog_colour(c); })) return;
+  s_->fog.colour = math::clamp(c, 0.f, 1.f);
+}
+void Context::fog_index(float index) {
+  if (record([=](Context& ctx) { ctx.fog_index(index); })) return;
+  s_->fog.index = index;
+}
+void Context::alpha_func(pipeline::CompareFunc func, float ref) {
+  if (record([=](Context& ctx) { ctx.alpha_func(func, ref); })) return;
+  s_->alpha_func = func;
+  s_->alpha_ref = std::clamp(ref, 0.f, 1.f);
+}
+void Context::logic_op(pipeline::LogicOp op) {
+  if (record([=](Context& ctx) { ctx.logic_op(op); })) return;
+  s_->logic_op = op;
+}
+void Context::line_stipple(int factor, std::uint16_t pattern) {
+  if (record([=](Context& ctx) { ctx.line_stipple(factor, pattern); })) return;
+  s_->line_stipple_factor = std::clamp(factor, 1, 256);
+  s_->line_stipple_pattern = pattern;
+}
+void Context::polygon_stipple(const pipeline::PolygonStipple& pattern) {
+  if (record([=](Context& ctx) { ctx.polygon_stipple(pattern); })) return;
+  check_outside_begin("gl::polygon_stipple");
+  s_->polygon_stipple = pattern;
 }
 
 // --- rasterisation and fragment state ---
@@ -674,9 +693,10 @@ void Context::colour_mask(bool r, bool g, bool b, bool a) {
   check_outside_begin("gl::colour_mask");
   s_->ds.colour_mask = {r, g, b, a};
 }
-void Context::clear(bool colour, bool depth, bool stencil) {
-  if (record([=](Context& ctx) { ctx.clear(colour, depth, stencil); })) return;
+void Context::clear(bool colour, bool depth, bool stencil, bool accum) {
+  if (record([=](Context& ctx) { ctx.clear(colour, depth, stencil, accum); })) return;
   check_outside_begin("gl::clear");
+  if (accum && has_accum()) clear_accum_buffer();
   const ContextState& s = *s_;
   const auto& mask = s.ds.colour_mask;
   const bool all_channels = mask[0] && mask[1] && mask[2] && mask[3];
@@ -693,15 +713,9 @@ void Context::clear(bool colour, bool depth, bool stencil) {
     return;
   }
   // Scissored or masked: pixel by pixel inside the box (GL 2.1 §4.2.3).
-  const Index w = fb_.width(), h = fb_.height();
-  Index x0 = 0, y0 = 0, x1 = w, y1 = h;
-  if (scissored) {
-    const Rect& r = s.scissor_rect;
-    x0 = std::clamp<Index>(r.x, 0, w);
-    y0 = std::clamp<Index>(r.y, 0, h);
-    x1 = std::clamp<Index>(r.x + r.width, 0, w);
-    y1 = std::clamp<Index>(r.y + r.height, 0, h);
-  }
+  const Index w = fb_.width();
+  const Rect box = scissored_bounds();
+  const Index x0 = box.x, y0 = box.y, x1 = box.x + box.width, y1 = box.y + box.height;
   u8 rgba[4];
   for (int c = 0; c < 4; ++c) rgba[c] = pipeline::unorm8_from_float(s.clear_rgba[std::size_t(c)]);
   for (Index y = y0; y < y1; ++y)
@@ -726,6 +740,16 @@ void Context::clear(bool colour, bool depth, bool stencil) {
     }
 }
 
+Rect Context::scissored_bounds() const {
+  const Index w = fb_.width(), h = fb_.height();
+  if (!is_enabled(Cap::ScissorTest)) return Rect{0, 0, w, h};
+  const Rect& r = s_->scissor_rect;
+  const Index x0 = std::clamp<Index>(r.x, 0, w), y0 = std::clamp<Index>(r.y, 0, h);
+  const Index x1 = std::clamp<Index>(r.x + r.width, 0, w),
+              y1 = std::clamp<Index>(r.y + r.height, 0, h);
+  return Rect{x0, y0, x1 - x0, y1 - y0};
+}
+
 pipeline::DrawState Context::draw_state(Mode mode) const {
   pipeline::DrawState ds = s_->ds;
   ds.topology = mode;
@@ -733,6 +757,12 @@ pipeline::DrawState Context::draw_state(Mode mode) const {
   ds.blend.enabled = is_enabled(Cap::Blend);
   ds.polygon_offset = is_enabled(Cap::PolygonOffsetFill);
   ds.stencil.enabled = is_enabled(Cap::StencilTest);
+  if (is_enabled(Cap::ColourLogicOp)) ds.logic_op = s_->logic_op;
+  ds.line_stipple = {is_enabled(Cap::LineStipple), s_->line_stipple_factor,
+                     s_->line_stipple_pattern};
+  if (is_enabled(Cap::PolygonStipple)) ds.polygon_stipple = s_->polygon_stipple;
+  ds.line_smooth = is_enabled(Cap::LineSmooth);
+  ds.point_smooth = is_enabled(Cap::PointSmooth);
   if (is_enabled(Cap::ScissorTest)) ds.scissor = s_->scissor_rect;
   ds.cull = !is_enabled(Cap::CullFace) ? pipeline::CullMode::None
             : s_->cull == Face::Front  ? pipeline::CullMode::Front
@@ -900,19 +930,35 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
       }
     }
   }
+  // The texture: the 2D target's when it is enabled and complete, else the 1D target's (the
+  // order Mesa takes the enabled targets in; an incomplete one is as if disabled).
+  const TextureObject::Sampled* sampled = nullptr;
+  bool one_d = false;
+  if (is_enabled(Cap::Texture2D) && s.bound_2d->sampled().texture) {
+    sampled = &s.bound_2d->sampled();
+  } else if (is_enabled(Cap::Texture1D) && s.bound_1d->sampled().texture) {
+    sampled = &s.bound_1d->sampled();
+    one_d = true;
+  }
   TexMode tex = TexMode::None;
-  if (is_enabled(Cap::Texture2D) && s.texture_image && !s.texture_image->empty()) {
-    const pipeline::Texture2D& t = *s.texture_image;
-    // GL's completeness: a mipmapped minification filter needs the whole chain.
-    const bool needs_chain = s.sampler.mipmap != pipeline::MipmapMode::None;
-    const int full = 1 + int(std::floor(std::log2(double(std::max(t.width(), t.height())))));
-    if (!needs_chain || t.levels() >= full) {
-      tex = s.env == TexEnv::Modulate  ? TexMode::Modulate
-            : s.env == TexEnv::Replace ? TexMode::Replace
-                                       : TexMode::Decal;
-      u.texture_image = &t;
-      u.sampler = s.sampler;
-    }
+  bool any_gen = false;
+  for (int i = 0; i < 4; ++i) any_gen = any_gen || is_enabled(Cap(int(Cap::TextureGenS) + i));
+  // Whatever the common programs cannot draw takes the general one (general_program.hpp).
+  bool general = is_enabled(Cap::Fog) || is_enabled(Cap::AlphaTest);
+  if (sampled) {
+    u.texture_image = sampled->texture.get();
+    u.sampler = sampled->sampler;
+    const std::optional<TexMode> common = detail::common_tex_mode(s.env, sampled->base);
+    tex = common.value_or(TexMode::None);
+    const Mat4& tm = u.texture;
+    const bool affine =
+        tm.cols[0].w == 0.f && tm.cols[1].w == 0.f && tm.cols[2].w == 0.f && tm.cols[3].w == 1.f;
+    // The common programs divide by q per vertex: right only while q is 1 everywhere.
+    bool projective = !affine;
+    for (std::size_t i = 0; i < vertices.size() && !projective; ++i)
+      projective = vertices[i].texcoord.w != 1.f;
+    general =
+        general || one_d || any_gen || !common || projective || (u.lighting && s.separate_specular);
   }
   u.two_side = s.two_side;
   // Without lighting the per-pixel models have nothing to light: they are Smooth.
@@ -920,8 +966,46 @@ void Context::draw(Mode mode, std::span<const Vertex> vertices,
       !u.lighting && (s.shade == ShadeModel::Phong || s.shade == ShadeModel::BlinnPhong)
           ? ShadeModel::Smooth
           : s.shade;
+  detail::GeneralUniforms g;
+  if (general) {
+    static_cast<detail::Uniforms&>(g) = u;
+    g.per_pixel = shade == ShadeModel::Phong || shade == ShadeModel::BlinnPhong;
+    g.specular = shade == ShadeModel::Phong ? Specular::PhongReflect : Specular::BlinnHalfVector;
+    g.separate_specular = u.lighting && s.separate_specular;
+    if (sampled) {
+      g.textured = true;
+      g.one_d = one_d;
+      g.base = sampled->base;
+      g.env = s.env;
+      g.env_colour = s.env_colour;
+      for (int i = 0; i < 4; ++i) {
+        g.gen[i] = is_enabled(Cap(int(Cap::TextureGenS) + i));
+        g.tex_gen[i] = s.tex_gen[std::size_t(i)];
+      }
+    }
+    if (is_enabled(Cap::Fog)) {
+      // Mesa's fog constants (STATE_FOG_PARAMS_OPTIMIZED).
+      g.fog = true;
+      g.fog_mode = s.fog.mode;
+      g.fog_scale = s.fog.end == s.fog.start ? 1.f : -1.f / (s.fog.end - s.fog.start);
+      g.fog_bias = s.fog.end * -g.fog_scale;
+      g.fog_k = s.fog.mode == FogMode::Exp ? float(s.fog.density * std::numbers::log2e)
+                                           : float(s.fog.density * 1.2011224087864498);
+      g.fog_colour = s.fog.colour.xyz();
+    }
+    if (is_enabled(Cap::AlphaTest)) {
+      g.alpha_test = true;
+      g.alpha_func = s.alpha_func;
+      g.alpha_ref = s.alpha_ref;
+    }
+  }
   auto run = [&](const pipeline::DrawState& pass) {
     const detail::DrawCall call{fb_, pass, vertices, indices, indexed, u};
+    if (general) {
+      const detail::DrawCall gcall{fb_, pass, vertices, indices, indexed, g};
+      detail::draw_general(gcall, shade == ShadeModel::Flat);
+      return;
+    }
     switch (shade) {
       case ShadeModel::Flat:
       case ShadeModel::Smooth: {

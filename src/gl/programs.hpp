@@ -12,6 +12,7 @@
 //     Only used with lighting on (unlit Phong is unlit Smooth, and is drawn as such).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "vc/gl/context.hpp"
@@ -30,6 +31,27 @@ using math::Mat3;
 using math::Vec2;
 
 enum class TexMode { None, Modulate, Replace, Decal };
+
+// The common programs' texture environments apply the texel as it is fetched (texture.hpp):
+// right for GL_MODULATE of all but ALPHA textures (whose colour the fetch sets to 0),
+// GL_REPLACE of the formats with both colour and alpha, GL_DECAL of RGB and RGBA. The rest
+// take the general program.
+inline std::optional<TexMode> common_tex_mode(TexEnv env, BaseFormat f) {
+  switch (env) {
+    case TexEnv::Modulate:
+      if (f != BaseFormat::Alpha) return TexMode::Modulate;
+      break;
+    case TexEnv::Replace:
+      if (has_colour(f) && has_alpha(f)) return TexMode::Replace;
+      break;
+    case TexEnv::Decal:
+      if (f == BaseFormat::RGB || f == BaseFormat::RGBA) return TexMode::Decal;
+      break;
+    default:
+      break;
+  }
+  return std::nullopt;
+}
 
 struct Uniforms {
   Mat4 modelview, mvp, texture;

@@ -104,7 +104,10 @@ class FrontEnd {
     }
   }
 
-  void line(std::uint32_t a, std::uint32_t b) {
+  // starts: the segment begins a primitive (a strip's or loop's first, every one of
+  // GL_LINES), which resets the stipple counter.
+  void line(std::uint32_t a, std::uint32_t b, bool starts) {
+    if (starts) stipple_counter_ = 0.f;
     const float* pa = vb_.at(a);
     const float* pb = vb_.at(b);
     clip_and_emit_line(pa, pb, pb);
@@ -129,6 +132,7 @@ class FrontEnd {
     const bool front = is_front_facing(area2, s_.front_face);
     if (is_culled(front, s_.cull)) return;
     if (s_.polygon_mode == PolygonMode::Line) {
+      stipple_counter_ = 0.f;
       for (int e = 0; e < 3; ++e)
         if (edges & (1 << e)) emit_window_line(w[e], w[(e + 1) % 3], v[e], v[(e + 1) % 3], pv);
       return;
@@ -204,12 +208,23 @@ class FrontEnd {
     l.iw1 = wb.iw;
     l.width = point_pixels(s_.line_width);
     l.bresenham = false;
-    const float pad = 0.5f * float(l.width) + 1.f;
+    l.smooth = s_.line_smooth;
+    l.half_width = s_.line_width <= 1.f ? 1.f : 0.5f * s_.line_width + 0.5f;
+    l.stippled = s_.line_stipple.enabled;
+    l.stipple_start = 0;
+    if (l.stippled) {
+      // Mesa's stipple stage: the counter goes on from segment to segment by each one's
+      // major-axis length (after clipping), and a segment starts at its whole part.
+      const float length = std::max(std::fabs(wb.x - wa.x), std::fabs(wb.y - wa.y));
+      l.stipple_start = int(stipple_counter_);
+      if (std::isfinite(length)) stipple_counter_ += length;
+    }
+    const float pad = (l.smooth ? l.half_width : 0.5f * float(l.width)) + 1.f;
     PixelRect box{
         int(std::floor(std::min(wa.x, wb.x) - pad)), int(std::floor(std::min(wa.y, wb.y) - pad)),
         int(std::ceil(std::max(wa.x, wb.x) + pad)), int(std::ceil(std::max(wa.y, wb.y) + pad))};
     // Wide lines may reach past the viewport (GL clips the line, not its width).
-    l.box = intersect(box, l.width > 1 ? frame_.clip : view_clip_);
+    l.box = intersect(box, l.width > 1 || l.smooth ? frame_.clip : view_clip_);
     if (l.box.empty()) return;
     l.varyings = std::uint32_t(f_.varyings.size());
     for (int i = 0; i < n_; ++i) f_.varyings.push_back(varying(a, pv, i));
@@ -230,7 +245,17 @@ class FrontEnd {
       if (!(p.x * v[0] + p.y * v[1] + p.z * v[2] + p.w * v[3] >= 0.f)) return;
     const WindowVertex wv = to_window(v, s_.viewport);
     PointSetup p;
-    p.box = intersect(point_square(wv.x, wv.y, s_.point_size), frame_.clip);
+    p.smooth = s_.point_smooth;
+    p.x = wv.x;
+    p.y = wv.y;
+    p.radius = s_.point_size <= 2.f ? 1.f : 0.5f * s_.point_size;
+    if (p.smooth) {
+      const PixelRect disc{int(std::floor(wv.x - p.radius)), int(std::floor(wv.y - p.radius)),
+                           int(std::floor(wv.x + p.radius)), int(std::floor(wv.y + p.radius))};
+      p.box = intersect(disc, frame_.clip);
+    } else {
+      p.box = intersect(point_square(wv.x, wv.y, s_.point_size), frame_.clip);
+    }
     if (p.box.empty()) return;
     p.z = wv.z;
     p.iw = wv.iw;
@@ -251,6 +276,7 @@ class FrontEnd {
   ClipPlanes planes_;
   PixelRect view_clip_;
   std::vector<float> poly_;
+  float stipple_counter_ = 0.f;  // DrawState::line_stipple's counter, in pixels
 };
 
 }  // namespace
@@ -268,7 +294,10 @@ void build_frame(const DrawState& state, Index fb_width, Index fb_height,
   const std::size_t count = ix.size() / per;
   // At most 64 chunks of at least 1024 primitives: the split depends on the count alone (and
   // the bytes on neither, since tiles draw chunks in order).
-  const std::size_t chunk = std::max<std::size_t>(1024, (count + 63) / 64);
+  // A stippled draw is one chunk: its counter runs through the primitives in order.
+  const std::size_t chunk = state.line_stipple.enabled
+                                ? std::max<std::size_t>(1, count)
+                                : std::max<std::size_t>(1024, (count + 63) / 64);
   const std::size_t chunks = std::max<std::size_t>(1, (count + chunk - 1) / chunk);
   frame.chunks.resize(chunks);
   if (prims.kind == PrimitiveClass::Triangles) {
@@ -299,7 +328,8 @@ void build_frame(const DrawState& state, Index fb_width, Index fb_height,
           }
           break;
         case PrimitiveClass::Lines:
-          for (std::size_t k = p0; k < p1; ++k) fe.line(ix[2 * k], ix[2 * k + 1]);
+          for (std::size_t k = p0; k < p1; ++k)
+            fe.line(ix[2 * k], ix[2 * k + 1], prims.edge_flags[k] != 0);
           break;
         case PrimitiveClass::Points:
           for (std::size_t k = p0; k < p1; ++k) fe.point(ix[k]);

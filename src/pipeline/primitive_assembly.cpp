@@ -34,7 +34,11 @@ struct Assembler {
     out.indices.push_back(provoking);
     out.edge_flags.push_back(edges);
   }
-  void line(std::uint32_t a, std::uint32_t b) { out.indices.insert(out.indices.end(), {a, b}); }
+  // starts: the first segment of a primitive (edge_flags of lines, for the stipple counter).
+  void line(std::uint32_t a, std::uint32_t b, bool starts) {
+    out.indices.insert(out.indices.end(), {a, b});
+    out.edge_flags.push_back(starts ? 1 : 0);
+  }
 
   // One run of vertices between restarts.
   void run(std::span<const std::uint32_t> v) {
@@ -44,14 +48,14 @@ struct Assembler {
         for (auto i : v) out.indices.push_back(i);
         break;
       case Topology::Lines:
-        for (std::size_t i = 0; i + 1 < n; i += 2) line(v[i], v[i + 1]);
+        for (std::size_t i = 0; i + 1 < n; i += 2) line(v[i], v[i + 1], true);
         break;
       case Topology::LineStrip:
-        for (std::size_t i = 0; i + 1 < n; ++i) line(v[i], v[i + 1]);
+        for (std::size_t i = 0; i + 1 < n; ++i) line(v[i], v[i + 1], i == 0);
         break;
       case Topology::LineLoop:
-        for (std::size_t i = 0; i + 1 < n; ++i) line(v[i], v[i + 1]);
-        if (n >= 2) line(v[n - 1], v[0]);
+        for (std::size_t i = 0; i + 1 < n; ++i) line(v[i], v[i + 1], i == 0);
+        if (n >= 2) line(v[n - 1], v[0], false);
         break;
       case Topology::Triangles:
         for (std::size_t i = 0; i + 2 < n; i += 3) tri(v[i], v[i + 1], v[i + 2], v[i + 2]);

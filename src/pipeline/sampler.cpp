@@ -20,6 +20,7 @@ int wrap_index(int i, int n, Wrap mode) {
     case Wrap::ClampToEdge:
       return std::clamp(i, 0, n - 1);
     case Wrap::ClampToBorder:
+    case Wrap::Clamp:  // its coordinate is clamped before: what lies outside is border
       return i < 0 || i >= n ? -1 : i;
     case Wrap::MirroredRepeat: {
       // GL: mirror(a) = a >= 0 ? a : -(1 + a); i' = (n - 1) - mirror((i mod 2n) - n).
@@ -79,8 +80,17 @@ Vec4 bilinear_rgba8(const u8* row0, const u8* row1, float a, float b) {
 }
 
 Vec4 filter_level(const Texture2D& t, const Sampler& s, int level, Vec2 st, Filter f) {
+  // GL_CLAMP clamps the coordinate to [0, 1] (NaN stays NaN, which floor_to_int takes as 0).
+  if (s.wrap_s == Wrap::Clamp) st.x = std::clamp(st.x, 0.f, 1.f);
+  if (s.wrap_t == Wrap::Clamp) st.y = std::clamp(st.y, 0.f, 1.f);
   const float u = st.x * float(t.width(level)), v = st.y * float(t.height(level));
-  if (f == Filter::Nearest) return texel(t, s, level, floor_to_int(u), floor_to_int(v));
+  if (f == Filter::Nearest) {
+    int i = floor_to_int(u), j = floor_to_int(v);
+    // u = w at s = 1: the last texel, as GL_CLAMP's nearest filter takes.
+    if (s.wrap_s == Wrap::Clamp) i = std::min(i, int(t.width(level)) - 1);
+    if (s.wrap_t == Wrap::Clamp) j = std::min(j, int(t.height(level)) - 1);
+    return texel(t, s, level, i, j);
+  }
   const float uu = u - 0.5f, vv = v - 0.5f;
   int i0 = floor_to_int(uu), j0 = floor_to_int(vv);
   const float a = uu - std::floor(uu), b = vv - std::floor(vv);

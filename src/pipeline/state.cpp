@@ -32,6 +32,8 @@ void validate_state(const DrawState& s, Index fb_width, Index fb_height, const c
             "line_width", "must be in (0, 256]");
   check_arg(std::isfinite(s.point_size) && s.point_size > 0.f && s.point_size <= 256.f, op,
             "point_size", "must be in (0, 256]");
+  check_arg(s.line_stipple.factor >= 1 && s.line_stipple.factor <= 256, op, "line_stipple",
+            "factor must be in [1, 256]");
   check_arg(std::isfinite(s.offset_factor) && std::isfinite(s.offset_units), op, "polygon_offset",
             "factor and units must be finite");
 }

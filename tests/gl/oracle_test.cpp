@@ -420,13 +420,12 @@ void texture(GlSide&, bool linear) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, f);
 }
 void texture(Context& c, bool linear) {
-  const std::vector<u8> t = checker();
-  auto tex = std::make_shared<pipeline::Texture2D>(pipeline::TextureFormat::RGBA8, 8, 8);
-  tex->set_level(0, t.data(), t.size());
-  pipeline::Sampler s;
-  s.mag_filter = s.min_filter = linear ? pipeline::Filter::Linear : pipeline::Filter::Nearest;
-  s.mipmap = pipeline::MipmapMode::None;
-  c.bind_texture(tex, s);
+  unsigned id = 0;
+  c.gen_textures({&id, 1});
+  c.bind_texture(TexTarget::Tex2D, id);
+  c.tex_image(TexTarget::Tex2D, 0, BaseFormat::RGBA, GL_RGBA, 8, 8, checker());
+  c.tex_filter(TexTarget::Tex2D, linear ? MinFilter::Linear : MinFilter::Nearest,
+               linear ? pipeline::Filter::Linear : pipeline::Filter::Nearest);
 }
 
 TEST(GlOracle, TextureModulateNearest) {
@@ -462,15 +461,10 @@ TEST(GlOracle, TextureDecalLitSurface) {
 TEST(GlOracle, IncompleteTextureDisablesTexturing) {
   expect_same("tex_incomplete", [](auto& c) {
     texture(c, false);
-    if constexpr (std::is_same_v<std::decay_t<decltype(c)>, GlSide>) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(c)>, GlSide>)
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_LINEAR);
-    } else {
-      pipeline::Sampler s;  // GL's default sampler
-      auto tex = std::make_shared<pipeline::Texture2D>(pipeline::TextureFormat::RGBA8, 8, 8);
-      const std::vector<u8> t = checker();
-      tex->set_level(0, t.data(), t.size());
-      c.bind_texture(tex, s);
-    }
+    else
+      c.tex_filter(TexTarget::Tex2D, MinFilter::NearestMipmapLinear, pipeline::Filter::Nearest);
     textured_quad(c);
   });
 }

@@ -31,6 +31,7 @@ int ref_wrap(long i, long n, Wrap w) {
     case Wrap::ClampToEdge:
       return int(std::min(std::max(i, 0L), n - 1));
     case Wrap::ClampToBorder:
+    case Wrap::Clamp:  // the coordinate was clamped to [0, 1] first (ref_filter)
       return i < 0 || i >= n ? -1 : int(i);
     case Wrap::MirroredRepeat: {
       // mirror(a) = a >= 0 ? a : -(1 + a); i' = (n - 1) - mirror((i mod 2n) - n)
@@ -52,8 +53,16 @@ RefTexel ref_texel(const Texture2D& t, const Sampler& s, int level, long i, long
 
 RefTexel ref_filter(const Texture2D& t, const Sampler& s, int level, double u_n, double v_n,
                     Filter f) {
+  // GL_CLAMP (GL 1.x): s and t clamped to [0, 1]; nearest at 1 takes the last texel.
+  if (s.wrap_s == Wrap::Clamp) u_n = std::min(std::max(u_n, 0.0), 1.0);
+  if (s.wrap_t == Wrap::Clamp) v_n = std::min(std::max(v_n, 0.0), 1.0);
   const double u = u_n * t.width(level), v = v_n * t.height(level);
-  if (f == Filter::Nearest) return ref_texel(t, s, level, long(std::floor(u)), long(std::floor(v)));
+  if (f == Filter::Nearest) {
+    long i = long(std::floor(u)), j = long(std::floor(v));
+    if (s.wrap_s == Wrap::Clamp) i = std::min(i, long(t.width(level)) - 1);
+    if (s.wrap_t == Wrap::Clamp) j = std::min(j, long(t.height(level)) - 1);
+    return ref_texel(t, s, level, i, j);
+  }
   const long i0 = long(std::floor(u - 0.5)), j0 = long(std::floor(v - 0.5));
   const double a = (u - 0.5) - std::floor(u - 0.5), b = (v - 0.5) - std::floor(v - 0.5);
   const RefTexel t00 = ref_texel(t, s, level, i0, j0), t10 = ref_texel(t, s, level, i0 + 1, j0);
@@ -110,8 +119,8 @@ Texture2D random_texture(TextureFormat fmt, Index w, Index h, std::uint32_t seed
 }
 
 TEST(Texture, SamplingMatchesReferenceForEveryMode) {
-  const Wrap wraps[4] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat,
-                         Wrap::ClampToBorder};
+  const Wrap wraps[5] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat, Wrap::ClampToBorder,
+                         Wrap::Clamp};
   const Filter filters[2] = {Filter::Nearest, Filter::Linear};
   const MipmapMode mips[3] = {MipmapMode::None, MipmapMode::Nearest, MipmapMode::Linear};
   const TextureFormat fmts[5] = {TextureFormat::R8, TextureFormat::RG8, TextureFormat::RGBA8,
@@ -151,7 +160,7 @@ TEST(Texture, SamplingMatchesReferenceForEveryMode) {
               }
             }
   }
-  EXPECT_EQ(checks, 5 * 16 * 4 * 3 * 40);
+  EXPECT_EQ(checks, 5 * 25 * 4 * 3 * 40);
 }
 
 // sample_quad (one λ per quad; RGBA8 bilinear footprints four at a time in SIMD) gives each
@@ -160,8 +169,8 @@ TEST(Texture, SamplingMatchesReferenceForEveryMode) {
 // heavily minified (so footprints fall inside levels, across their edges and beyond the
 // texture), a power-of-two and an odd size, and NaN and huge coordinates.
 TEST(Texture, SampleQuadSameBitsAsPerFragment) {
-  const Wrap wraps[4] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat,
-                         Wrap::ClampToBorder};
+  const Wrap wraps[5] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat, Wrap::ClampToBorder,
+                         Wrap::Clamp};
   const Filter filters[2] = {Filter::Nearest, Filter::Linear};
   const MipmapMode mips[3] = {MipmapMode::None, MipmapMode::Nearest, MipmapMode::Linear};
   const TextureFormat fmts[3] = {TextureFormat::RGBA8, TextureFormat::R8, TextureFormat::RGBA32F};
@@ -217,7 +226,7 @@ TEST(Texture, SampleQuadSameBitsAsPerFragment) {
               }
             }
     }
-  EXPECT_EQ(quads, 3 * 2 * 16 * 2 * 3 * 12);
+  EXPECT_EQ(quads, 3 * 2 * 25 * 2 * 3 * 12);
   EXPECT_GE(checks, quads);  // at least one target each
 }
 

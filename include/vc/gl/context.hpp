@@ -11,14 +11,20 @@
 // program's uniforms and the pipeline's DrawState. Lighting runs in the vertex shader for
 // Flat and Smooth (GL), in the fragment shader for the Phong and BlinnPhong extensions.
 //
+// The rarer states (1D textures, texture coordinate generation, projective texture
+// coordinates, the BLEND and ADD environments and the base formats that the common programs
+// cannot express, separate specular colour with texturing, fog, alpha test) select one general
+// program (src/gl/general_program.hpp) instead of the common ones, so that those stay as fast
+// as they are. Stipples, antialiased lines and points and the logic op are the pipeline's.
+//
 // Differences from GL, on purpose or for now:
-//  - one texture unit and one texture target (2D); textures are pipeline::Texture2D objects;
-//  - no fog, accumulation;
+//  - one texture unit; 1D and 2D textures, 8 bits per component whatever the internal format;
 //  - different polygon modes per face are drawn in two passes (front, then back faces);
 //  - glRotate with a zero axis is a no-op (as Mesa).
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -59,7 +65,7 @@ class Context {
   // new framebuffer of width × height (1..16384) with one colour buffer of `format` and with
   // or without depth and stencil buffers, cleared to 0 (depth 1); all other state is kept.
   void resize(Index width, Index height, bool depth = true, bool stencil = true,
-              pipeline::ColourFormat format = pipeline::ColourFormat::RGBA8);
+              pipeline::ColourFormat format = pipeline::ColourFormat::RGBA8, bool accum = false);
 
   // Everything but the framebuffer, as glGet reads it.
   const ContextState& state() const { return *s_; }
@@ -189,12 +195,79 @@ class Context {
   void colour_material(Face f, ColourMaterial mode);
   void shade_model(ShadeModel m);
 
-  // --- texturing (§3.8), one unit ---
-  // The texture used while Texture2D is enabled; GL's completeness rule applies: a sampler
-  // that asks for mipmaps with a texture that lacks them disables texturing, as in GL.
-  void bind_texture(std::shared_ptr<const pipeline::Texture2D> texture,
-                    const pipeline::Sampler& sampler);
+  // --- texture objects and texturing (§3.8), one unit ---
+  // Names are the context's. gen_textures reserves unused names (> 0); bind_texture binds
+  // `name` to `target` (0: the target's default texture), making it a texture of that target
+  // at its first bind (InvalidArgument when it is already one of the other target).
+  // delete_textures frees names (a bound one reverts to 0); unknown names are ignored.
+  void gen_textures(std::span<unsigned> names);
+  void delete_textures(std::span<const unsigned> names);
+  bool is_texture(unsigned name) const;
+  void bind_texture(TexTarget target, unsigned name);
+  unsigned bound_texture(TexTarget target) const;
+  const TextureObject& texture(TexTarget target) const;  // the bound one
+  // The object of a name: null for a name that is unused or only reserved.
+  const TextureObject* texture_object(unsigned name) const;
+  // glTexImage1D/2D into the bound texture of `target`: level `level` (0..kMaxTextureLevel)
+  // becomes width × height texels (height 1 for Tex1D; sides 1..kMaxTextureSide, or 0 for no
+  // image) in `base`, from `rgba`, RGBA8 as GL's unpacking leaves them (§3.6.4: L data as
+  // (L, L, L, 1), A as (0, 0, 0, A)), row 0 first; empty `rgba`: zeros. internal_format is
+  // kept for the queries.
+  void tex_image(TexTarget target, int level, BaseFormat base, int internal_format, Index width,
+                 Index height, std::span<const u8> rgba);
+  // glTexSubImage: the rectangle at (x, y) of an existing level (InvalidArgument outside it).
+  void tex_sub_image(TexTarget target, int level, Index x, Index y, Index width, Index height,
+                     std::span<const u8> rgba);
+  // glCopyTexImage / glCopyTexSubImage: the same from the colour buffer's rectangle at window
+  // (x, y), width × height (pixels outside the window read as 0).
+  void copy_tex_image(TexTarget target, int level, BaseFormat base, int internal_format, Index x,
+                      Index y, Index width, Index height);
+  void copy_tex_sub_image(TexTarget target, int level, Index xoffset, Index yoffset, Index x,
+                          Index y, Index width, Index height);
+  // glTexParameter of the bound texture of `target` (of the one bound when a display list
+  // runs); a parameter given as nullopt keeps its value.
+  void tex_wrap(TexTarget target, std::optional<pipeline::Wrap> s,
+                std::optional<pipeline::Wrap> t = std::nullopt);
+  void tex_filter(TexTarget target, std::optional<MinFilter> min,
+                  std::optional<pipeline::Filter> mag = std::nullopt);
+  void tex_border_colour(TexTarget target, const math::Vec4& c);  // clamped to [0, 1]
+  void tex_lod(TexTarget target, std::optional<float> min_lod,
+               std::optional<float> max_lod = std::nullopt);
+  void tex_levels(TexTarget target, std::optional<int> base_level,
+                  std::optional<int> max_level = std::nullopt);  // both >= 0
+  void tex_priority(TexTarget target, float priority);           // clamped to [0, 1]
+  // glTexEnv: mode and GL_TEXTURE_ENV_COLOR (clamped to [0, 1]).
   void tex_env(TexEnv mode);
+  void tex_env_colour(const math::Vec4& c);
+  // glTexGen of coordinate `coord` (0..3: s, t, r, q), used while Cap::TextureGenS + coord is
+  // on. SphereMap only for s and t. The eye plane is stored times the inverse of the current
+  // modelview, as GL.
+  void tex_gen_mode(int coord, TexGenMode mode);
+  void tex_gen_object_plane(int coord, const math::Vec4& plane);
+  void tex_gen_eye_plane(int coord, const math::Vec4& plane);
+
+  // --- fog, alpha test, logic op, stipples (§3.4–3.6, §3.10, §4.1) ---
+  void fog_mode(FogMode mode);
+  void fog_density(float density);  // >= 0
+  void fog_range(float start, float end);
+  void fog_colour(const math::Vec4& c);  // clamped to [0, 1]
+  void fog_index(float index);
+  void alpha_func(pipeline::CompareFunc func, float ref);  // ref clamped to [0, 1]
+  void logic_op(pipeline::LogicOp op);
+  void line_stipple(int factor, std::uint16_t pattern);  // factor clamped to [1, 256]
+  void polygon_stipple(const pipeline::PolygonStipple& pattern);
+
+  // --- the accumulation buffer (§4.2.4) ---
+  // Present when the framebuffer was made with one (resize); RGBA 16-bit signed normalised
+  // values, as Mesa keeps it, each op computed as Mesa computes it: Accum/Load add/set
+  // trunc(colour · value · 32767), Add/Mult trunc, Return writes clamp(acc · value / 32767)
+  // through the colour mask; all inside the scissor box when the scissor test is on.
+  // InvalidArgument without an accumulation buffer.
+  void accum(AccumOp op, float value);
+  void clear_accum(const math::Vec4& c);  // clamped to [-1, 1]
+  bool has_accum() const { return !accum_.empty(); }
+  // The accumulation buffer's value (x, y, channel) as a float in [-1, 1] (for tests).
+  float accum_value(Index x, Index y, int channel) const;
 
   // --- rasterisation and fragment state (§3, §4) ---
   void polygon_mode(pipeline::PolygonMode mode);  // both faces
@@ -222,9 +295,9 @@ class Context {
   void clear_stencil(int s);
   // glColorMask: which channels draws and clears write.
   void colour_mask(bool r, bool g, bool b, bool a);
-  // glClear of the colour, depth and stencil buffers, inside the scissor box when the scissor
-  // test is on, through the colour and depth write masks.
-  void clear(bool colour, bool depth, bool stencil = false);
+  // glClear of the colour, depth, stencil and accumulation buffers, inside the scissor box when
+  // the scissor test is on, through the colour, depth and stencil write masks.
+  void clear(bool colour, bool depth, bool stencil = false, bool accum = false);
 
   // The pipeline state a draw of `mode` would use now (for tests and tools).
   pipeline::DrawState draw_state(Mode mode) const;
@@ -241,9 +314,16 @@ class Context {
   template <class F>
   bool record_call(F&& f);
   Light& light_ref(int i, const char* op);
+  TextureObject& bound_object(TexTarget target, const char* op);
+  TexImage& level_image(TexTarget target, int level, const char* op);
+  std::vector<u8> read_colour_rect(Index x, Index y, Index width, Index height);
+  // The framebuffer, or its part inside the scissor box when the scissor test is on.
+  Rect scissored_bounds() const;
+  void clear_accum_buffer();
 
   pipeline::Framebuffer fb_;
   std::unique_ptr<ContextState> s_;
+  std::vector<std::int16_t> accum_;  // RGBA snorm16, row 0 at the bottom; empty: none
 };
 
 }  // namespace vc::gl

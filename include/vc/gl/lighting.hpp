@@ -72,13 +72,16 @@ LightTerms light_terms(const Light& light);
 enum class Specular { BlinnHalfVector, PhongReflect };
 
 // The lighting equation above for one face: material `m`, eye-space point `p`, unit normal `n`
-// facing the side being lit. Returns the clamped RGBA colour.
-template <Specular S = Specular::BlinnHalfVector>
-inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec3& p,
-                         const Vec3& n) {
+// facing the side being lit. Returns the clamped RGBA colour. With kSeparate
+// (GL_SEPARATE_SPECULAR_COLOR) the specular terms are left out of it and summed into
+// *secondary instead (clamped), the colour added after texturing.
+template <Specular S = Specular::BlinnHalfVector, bool kSeparate = false>
+inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec3& p, const Vec3& n,
+                         Vec3* secondary = nullptr) {
   using math::dot;
   using math::normalize;
   Vec3 c = m.emission.xyz() + m.ambient.xyz() * lm.global_ambient;
+  [[maybe_unused]] Vec3 spec_sum(0.f);
   const Vec3 to_eye = lm.local_viewer ? normalize(-p) : Vec3(0.f, 0.f, 1.f);
   for (int i = 0; i < lm.count; ++i) {
     const LightTerms& l = lm.lights[i];
@@ -116,10 +119,17 @@ inline Vec4 light_colour(const LightModelTerms& lm, const Material& m, const Vec
         s_dot = dot(r, to_eye);
       }
       // pow(x, 0) is 1 exactly.
-      if (s_dot > 0.f) term += (m.shininess == 0.f ? 1.f : std::pow(s_dot, m.shininess)) * specular;
+      if (s_dot > 0.f) {
+        const Vec3 st = (m.shininess == 0.f ? 1.f : std::pow(s_dot, m.shininess)) * specular;
+        if constexpr (kSeparate)
+          spec_sum += scale * st;
+        else
+          term += st;
+      }
     }
     c += scale * term;
   }
+  if constexpr (kSeparate) *secondary = math::clamp(spec_sum, 0.f, 1.f);
   return math::clamp(Vec4(c, m.diffuse.w), 0.f, 1.f);
 }
 

@@ -12,6 +12,7 @@
 
 #include "vc/gl/lighting.hpp"
 #include "vc/gl/matrix_stack.hpp"
+#include "vc/gl/texture.hpp"
 #include "vc/gl/vertex.hpp"
 #include "vc/pipeline/sampler.hpp"
 #include "vc/pipeline/state.hpp"
@@ -42,6 +43,18 @@ enum class Cap {
   ScissorTest,
   RescaleNormal,
   StencilTest,
+  Texture1D,    // the 2D target wins when both are on (GL §3.8.15)
+  TextureGenS,  // TextureGenS + i for coordinate i of s, t, r, q
+  TextureGenT,
+  TextureGenR,
+  TextureGenQ,
+  Fog,
+  AlphaTest,
+  ColourLogicOp,
+  LineStipple,
+  PolygonStipple,
+  LineSmooth,
+  PointSmooth,
   ClipPlane0,  // ClipPlane0 + i for plane i < kMaxClipPlanes
   ClipPlane1,
   ClipPlane2,
@@ -55,7 +68,25 @@ enum class Face { Front, Back, FrontAndBack };
 // Flat and Smooth are GL's; Phong (reflection vector) and BlinnPhong (GL's half vector) light
 // every fragment with the interpolated eye-space position and normal (extensions).
 enum class ShadeModel { Flat, Smooth, Phong, BlinnPhong };
-enum class TexEnv { Modulate, Replace, Decal };
+// glTexEnv's modes (GL 1.3 §3.8.13, table 3.22 for each base format).
+enum class TexEnv { Modulate, Replace, Decal, Blend, Add };
+// glTexGen's modes (§2.11.4). SphereMap is for s and t only.
+enum class TexGenMode { ObjectLinear, EyeLinear, SphereMap };
+struct TexGen {
+  TexGenMode mode = TexGenMode::EyeLinear;
+  math::Vec4 object_plane, eye_plane;  // the eye plane as stored: given · modelview⁻¹
+};
+// glFog (§3.10): the factor f = (end - c) / (end - start), exp(-density c), exp(-(density c)²)
+// of the fragment's eye distance c, clamped to [0, 1]; colour = f C + (1 - f) fog colour.
+enum class FogMode { Linear, Exp, Exp2 };
+struct Fog {
+  FogMode mode = FogMode::Exp;
+  float density = 1.f, start = 0.f, end = 1.f;
+  math::Vec4 colour{0.f, 0.f, 0.f, 0.f};  // clamped to [0, 1]
+  float index = 0.f;                      // colour-index mode's: kept, not drawn
+};
+// glAccum's operations (§4.2.4).
+enum class AccumOp { Accum, Load, Return, Mult, Add };
 enum class ColourMaterial { Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
 
 class Context;
@@ -94,9 +125,36 @@ struct ContextState {
   // modelview in force at the call; a point p_eye is kept where dot(plane, p_eye) >= 0.
   std::array<math::Vec4, kMaxClipPlanes> clip_planes_eye{};
 
-  std::shared_ptr<const pipeline::Texture2D> texture_image;
-  pipeline::Sampler sampler;
+  // Texture objects (name -> object); the default textures (name 0) of each target, and what
+  // is bound. Objects are shared with display lists that bind them, so they outlive deletion
+  // while a list holds them.
+  std::unordered_map<unsigned, std::shared_ptr<TextureObject>> textures;
+  std::shared_ptr<TextureObject> default_1d = make_texture(TexTarget::Tex1D),
+                                 default_2d = make_texture(TexTarget::Tex2D);
+  std::shared_ptr<TextureObject> bound_1d = default_1d, bound_2d = default_2d;
+  unsigned bound_1d_name = 0, bound_2d_name = 0;
   TexEnv env = TexEnv::Modulate;
+  math::Vec4 env_colour{0.f, 0.f, 0.f, 0.f};  // GL_TEXTURE_ENV_COLOR, clamped to [0, 1]
+  std::array<TexGen, 4> tex_gen{};            // s, t, r, q
+  Fog fog;
+  pipeline::CompareFunc alpha_func = pipeline::CompareFunc::Always;
+  float alpha_ref = 0.f;  // clamped to [0, 1]
+  pipeline::LogicOp logic_op = pipeline::LogicOp::Copy;
+  int line_stipple_factor = 1;  // [1, 256]
+  std::uint16_t line_stipple_pattern = 0xffff;
+  pipeline::PolygonStipple polygon_stipple = all_ones_stipple();
+  math::Vec4 accum_clear{0.f, 0.f, 0.f, 0.f};  // glClearAccum, clamped to [-1, 1]
+
+  static std::shared_ptr<TextureObject> make_texture(TexTarget t) {
+    auto o = std::make_shared<TextureObject>();
+    o->target = t;
+    return o;
+  }
+  static pipeline::PolygonStipple all_ones_stipple() {
+    pipeline::PolygonStipple p;
+    p.fill(0xffffffffu);
+    return p;
+  }
 
   // Everything of the pipeline's state but topology; scissor kept in scissor_rect, and
   // ds.polygon_mode is the front faces' mode.

@@ -160,4 +160,60 @@ inline math::Vec4 blend(const BlendState& b, const math::Vec4& src, const math::
           blend_equation(b.equation_alpha, src.w, dst.w, fs_a, fd_a)};
 }
 
+// glLogicOp on one unorm8 channel: s the fragment's value, d the stored one.
+inline u8 logic_op(LogicOp op, u8 s, u8 d) {
+  unsigned r = 0;
+  switch (op) {
+    case LogicOp::Clear:
+      r = 0;
+      break;
+    case LogicOp::And:
+      r = s & d;
+      break;
+    case LogicOp::AndReverse:
+      r = s & ~unsigned(d);
+      break;
+    case LogicOp::Copy:
+      r = s;
+      break;
+    case LogicOp::AndInverted:
+      r = ~unsigned(s) & d;
+      break;
+    case LogicOp::Noop:
+      r = d;
+      break;
+    case LogicOp::Xor:
+      r = s ^ d;
+      break;
+    case LogicOp::Or:
+      r = s | d;
+      break;
+    case LogicOp::Nor:
+      r = ~(unsigned(s) | d);
+      break;
+    case LogicOp::Equiv:
+      r = ~(unsigned(s) ^ d);
+      break;
+    case LogicOp::Invert:
+      r = ~unsigned(d);
+      break;
+    case LogicOp::OrReverse:
+      r = s | ~unsigned(d);
+      break;
+    case LogicOp::CopyInverted:
+      r = ~unsigned(s);
+      break;
+    case LogicOp::OrInverted:
+      r = ~unsigned(s) | d;
+      break;
+    case LogicOp::Nand:
+      r = ~(unsigned(s) & d);
+      break;
+    case LogicOp::Set:
+      r = 0xffu;
+      break;
+  }
+  return u8(r & 0xffu);
+}
+
 }  // namespace vc::pipeline

@@ -29,6 +29,8 @@ struct AssembledPrimitives {
   std::vector<std::uint32_t> indices;
   // For triangles: which edges are polygon boundary edges (bit 0: a-b, 1: b-c, 2: c-a), so a
   // line-mode polygon does not draw the diagonals of quads and polygons (GL's edge flags).
+  // For lines: 1 where the segment starts a primitive (GL_LINES: every one), which resets the
+  // line stipple.
   std::vector<std::uint8_t> edge_flags;
 };
 

@@ -57,7 +57,8 @@ enum class ColourPath {
 // Chooses the colour path for a draw (state already validated).
 inline ColourPath choose_colour_path(const RasterTargets& t, const DrawState& s) {
   const auto& m = s.colour_mask;
-  if (t.colour_count != 1 || t.format[0] != ColourFormat::RGBA8 || !(m[0] && m[1] && m[2] && m[3]))
+  if (t.colour_count != 1 || t.format[0] != ColourFormat::RGBA8 ||
+      !(m[0] && m[1] && m[2] && m[3]) || s.logic_op)
     return ColourPath::Generic;
   if (!s.blend.enabled) return ColourPath::Rgba8Replace;
   const BlendState& b = s.blend;
@@ -180,6 +181,13 @@ class TileRasteriser {
     for (int a = 0; a < t_.colour_count; ++a) {
       if (t_.format[a] == ColourFormat::RGBA8) {
         u8* d = t_.c8[a] + pix * 4;
+        if (j_.state.logic_op) {
+          // The logic op replaces blending on unorm buffers (GL §4.1.11), on the clamped colour.
+          const LogicOp op = *j_.state.logic_op;
+          for (int k = 0; k < 4; ++k)
+            if (mask[std::size_t(k)]) d[k] = logic_op(op, unorm8_from_float(c[k]), d[k]);
+          continue;
+        }
         math::Vec4 out = c;
         if constexpr (Blend) {
           // Fixed-point buffers: the source is clamped to [0, 1] before blending (GL §17.3.6).
@@ -207,7 +215,8 @@ class TileRasteriser {
   }
 
   // Shades lane `lane` of a quad and runs the late fragment operations.
-  void shade(const V* quad, int lane, int x, int y, float z, float iw, bool front) const {
+  void shade(const V* quad, int lane, int x, int y, float z, float iw, bool front,
+             float coverage = 1.f) const {
     FragmentContext<V> ctx;
     ctx.quad = quad;
     ctx.lane = lane;
@@ -221,6 +230,8 @@ class TileRasteriser {
     } else {
       (void)keep;
     }
+    // Antialiased lines and points: coverage multiplies the alpha after shading (GL §3.12).
+    if (coverage < 1.f) colour.w *= coverage;
     const Index pix = Index(y) * t_.width + x;
     if constexpr (!kEarlyZ) {
       float zf = z;
@@ -231,7 +242,8 @@ class TileRasteriser {
   }
 
   // One fragment of a line or point: the quad is four copies (derivatives are zero).
-  void shade_single(const float* v, int x, int y, float z, float iw, bool front) const {
+  void shade_single(const float* v, int x, int y, float z, float iw, bool front,
+                    float coverage = 1.f) const {
     const Index pix = Index(y) * t_.width + x;
     if (t_.overdraw) ++t_.overdraw[pix];
     if constexpr (kEarlyZ) {
@@ -240,7 +252,18 @@ class TileRasteriser {
     V quad[4];
     if constexpr (N > 0) std::memcpy(static_cast<void*>(&quad[0]), v, sizeof(V));
     quad[1] = quad[2] = quad[3] = quad[0];
-    shade(quad, 0, x, y, z, iw, front);
+    shade(quad, 0, x, y, z, iw, front, coverage);
+  }
+
+  // The polygon stipple's bits of the quad at (qx, qy) (even coordinates), lanes as a quad's.
+  unsigned stipple_quad(int qx, int qy) const {
+    const PolygonStipple& p = *j_.state.polygon_stipple;
+    unsigned m = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int x = qx + (k & 1), y = qy + (k >> 1);
+      m |= ((p[std::size_t(y & 31)] >> (x & 31)) & 1u) << k;
+    }
+    return m;
   }
 
   void triangle(const TriangleSetup& t, const PixelRect& tile, const float* vary) const {
@@ -278,6 +301,7 @@ class TileRasteriser {
         continue;
       mask |= 1u << k;
     }
+    if (j_.state.polygon_stipple) mask &= stipple_quad(qx, qy);
     if (!mask) return;
     float l1[4], l2[4], z[4];
     for (int k = 0; k < 4; ++k) {
@@ -545,6 +569,7 @@ class TileRasteriser {
           full || ((e[0][k] - q.bias[0]) | (e[1][k] - q.bias[1]) | (e[2][k] - q.bias[2])) >= 0;
       mask |= unsigned(in_rect && in_tri) << k;
     }
+    if (j_.state.polygon_stipple) mask &= stipple_quad(qx, qy);
     if (mask) quad_fast<I>(t, vv, qx, qy, e, mask);
   }
 
@@ -562,7 +587,7 @@ class TileRasteriser {
     // Larger triangles go in blocks aligned to 8 pixels, which lie inside the tile (64 is a
     // multiple of 8); a block inside the framebuffer is rasterised in SIMD, one that crosses
     // its right or top edge (whose rows would run into other tiles' pixels) in quads.
-    const bool simd = !t_.overdraw;
+    const bool simd = !t_.overdraw && !j_.state.polygon_stipple;
     for (int by = r.y0 & ~7; by <= r.y1; by += 8)
       for (int bx = r.x0 & ~7; bx <= r.x1; bx += 8) {
         const PixelRect live{std::max(bx, r.x0), std::max(by, r.y0), std::min(bx + 7, r.x1),
@@ -829,24 +854,74 @@ class TileRasteriser {
     }
   }
 
+  // The fragment of a line at screen-space parameter t of its segment.
+  void line_fragment(const LineSetup& l, const float* vv, int x, int y, float t,
+                     float coverage) const {
+    float v[N > 0 ? N : 1];
+    const float z = std::clamp(l.z0 + t * (l.z1 - l.z0), j_.z_lo, j_.z_hi);
+    const float iw = l.iw0 + t * (l.iw1 - l.iw0);
+    const float p = t * l.iw1 / iw;  // perspective-correct parameter
+    for (int i = 0; i < N; ++i) v[i] = vv[i] + p * vv[N + i];
+    shade_single(v, x, y, z, iw, true, coverage);
+  }
+
   void line(const LineSetup& l, const PixelRect& tile, const float* vary) const {
     const PixelRect r = intersect(l.box, tile);
     if (r.empty()) return;
     const float* vv = vary + l.varyings;
-    float v[N > 0 ? N : 1];
+    if (l.smooth) return smooth_line(l, r, vv);
+    // The stipple counter of a fragment: its distance from the first end along the major
+    // axis, whole pixels (Mesa cuts the segment at those distances).
+    const float major = std::max(std::fabs(l.x1 - l.x0), std::fabs(l.y1 - l.y0));
+    const LineStipple& st = j_.state.line_stipple;
     gl_line(l.x0, l.y0, l.x1, l.y1, l.width, r.x0, r.x1, r.y0, r.y1, [&](int x, int y, float t) {
-      const float z = std::clamp(l.z0 + t * (l.z1 - l.z0), j_.z_lo, j_.z_hi);
-      const float iw = l.iw0 + t * (l.iw1 - l.iw0);
-      const float p = t * l.iw1 / iw;  // perspective-correct parameter
-      for (int i = 0; i < N; ++i) v[i] = vv[i] + p * vv[N + i];
-      shade_single(v, x, y, z, iw, true);
+      if (l.stippled) {
+        const int k = l.stipple_start + int(std::floor(t * major));
+        if (!((st.pattern >> ((k / st.factor) & 15)) & 1u)) return;
+      }
+      line_fragment(l, vv, x, y, t, 1.f);
     });
+  }
+
+  // An antialiased line (DrawState::line_smooth): every pixel centre in its rectangle, with
+  // its coverage; t is the centre's projection onto the segment, clamped to it.
+  void smooth_line(const LineSetup& l, const PixelRect& r, const float* vv) const {
+    const float dx = l.x1 - l.x0, dy = l.y1 - l.y0;
+    const float len = std::sqrt(dx * dx + dy * dy);
+    if (!(len > 0.f)) return;
+    const float ux = dx / len, uy = dy / len;
+    const float mx = 0.5f * (l.x0 + l.x1), my = 0.5f * (l.y0 + l.y1);
+    const float hl = 0.5f * len + 0.5f, hw = l.half_width;
+    for (int y = r.y0; y <= r.y1; ++y)
+      for (int x = r.x0; x <= r.x1; ++x) {
+        const float px = float(x) + 0.5f - mx, py = float(y) + 0.5f - my;
+        const float along = px * ux + py * uy, across = py * ux - px * uy;
+        const float cw = std::clamp(hw - std::fabs(across), 0.f, 1.f);
+        const float cl = std::min(std::clamp(hl - std::fabs(along), 0.f, 1.f), len);
+        const float coverage = cw * cl;
+        if (!(coverage > 0.f)) continue;
+        const float t = std::clamp(along / len + 0.5f, 0.f, 1.f);
+        line_fragment(l, vv, x, y, t, coverage);
+      }
   }
 
   void point(const PointSetup& p, const PixelRect& tile, const float* vary) const {
     const PixelRect r = intersect(p.box, tile);
     const float* vv = vary + p.varyings;
     const float z = std::clamp(p.z, j_.z_lo, j_.z_hi);
+    if (p.smooth) {
+      const float inv_r = 1.f / p.radius;
+      const float k = (1.f - inv_r) * (1.f - inv_r);
+      for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x) {
+          const float sx = (float(x) + 0.5f - p.x) * inv_r, sy = (float(y) + 0.5f - p.y) * inv_r;
+          const float d = sx * sx + sy * sy;
+          if (d >= 1.f) continue;
+          const float coverage = d <= k ? 1.f : (1.f - d) / (1.f - k);
+          shade_single(vv, x, y, z, p.iw, true, coverage);
+        }
+      return;
+    }
     for (int y = r.y0; y <= r.y1; ++y)
       for (int x = r.x0; x <= r.x1; ++x) shade_single(vv, x, y, z, p.iw, true);
   }

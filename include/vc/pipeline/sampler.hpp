@@ -9,7 +9,9 @@
 
 namespace vc::pipeline {
 
-enum class Wrap { Repeat, ClampToEdge, MirroredRepeat, ClampToBorder };
+// Clamp is GL 1.x's GL_CLAMP: the coordinate is clamped to [0, 1] first, so a linear filter at
+// the edge mixes the edge texels with the border colour, a nearest one takes the edge texel.
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat, ClampToBorder, Clamp };
 enum class Filter { Nearest, Linear };
 enum class MipmapMode { None, Nearest, Linear };  // none: level 0 (base) only
 
@@ -26,7 +28,7 @@ struct Sampler {
 };
 
 // The texel index along one axis for an integer texel coordinate i of a side of n texels
-// under a wrap mode; -1 means "outside: use the border colour" (ClampToBorder only).
+// under a wrap mode; -1 means "outside: use the border colour" (ClampToBorder and Clamp only).
 int wrap_index(int i, int n, Wrap mode);
 
 // λ = log2(ρ) with ρ = max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texels of level 0 (GL §8.14.1, the

@@ -61,6 +61,26 @@ enum class BlendEquation { Add, Subtract, ReverseSubtract, Min, Max };
 enum class CullMode { None, Front, Back, FrontAndBack };
 enum class FrontFace { CounterClockwise, Clockwise };
 enum class PolygonMode { Fill, Line, Point };
+// glLogicOp's sixteen operations, in GL's order (GL_CLEAR + i): s the fragment's colour, d the
+// stored one, bit by bit on unorm8 values.
+enum class LogicOp {
+  Clear,         // 0
+  And,           // s & d
+  AndReverse,    // s & ~d
+  Copy,          // s
+  AndInverted,   // ~s & d
+  Noop,          // d
+  Xor,           // s ^ d
+  Or,            // s | d
+  Nor,           // ~(s | d)
+  Equiv,         // ~(s ^ d)
+  Invert,        // ~d
+  OrReverse,     // s | ~d
+  CopyInverted,  // ~s
+  OrInverted,    // ~s | d
+  Nand,          // ~(s & d)
+  Set,           // all ones
+};
 
 // The viewport transform (glViewport + glDepthRange): window x = x + (ndc.x + 1) width / 2,
 // y likewise, z = near + (ndc.z + 1) (far - near) / 2. Sizes in pixels, 1..kMaxFramebufferSide.
@@ -90,6 +110,19 @@ struct BlendState {
 
 inline constexpr int kMaxClipPlanes = 8;
 
+// glLineStipple: fragment k of a line (counted along its major axis from the start of the
+// primitive, across the segments of a strip or loop) is drawn when bit (k / factor) mod 16 of
+// the pattern is set. factor in [1, 256].
+struct LineStipple {
+  bool enabled = false;
+  int factor = 1;
+  std::uint16_t pattern = 0xffff;
+};
+
+// glPolygonStipple: a filled polygon's fragment at window (x, y) is drawn when bit x mod 32 of
+// row y mod 32 is set (bit 0 is the leftmost pixel, row 0 the bottom one).
+using PolygonStipple = std::array<std::uint32_t, 32>;
+
 struct DrawState {
   Topology topology = Topology::Triangles;
   std::optional<std::uint32_t> primitive_restart;  // index value that restarts strips/fans
@@ -116,8 +149,24 @@ struct DrawState {
   BlendState blend;
   std::array<bool, 4> colour_mask = {true, true, true, true};
 
+  // glLogicOp with GL_COLOR_LOGIC_OP on: replaces blending on unorm8 attachments (float
+  // attachments blend as before, as GL says).
+  std::optional<LogicOp> logic_op;
+
   float line_width = 1.f;  // pixels, rounded to an integer >= 1 (non-antialiased GL lines)
   float point_size = 1.f;  // pixels, rounded to an integer >= 1 (non-antialiased GL points)
+  LineStipple line_stipple;
+  std::optional<PolygonStipple> polygon_stipple;
+  // Antialiased lines and points (GL_LINE_SMOOTH, GL_POINT_SMOOTH) as Mesa's draw module makes
+  // them, a coverage that multiplies the fragment's alpha after the fragment shader:
+  //  - a line of width w is the rectangle around the segment reaching hw = max(1, w/2 + 1/2)
+  //    to each side and 1/2 past each end; a pixel centre at distance a along the segment from
+  //    its midpoint and d across it has coverage clamp(hw - |d|) · min(clamp(L/2 + 1/2 - |a|),
+  //    L) for a segment of length L (clamp to [0, 1]);
+  //  - a point of size s is the disc of radius r = max(1, s/2); a pixel centre at distance ρ
+  //    has coverage 1 where (ρ/r)² <= k = (1 - 1/r)², (1 - (ρ/r)²) / (1 - k) up to ρ = r.
+  bool line_smooth = false;
+  bool point_smooth = false;
 };
 
 // Throws vc::Error (InvalidArgument) naming `op` when the state cannot be drawn into a

@@ -55,13 +55,19 @@ struct LineSetup {
   float x0, y0, z0, iw0, x1, y1, z1, iw1;  // window coordinates of the ends
   int width;
   bool bresenham;
+  bool smooth;        // antialiased (DrawState::line_smooth): half_width is its reach
+  bool stippled;      // DrawState::line_stipple: the pattern's counter starts at stipple_start
+  float half_width;   // smooth lines: hw of DrawState::line_smooth
+  int stipple_start;  // the counter of the segment's first fragment (Mesa's (int) counter)
   PixelRect box;
   std::uint32_t varyings;  // v0[n], v1 - v0[n]
 };
 
 struct PointSetup {
-  PixelRect box;  // the covered square, clamped
+  PixelRect box;  // the covered square (or, smooth, the disc's box), clamped
   float z, iw;
+  bool smooth;  // antialiased: the disc of `radius` around (x, y)
+  float x, y, radius;
   std::uint32_t varyings;  // v[n]
 };
 
