@@ -29,7 +29,9 @@ constexpr GLenum kTriangles = 0x0004, kQuadStrip = 0x0008, kColorBufferBit = 0x4
                  kModelview = 0x1700, kProjection = 0x1701, kCompile = 0x1300,
                  kUnsignedByte = 0x1401, kRgba = 0x1908, kVertexArray = 0x8074,
                  kNormalArray = 0x8075, kFloat = 0x1406, kUnsignedInt = 0x1405,
-                 kTriangleStrip = 0x0005;
+                 kTriangleStrip = 0x0005, kQuads = 0x0007, kTexture2D = 0x0DE1,
+                 kTextureMinFilter = 0x2801, kTextureMagFilter = 0x2800, kLinear = 0x2601,
+                 kAccumBufferBit = 0x0200, kAccum = 0x0100, kReturn = 0x0102;
 
 // The entry points a workload uses, from one library.
 struct Gl {
@@ -45,6 +47,7 @@ struct Gl {
   void (*Clear)(GLenum);
   void (*ClearColor)(float, float, float, float);
   void (*Enable)(GLenum);
+  void (*Disable)(GLenum);
   void (*MatrixMode)(GLenum);
   void (*LoadIdentity)();
   void (*Frustum)(double, double, double, double, double, double);
@@ -65,6 +68,12 @@ struct Gl {
   void (*DrawElements)(GLenum, int, GLenum, const void*);
   void (*Finish)();
   void (*Viewport)(int, int, int, int);
+  void (*GenTextures)(int, GLuint*);
+  void (*BindTexture)(GLenum, GLuint);
+  void (*TexImage2D)(GLenum, int, int, int, int, int, GLenum, GLenum, const void*);
+  void (*TexParameteri)(GLenum, GLenum, int);
+  void (*TexCoord2f)(float, float);
+  void (*Accum)(GLenum, float);
   void* ctx = nullptr;
   std::vector<unsigned char> buffer;
 };
@@ -97,6 +106,7 @@ Gl open_gl(const char* path) {
   VC_LOAD(Clear);
   VC_LOAD(ClearColor);
   VC_LOAD(Enable);
+  VC_LOAD(Disable);
   VC_LOAD(MatrixMode);
   VC_LOAD(LoadIdentity);
   VC_LOAD(Frustum);
@@ -117,12 +127,19 @@ Gl open_gl(const char* path) {
   VC_LOAD(DrawElements);
   VC_LOAD(Finish);
   VC_LOAD(Viewport);
+  VC_LOAD(GenTextures);
+  VC_LOAD(BindTexture);
+  VC_LOAD(TexImage2D);
+  VC_LOAD(TexParameteri);
+  VC_LOAD(TexCoord2f);
+  VC_LOAD(Accum);
 #undef VC_LOAD
   return g;
 }
 
 void bind(Gl& g, int w, int h) {
-  if (!g.ctx) g.ctx = g.CreateContextExt(kRgba, 24, 8, 0, nullptr);
+  // 16 accumulation bits for the antialiasing workload (untouched by the others).
+  if (!g.ctx) g.ctx = g.CreateContextExt(kRgba, 24, 8, 16, nullptr);
   g.buffer.assign(std::size_t(w) * std::size_t(h) * 4, 0);
   if (!g.ctx || !g.MakeCurrent(g.ctx, g.buffer.data(), kUnsignedByte, w, h)) {
     std::fprintf(stderr, "capi_bench: no context\n");
@@ -266,6 +283,75 @@ void frame_arrays(Gl& g, int, int) {
   g.Finish();
 }
 
+// The workloads share each side's context: each sets what it needs and undoes what others set.
+void setup_textured(Gl& g, int w, int h) {
+  setup_small_batches(g, w, h);
+  g.Disable(kLighting);
+  g.Disable(kDepthTest);
+  std::vector<unsigned char> t(64 * 64 * 4);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      unsigned char* p = &t[std::size_t(y * 64 + x) * 4];
+      p[0] = (unsigned char)(((x >> 3) ^ (y >> 3)) & 1 ? 230 : 40);
+      p[1] = (unsigned char)(x * 4), p[2] = (unsigned char)(y * 4), p[3] = 255;
+    }
+  GLuint name = 0;
+  g.GenTextures(1, &name);
+  g.BindTexture(kTexture2D, name);
+  g.TexImage2D(kTexture2D, 0, int(kRgba), 64, 64, 0, kRgba, kUnsignedByte, t.data());
+  g.TexParameteri(kTexture2D, kTextureMinFilter, int(kLinear));
+  g.TexParameteri(kTexture2D, kTextureMagFilter, int(kLinear));
+  g.Enable(kTexture2D);
+}
+// 300 bilinear-textured, colour-modulated quads of about 45 × 40 pixels in immediate mode.
+void frame_textured(Gl& g, int w, int h) {
+  g.Clear(kColorBufferBit);
+  g.Begin(kQuads);
+  for (int i = 0; i < 300; ++i) {
+    const float x = float((i * 37) % (w - 48)) + 0.3f, y = float((i * 53) % (h - 44)) + 0.6f;
+    g.Color3f(1.f, 0.8f, 0.6f);
+    g.TexCoord2f(0.f, 0.f), g.Vertex3f(x, y, 0.f);
+    g.TexCoord2f(1.3f, 0.f), g.Vertex3f(x + 45.f, y + 3.f, 0.f);
+    g.TexCoord2f(1.3f, 1.1f), g.Vertex3f(x + 42.f, y + 40.f, 0.f);
+    g.TexCoord2f(0.f, 1.1f), g.Vertex3f(x - 2.f, y + 38.f, 0.f);
+  }
+  g.End();
+  g.Finish();
+}
+
+void setup_accum(Gl& g, int w, int h) {
+  g.Disable(kTexture2D);
+  setup_lit_list(g, w, h);
+}
+// An accumulation-buffer antialiasing pass: the 25 listed spheres drawn 4 times with
+// sub-pixel jitter, each frame accumulated at 1/4, then returned.
+void frame_accum(Gl& g, int w, int h) {
+  static const float jitter[4][2] = {
+      {0.125f, 0.375f}, {0.375f, -0.125f}, {-0.125f, -0.375f}, {-0.375f, 0.125f}};
+  g.Clear(kAccumBufferBit);
+  for (const auto& j : jitter) {
+    g.MatrixMode(kProjection);
+    g.PushMatrix();
+    g.LoadIdentity();
+    g.Translatef(2.f * j[0] / float(w), 2.f * j[1] / float(h), 0.f);
+    g.Frustum(-0.5 * w / h, 0.5 * w / h, -0.5, 0.5, 1.0, 30.0);
+    g.MatrixMode(kModelview);
+    g.Clear(kColorBufferBit | kDepthBufferBit);
+    for (int i = 0; i < 25; ++i) {
+      g.PushMatrix();
+      g.Translatef(-2.4f + 1.2f * float(i % 5), -2.f + 1.f * float(i / 5), -8.f);
+      g.CallList(g_list[0]);
+      g.PopMatrix();
+    }
+    g.MatrixMode(kProjection);
+    g.PopMatrix();
+    g.MatrixMode(kModelview);
+    g.Accum(kAccum, 0.25f);
+  }
+  g.Accum(kReturn, 1.f);
+  g.Finish();
+}
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -295,6 +381,8 @@ int main(int argc, char** argv) {
       {"display_list_lit_spheres_25", 512, 384, setup_lit_list, frame_lit_list},
       {"immediate_lit_spheres_5", 512, 384, setup_lit, frame_lit_immediate},
       {"draw_elements_lit_spheres_10", 509, 381, setup_arrays, frame_arrays},
+      {"textured_quads_300", 509, 381, setup_textured, frame_textured},
+      {"accum_antialias_4x25_spheres", 509, 381, setup_accum, frame_accum},
   };
   std::printf("capi_bench: threads %d (viscomp VC_THREADS=%d, Mesa LP_NUM_THREADS=%s), %d frames\n",
               threads, threads, threads == 1 ? "0" : std::to_string(threads).c_str(), frames);

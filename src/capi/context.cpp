@@ -26,15 +26,16 @@ void set_current(Context* c) {
 void Context::bind_framebuffer(GLsizei width, GLsizei height, bool depth, bool stencil) {
   const auto format =
       osmesa.type == GL_FLOAT ? pipeline::ColourFormat::RGBA32F : pipeline::ColourFormat::RGBA8;
+  const bool accum = osmesa.accum_bits > 0;
   if (!gl_) {
     gl_ = std::make_unique<gl::Context>(width, height);
-    gl_->resize(width, height, depth, stencil, format);
+    gl_->resize(width, height, depth, stencil, format, accum);
     return;
   }
   const pipeline::Framebuffer& fb = gl_->framebuffer();
   if (fb.width() != width || fb.height() != height || fb.has_depth() != depth ||
-      fb.has_stencil() != stencil || fb.colour_format(0) != format)
-    gl_->resize(width, height, depth, stencil, format);
+      fb.has_stencil() != stencil || fb.colour_format(0) != format || gl_->has_accum() != accum)
+    gl_->resize(width, height, depth, stencil, format, accum);
 }
 
 namespace {
@@ -101,28 +102,11 @@ void Context::flush_to_user_buffer() {
 
 std::vector<Flag> Context::initial_accepted_caps() {
   std::vector<Flag> f = {
-      {GL_ALPHA_TEST, 0},
-      {GL_AUTO_NORMAL, 0},
-      {GL_COLOR_LOGIC_OP, 0},
-      {GL_DITHER, 1},
-      {GL_FOG, 0},
-      {GL_INDEX_LOGIC_OP, 0},
-      {GL_LINE_SMOOTH, 0},
-      {GL_LINE_STIPPLE, 0},
-      {GL_POINT_SMOOTH, 0},
-      {GL_POLYGON_OFFSET_LINE, 0},
-      {GL_POLYGON_OFFSET_POINT, 0},
-      {GL_POLYGON_SMOOTH, 0},
-      {GL_POLYGON_STIPPLE, 0},
-      {GL_TEXTURE_1D, 0},
-      {GL_TEXTURE_GEN_S, 0},
-      {GL_TEXTURE_GEN_T, 0},
-      {GL_TEXTURE_GEN_R, 0},
-      {GL_TEXTURE_GEN_Q, 0},
-      {GL_MULTISAMPLE, 1},
-      {GL_SAMPLE_ALPHA_TO_COVERAGE, 0},
-      {GL_SAMPLE_ALPHA_TO_ONE, 0},
-      {GL_SAMPLE_COVERAGE, 0},
+      {GL_AUTO_NORMAL, 0},          {GL_DITHER, 1},
+      {GL_INDEX_LOGIC_OP, 0},       {GL_POLYGON_OFFSET_LINE, 0},
+      {GL_POLYGON_OFFSET_POINT, 0}, {GL_POLYGON_SMOOTH, 0},
+      {GL_MULTISAMPLE, 1},          {GL_SAMPLE_ALPHA_TO_COVERAGE, 0},
+      {GL_SAMPLE_ALPHA_TO_ONE, 0},  {GL_SAMPLE_COVERAGE, 0},
   };
   for (GLenum m = GL_MAP1_COLOR_4; m <= GL_MAP1_VERTEX_4; ++m) f.push_back({m, 0});
   for (GLenum m = GL_MAP2_COLOR_4; m <= GL_MAP2_VERTEX_4; ++m) f.push_back({m, 0});
@@ -178,7 +162,10 @@ GLenum gl_error_of(const Error& e) {
 
 bool to_mode(GLenum e, gl::Mode& out) {
   if (e > GL_POLYGON) return false;
-  out = gl::Mode(int(e));  // GL_POINTS (0) ... GL_POLYGON (9) in Topology's order
+  // GL numbers GL_LINE_LOOP (2) before GL_LINE_STRIP (3); Topology has them the other way.
+  if (e == GL_LINE_LOOP) return out = gl::Mode::LineLoop, true;
+  if (e == GL_LINE_STRIP) return out = gl::Mode::LineStrip, true;
+  out = gl::Mode(int(e));  // the rest in Topology's order
   return true;
 }
 
@@ -247,6 +234,36 @@ bool to_cap(GLenum e, gl::Cap& out) {
       return true;
     case GL_STENCIL_TEST:
       out = Cap::StencilTest;
+      return true;
+    case GL_TEXTURE_1D:
+      out = Cap::Texture1D;
+      return true;
+    case GL_TEXTURE_GEN_S:
+    case GL_TEXTURE_GEN_T:
+    case GL_TEXTURE_GEN_R:
+    case GL_TEXTURE_GEN_Q:
+      out = Cap(int(Cap::TextureGenS) + int(e - GL_TEXTURE_GEN_S));
+      return true;
+    case GL_FOG:
+      out = Cap::Fog;
+      return true;
+    case GL_ALPHA_TEST:
+      out = Cap::AlphaTest;
+      return true;
+    case GL_COLOR_LOGIC_OP:
+      out = Cap::ColourLogicOp;
+      return true;
+    case GL_LINE_STIPPLE:
+      out = Cap::LineStipple;
+      return true;
+    case GL_POLYGON_STIPPLE:
+      out = Cap::PolygonStipple;
+      return true;
+    case GL_LINE_SMOOTH:
+      out = Cap::LineSmooth;
+      return true;
+    case GL_POINT_SMOOTH:
+      out = Cap::PointSmooth;
       return true;
     default:
       return false;

@@ -363,6 +363,51 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_CLIENT_ACTIVE_TEXTURE:
       out.set(K::Integer, {double(GL_TEXTURE0)});
       return true;
+    case GL_TEXTURE_BINDING_1D:
+      out.set(K::Integer, {double(g.bound_texture(vc::gl::TexTarget::Tex1D))});
+      return true;
+    case GL_TEXTURE_BINDING_2D:
+      out.set(K::Integer, {double(g.bound_texture(vc::gl::TexTarget::Tex2D))});
+      return true;
+    // --- fog, alpha test, logic op, stipple, accumulation ---
+    case GL_FOG_MODE: {
+      constexpr GLenum kEnums[] = {GL_LINEAR, GL_EXP, GL_EXP2};
+      out.set(K::Integer, {double(kEnums[int(s.fog.mode)])});
+      return true;
+    }
+    case GL_FOG_DENSITY:
+      out.set(K::Float, {s.fog.density});
+      return true;
+    case GL_FOG_START:
+      out.set(K::Float, {s.fog.start});
+      return true;
+    case GL_FOG_END:
+      out.set(K::Float, {s.fog.end});
+      return true;
+    case GL_FOG_INDEX:
+      out.set(K::Float, {s.fog.index});
+      return true;
+    case GL_FOG_COLOR:
+      out.set_vec(K::Normalised, &s.fog.colour.x, 4);
+      return true;
+    case GL_ALPHA_TEST_FUNC:
+      out.set(K::Integer, {double(GL_NEVER + int(s.alpha_func))});
+      return true;
+    case GL_ALPHA_TEST_REF:
+      out.set(K::Normalised, {s.alpha_ref});
+      return true;
+    case GL_LOGIC_OP_MODE:
+      out.set(K::Integer, {double(GL_CLEAR + int(s.logic_op))});
+      return true;
+    case GL_LINE_STIPPLE_PATTERN:
+      out.set(K::Integer, {double(s.line_stipple_pattern)});
+      return true;
+    case GL_LINE_STIPPLE_REPEAT:
+      out.set(K::Integer, {double(s.line_stipple_factor)});
+      return true;
+    case GL_ACCUM_CLEAR_VALUE:
+      out.set_vec(K::Normalised, &s.accum_clear.x, 4);
+      return true;
     // --- vertex arrays (client state) ---
     case GL_VERTEX_ARRAY:
       client_array(out, cs.vertex);

@@ -18,24 +18,8 @@ void missing(const char* name) {
 
 extern "C" {
 
-void GLAPIENTRY glAccum(GLenum, GLfloat) {
-  missing("glAccum");
-}
-void GLAPIENTRY glAlphaFunc(GLenum, GLfloat) {
-  missing("glAlphaFunc");
-}
-GLboolean GLAPIENTRY glAreTexturesResident(GLsizei, const GLuint*, GLboolean*) {
-  missing("glAreTexturesResident");
-  return 0;
-}
-void GLAPIENTRY glBindTexture(GLenum, GLuint) {
-  missing("glBindTexture");
-}
 void GLAPIENTRY glBitmap(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) {
   missing("glBitmap");
-}
-void GLAPIENTRY glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
-  missing("glClearAccum");
 }
 void GLAPIENTRY glCompressedTexImage1D(GLenum, GLint, GLenum, GLsizei, GLint, GLsizei,
                                        const void*) {
@@ -64,24 +48,9 @@ void GLAPIENTRY glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GL
 void GLAPIENTRY glCopyPixels(GLint, GLint, GLsizei, GLsizei, GLenum) {
   missing("glCopyPixels");
 }
-void GLAPIENTRY glCopyTexImage1D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLint) {
-  missing("glCopyTexImage1D");
-}
-void GLAPIENTRY glCopyTexImage2D(GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLsizei, GLint) {
-  missing("glCopyTexImage2D");
-}
-void GLAPIENTRY glCopyTexSubImage1D(GLenum, GLint, GLint, GLint, GLint, GLsizei) {
-  missing("glCopyTexSubImage1D");
-}
-void GLAPIENTRY glCopyTexSubImage2D(GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei, GLsizei) {
-  missing("glCopyTexSubImage2D");
-}
 void GLAPIENTRY glCopyTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLint, GLint, GLsizei,
                                     GLsizei) {
   missing("glCopyTexSubImage3D");
-}
-void GLAPIENTRY glDeleteTextures(GLsizei, const GLuint*) {
-  missing("glDeleteTextures");
 }
 void GLAPIENTRY glDrawPixels(GLsizei, GLsizei, GLenum, GLenum, const void*) {
   missing("glDrawPixels");
@@ -125,21 +94,6 @@ void GLAPIENTRY glEvalPoint2(GLint, GLint) {
 void GLAPIENTRY glFeedbackBuffer(GLsizei, GLenum, GLfloat*) {
   missing("glFeedbackBuffer");
 }
-void GLAPIENTRY glFogf(GLenum, GLfloat) {
-  missing("glFogf");
-}
-void GLAPIENTRY glFogfv(GLenum, const GLfloat*) {
-  missing("glFogfv");
-}
-void GLAPIENTRY glFogi(GLenum, GLint) {
-  missing("glFogi");
-}
-void GLAPIENTRY glFogiv(GLenum, const GLint*) {
-  missing("glFogiv");
-}
-void GLAPIENTRY glGenTextures(GLsizei, GLuint*) {
-  missing("glGenTextures");
-}
 void GLAPIENTRY glGetCompressedTexImage(GLenum, GLint, void*) {
   missing("glGetCompressedTexImage");
 }
@@ -161,54 +115,14 @@ void GLAPIENTRY glGetPixelMapuiv(GLenum, GLuint*) {
 void GLAPIENTRY glGetPixelMapusv(GLenum, GLushort*) {
   missing("glGetPixelMapusv");
 }
-void GLAPIENTRY glGetPolygonStipple(GLubyte*) {
-  missing("glGetPolygonStipple");
-}
-void GLAPIENTRY glGetTexEnvfv(GLenum, GLenum, GLfloat*) {
-  missing("glGetTexEnvfv");
-}
-void GLAPIENTRY glGetTexEnviv(GLenum, GLenum, GLint*) {
-  missing("glGetTexEnviv");
-}
-void GLAPIENTRY glGetTexGendv(GLenum, GLenum, GLdouble*) {
-  missing("glGetTexGendv");
-}
-void GLAPIENTRY glGetTexGenfv(GLenum, GLenum, GLfloat*) {
-  missing("glGetTexGenfv");
-}
-void GLAPIENTRY glGetTexGeniv(GLenum, GLenum, GLint*) {
-  missing("glGetTexGeniv");
-}
 void GLAPIENTRY glGetTexImage(GLenum, GLint, GLenum, GLenum, void*) {
   missing("glGetTexImage");
-}
-void GLAPIENTRY glGetTexLevelParameterfv(GLenum, GLint, GLenum, GLfloat*) {
-  missing("glGetTexLevelParameterfv");
-}
-void GLAPIENTRY glGetTexLevelParameteriv(GLenum, GLint, GLenum, GLint*) {
-  missing("glGetTexLevelParameteriv");
-}
-void GLAPIENTRY glGetTexParameterfv(GLenum, GLenum, GLfloat*) {
-  missing("glGetTexParameterfv");
-}
-void GLAPIENTRY glGetTexParameteriv(GLenum, GLenum, GLint*) {
-  missing("glGetTexParameteriv");
 }
 void GLAPIENTRY glInitNames(void) {
   missing("glInitNames");
 }
-GLboolean GLAPIENTRY glIsTexture(GLuint) {
-  missing("glIsTexture");
-  return 0;
-}
-void GLAPIENTRY glLineStipple(GLint, GLushort) {
-  missing("glLineStipple");
-}
 void GLAPIENTRY glLoadName(GLuint) {
   missing("glLoadName");
-}
-void GLAPIENTRY glLogicOp(GLenum) {
-  missing("glLogicOp");
 }
 void GLAPIENTRY glMap1d(GLenum, GLdouble, GLdouble, GLint, GLint, const GLdouble*) {
   missing("glMap1d");
@@ -257,9 +171,6 @@ void GLAPIENTRY glPixelTransferi(GLenum, GLint) {
 void GLAPIENTRY glPixelZoom(GLfloat, GLfloat) {
   missing("glPixelZoom");
 }
-void GLAPIENTRY glPolygonStipple(const GLubyte*) {
-  missing("glPolygonStipple");
-}
 void GLAPIENTRY glPopAttrib(void) {
   missing("glPopAttrib");
 }
@@ -268,9 +179,6 @@ void GLAPIENTRY glPopClientAttrib(void) {
 }
 void GLAPIENTRY glPopName(void) {
   missing("glPopName");
-}
-void GLAPIENTRY glPrioritizeTextures(GLsizei, const GLuint*, const GLfloat*) {
-  missing("glPrioritizeTextures");
 }
 void GLAPIENTRY glPushAttrib(GLbitfield) {
   missing("glPushAttrib");
@@ -360,65 +268,9 @@ GLint GLAPIENTRY glRenderMode(GLenum) {
 void GLAPIENTRY glSelectBuffer(GLsizei, GLuint*) {
   missing("glSelectBuffer");
 }
-void GLAPIENTRY glTexEnvf(GLenum, GLenum, GLfloat) {
-  missing("glTexEnvf");
-}
-void GLAPIENTRY glTexEnvfv(GLenum, GLenum, const GLfloat*) {
-  missing("glTexEnvfv");
-}
-void GLAPIENTRY glTexEnvi(GLenum, GLenum, GLint) {
-  missing("glTexEnvi");
-}
-void GLAPIENTRY glTexEnviv(GLenum, GLenum, const GLint*) {
-  missing("glTexEnviv");
-}
-void GLAPIENTRY glTexGend(GLenum, GLenum, GLdouble) {
-  missing("glTexGend");
-}
-void GLAPIENTRY glTexGendv(GLenum, GLenum, const GLdouble*) {
-  missing("glTexGendv");
-}
-void GLAPIENTRY glTexGenf(GLenum, GLenum, GLfloat) {
-  missing("glTexGenf");
-}
-void GLAPIENTRY glTexGenfv(GLenum, GLenum, const GLfloat*) {
-  missing("glTexGenfv");
-}
-void GLAPIENTRY glTexGeni(GLenum, GLenum, GLint) {
-  missing("glTexGeni");
-}
-void GLAPIENTRY glTexGeniv(GLenum, GLenum, const GLint*) {
-  missing("glTexGeniv");
-}
-void GLAPIENTRY glTexImage1D(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*) {
-  missing("glTexImage1D");
-}
-void GLAPIENTRY glTexImage2D(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
-                             const void*) {
-  missing("glTexImage2D");
-}
 void GLAPIENTRY glTexImage3D(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum,
                              const void*) {
   missing("glTexImage3D");
-}
-void GLAPIENTRY glTexParameterf(GLenum, GLenum, GLfloat) {
-  missing("glTexParameterf");
-}
-void GLAPIENTRY glTexParameterfv(GLenum, GLenum, const GLfloat*) {
-  missing("glTexParameterfv");
-}
-void GLAPIENTRY glTexParameteri(GLenum, GLenum, GLint) {
-  missing("glTexParameteri");
-}
-void GLAPIENTRY glTexParameteriv(GLenum, GLenum, const GLint*) {
-  missing("glTexParameteriv");
-}
-void GLAPIENTRY glTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLenum, const void*) {
-  missing("glTexSubImage1D");
-}
-void GLAPIENTRY glTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
-                                const void*) {
-  missing("glTexSubImage2D");
 }
 void GLAPIENTRY glTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei,
                                 GLenum, GLenum, const void*) {

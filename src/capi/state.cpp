@@ -304,7 +304,8 @@ void GLAPIENTRY glClear(GLbitfield mask) {
         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~kAll) return c.set_error(GL_INVALID_VALUE);
     c.gl().clear((mask & GL_COLOR_BUFFER_BIT) != 0, (mask & GL_DEPTH_BUFFER_BIT) != 0,
-                 (mask & GL_STENCIL_BUFFER_BIT) != 0);
+                 (mask & GL_STENCIL_BUFFER_BIT) != 0,
+                 (mask & GL_ACCUM_BUFFER_BIT) != 0 && c.gl().has_accum());
   });
 }
 

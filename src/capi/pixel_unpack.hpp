@@ -1,0 +1,28 @@
+#pragma once
+// Unpacking of pixel data a program gives GL (GL 1.x §3.6.3–3.6.4): glTexImage's and
+// glTexSubImage's images read from client memory as glPixelStore's unpack modes say (row
+// length, skipped rows and pixels, row alignment, byte swapping), every colour format and
+// type of GL 1.2 (the packed ones too), converted to RGBA as GL's final expansion leaves them
+// (missing G and B are 0, missing alpha 1, luminance copied into R, G and B), then to 8 bits
+// per channel as Mesa stores 8-bit textures (rounded to nearest; signed types as c / (2^(n-1)
+// - 1), clamped).
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "context.hpp"
+
+namespace vc::capi {
+
+// GL_NO_ERROR when format and type are a colour format and type GL accepts for an image;
+// GL_INVALID_ENUM for an unknown one, GL_INVALID_OPERATION for a packed type that does not
+// fit the format.
+GLenum check_colour_format_type(GLenum format, GLenum type);
+
+// The image as RGBA8, row 0 first (format and type checked before).
+std::vector<std::uint8_t> unpack_rgba8(const PixelStore& store, const void* pixels, GLsizei width,
+                                       GLsizei height, GLenum format, GLenum type);
+
+}  // namespace vc::capi
