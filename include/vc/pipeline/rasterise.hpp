@@ -102,7 +102,11 @@ class TileRasteriser {
   static constexpr bool kBatchProgram = has_fragment_quads<P>();
   static_assert(!kBatchProgram || !P::writes_depth, "fragment_quads cannot write depth");
   static constexpr int kColourVarying = colour_varying_of<P>();
+  static constexpr int kBackColourVarying = back_colour_varying_of<P>();
   static_assert(kColourVarying < 0 || kColourVarying + 4 <= N, "colour_varying outside Varyings");
+  static_assert(kColourVarying < 0 ? kBackColourVarying < 0
+                                   : kBackColourVarying >= 0 && kBackColourVarying + 4 <= N,
+                "back_colour_varying without colour_varying, or outside Varyings");
   static constexpr std::size_t kPrefetchAhead = 8;
 
  public:
@@ -596,7 +600,7 @@ class TileRasteriser {
         block_test(t, live.x0, live.y0, live.x1, live.y1, empty, full);
         if (empty) continue;
         if (simd && bx + 7 < t_.width && by + 7 < t_.height) {
-          simd_block(t, vv, bx, by, live);
+          simd_block(t, vv, bx, by, live, full);
           continue;
         }
         for (int qy = live.y0 & ~1; qy <= live.y1; qy += 2)
@@ -618,9 +622,10 @@ class TileRasteriser {
   }
 
   // One 8×8 block at (bx, by) through the SIMD kernels of rasterise_block.hpp; `live` is the
-  // part of the block inside the triangle's box and the tile.
-  void simd_block(const TriangleSetup& t, const float* vv, int bx, int by,
-                  const PixelRect& live) const {
+  // part of the block inside the triangle's box and the tile, `full` when block_test found it
+  // inside all three edges.
+  void simd_block(const TriangleSetup& t, const float* vv, int bx, int by, const PixelRect& live,
+                  bool full) const {
     BlockEdges be;
     const std::int64_t X = bx * kSubPixel + kSubPixel / 2, Y = by * kSubPixel + kSubPixel / 2;
     for (int i = 0; i < 3; ++i) {
@@ -634,6 +639,7 @@ class TileRasteriser {
     be.x_hi = live.x1 - bx;
     be.y_lo = live.y0 - by;
     be.y_hi = live.y1 - by;
+    be.inside = full;
     be.inv_area = t.inv_area;
     be.z0 = t.z0;
     be.dz1 = t.dz1;
@@ -665,7 +671,7 @@ class TileRasteriser {
       // The colour is a varying: interpolated and written in SIMD, helper pixels included
       // (computed, not written), without fragment().
       if (batch_colour) {
-        const float* c = vv + kColourVarying;
+        const float* c = vv + (t.front ? kColourVarying : kBackColourVarying);
         write_block_interpolated_rgba8(f, mask, c, c + N, c + 2 * N, t_.c8[0] + origin * 4,
                                        t_.width * 4, j_.colour_path == ColourPath::Rgba8SrcAlpha);
         return;
