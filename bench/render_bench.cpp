@@ -194,7 +194,7 @@ double ours_ms(const Scene& s, const Texture& tex, int threads, int frames) {
   gl.enable(vc::gl::Cap::Light0);
   if (!s.colours.empty()) gl.enable(vc::gl::Cap::ColourMaterial);
   if (!s.texcoords.empty()) {
-    gl.bind_texture(tex.ours, tex.sampler);
+    gl.bind_texture(*tex.ours, tex.sampler);
     gl.tex_env(vc::gl::TexEnv::Modulate);
     gl.enable(vc::gl::Cap::Texture2D);
   }

@@ -210,6 +210,34 @@ void Context::bind_texture(TexTarget target, unsigned name) {
   }
 }
 
+void Context::bind_texture(const pipeline::Texture2D& t, const pipeline::Sampler& s) {
+  check_arg(!t.empty() && t.format() == pipeline::TextureFormat::RGBA8, "gl::bind_texture",
+            "texture", "must be a non-empty RGBA8 texture");
+  bind_texture(TexTarget::Tex2D, 0);
+  constexpr int kGlRgba = 0x1908;  // GL_RGBA, the internal format the queries report
+  for (int l = 0; l < t.levels() && l <= kMaxTextureLevel; ++l) {
+    const std::size_t n = std::size_t(t.width(l)) * std::size_t(t.height(l)) * 4;
+    tex_image(TexTarget::Tex2D, l, BaseFormat::RGBA, kGlRgba, t.width(l), t.height(l),
+              {t.texels8(l), n});
+  }
+  for (int l = t.levels(); l <= kMaxTextureLevel; ++l)  // levels of an earlier image
+    if (s_->default_2d->level(l))
+      tex_image(TexTarget::Tex2D, l, BaseFormat::RGBA, kGlRgba, 0, 0, {});
+  using pipeline::Filter;
+  using pipeline::MipmapMode;
+  const bool lin = s.min_filter == Filter::Linear;
+  const MinFilter min =
+      s.mipmap == MipmapMode::None ? (lin ? MinFilter::Linear : MinFilter::Nearest)
+      : s.mipmap == MipmapMode::Nearest
+          ? (lin ? MinFilter::LinearMipmapNearest : MinFilter::NearestMipmapNearest)
+      : lin ? MinFilter::LinearMipmapLinear
+            : MinFilter::NearestMipmapLinear;
+  tex_wrap(TexTarget::Tex2D, s.wrap_s, s.wrap_t);
+  tex_filter(TexTarget::Tex2D, min, s.mag_filter);
+  tex_border_colour(TexTarget::Tex2D, s.border_colour);
+  tex_lod(TexTarget::Tex2D, s.min_lod, s.max_lod);
+}
+
 TexImage& Context::level_image(TexTarget target, int level, const char* op) {
   TextureObject& t = bound_object(target, op);
   check_arg(level >= 0 && level <= kMaxTextureLevel, op, "level", "must be in [0, 14]");

@@ -73,7 +73,7 @@ std::vector<u8> frame(const Key& k, bool reference, int threads) {
     pipeline::Sampler s;
     s.min_filter = s.mag_filter = pipeline::Filter::Linear;
     s.mipmap = pipeline::MipmapMode::Linear;
-    c.bind_texture(texture(), s);
+    c.bind_texture(*texture(), s);
     c.tex_env(TexEnv(k.tex - 1));
     c.enable(Cap::Texture2D);
   }

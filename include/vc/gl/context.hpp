@@ -206,6 +206,11 @@ class Context {
   void bind_texture(TexTarget target, unsigned name);
   unsigned bound_texture(TexTarget target) const;
   const TextureObject& texture(TexTarget target) const;  // the bound one
+  // For C++ programs that hold a pipeline::Texture2D: binds the default 2D texture (name 0)
+  // and gives it `t`'s levels (RGBA8 only, InvalidArgument otherwise) as RGBA images and
+  // `s`'s wraps, filters, border colour and LOD range as its parameters (lod_bias is GL 1.4's
+  // and not kept).
+  void bind_texture(const pipeline::Texture2D& t, const pipeline::Sampler& s);
   // The object of a name: null for a name that is unused or only reserved.
   const TextureObject* texture_object(unsigned name) const;
   // glTexImage1D/2D into the bound texture of `target`: level `level` (0..kMaxTextureLevel)
