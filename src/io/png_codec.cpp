@@ -1,4 +1,5 @@
-// PNG (ISO/IEC 15948, W3C PNG 2nd ed.) through libspng. Decoding is progressive, row by row
+// PNG decoding (ISO/IEC 15948, W3C PNG 2nd ed.) through libspng (png_encoder.cpp writes).
+// Decoding is progressive, row by row
 // straight into the padded Image rows (interlaced files visit rows several times, in the
 // order libspng's row info gives), so no second full-size buffer is needed.
 
@@ -172,10 +173,6 @@ AnyImage decode_rows(spng_ctx* ctx, const spng_ihdr& h, const Layout& l, const S
   return AnyImage(std::move(img));
 }
 
-struct BufferFree {
-  void operator()(void* p) const { std::free(p); }
-};
-
 }  // namespace
 
 bool is_png(std::span<const std::byte> head) {
@@ -201,56 +198,6 @@ AnyImage decode_png(std::span<const std::byte> data, const Source& src) {
   if (h.color_type == SPNG_COLOR_TYPE_INDEXED) check_palette_indices(data, src);
   if (elem == 2) return decode_rows<u16>(ctx.get(), h, l, src);
   return decode_rows<u8>(ctx.get(), h, l, src);
-}
-
-std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& options,
-                                  const Target& dst) {
-  check_encodable(image, dst, "PNG", true);
-  if (options.png_compression < 0 || options.png_compression > 9)
-    fail(ErrorCode::InvalidArgument, dst, "PNG compression level must be in 0..9");
-  if (image.width() > 0x7fffffff || image.height() > 0x7fffffff)
-    fail(ErrorCode::Unsupported, dst, "PNG width and height must be below 2^31");
-
-  Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
-  if (!ctx) fail(ErrorCode::LimitExceeded, dst, "out of memory for the PNG encoder");
-  spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.png_compression);
-
-  static constexpr std::uint8_t color_types[5] = {
-      0, SPNG_COLOR_TYPE_GRAYSCALE, SPNG_COLOR_TYPE_GRAYSCALE_ALPHA, SPNG_COLOR_TYPE_TRUECOLOR,
-      SPNG_COLOR_TYPE_TRUECOLOR_ALPHA};
-  spng_ihdr h{};
-  h.width = std::uint32_t(image.width());
-  h.height = std::uint32_t(image.height());
-  h.bit_depth = image.depth() == Depth::U16 ? 16 : 8;
-  h.color_type = color_types[image.channels()];
-  auto check = [&](int e, std::string_view stage) {
-    if (e)
-      fail(ErrorCode::Io, dst,
-           std::string("PNG encoder: ") + std::string(stage) + ": " + spng_strerror(e));
-  };
-  check(spng_set_ihdr(ctx.get(), &h), "header");
-  check(spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
-                          SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
-        "start");
-
-  image.visit([&](const auto& img) {
-    using T = typename std::remove_cvref_t<decltype(img)>::value_type;
-    const std::size_t row_bytes = std::size_t(img.row_elements()) * sizeof(T);
-    std::vector<unsigned char> row(row_bytes);
-    for (Index y = 0; y < img.height(); ++y) {
-      std::memcpy(row.data(), img.row(y), row_bytes);  // libspng may not take a const row
-      const int e = spng_encode_row(ctx.get(), row.data(), row_bytes);
-      if (e != 0 && !(e == SPNG_EOI && y + 1 == img.height())) check(e, "row");
-    }
-  });
-
-  std::size_t len = 0;
-  int err = 0;
-  std::unique_ptr<void, BufferFree> buf(spng_get_png_buffer(ctx.get(), &len, &err));
-  if (!buf || err) check(err ? err : SPNG_EINTERNAL, "output");
-  const auto* p = static_cast<const std::byte*>(buf.get());
-  return std::vector<std::byte>(p, p + len);
 }
 
 }  // namespace vc::io::detail

@@ -1,7 +1,8 @@
 #pragma once
-// PNG through libspng: every bit depth and colour type on read, u8/u16 with 1–4 channels on
-// write. 16-bit samples are big-endian in the file and host-order in the image (libspng's
-// SPNG_FMT_PNG converts; only SPNG_FMT_RAW keeps the file's byte order).
+// PNG: every bit depth and colour type on read (libspng, png_codec.cpp); u8/u16 with 1–4
+// channels on write (png_encoder.cpp: our filters, zlib deflated in parallel). 16-bit samples
+// are big-endian in the file and host-order in the image (libspng's SPNG_FMT_PNG converts;
+// only SPNG_FMT_RAW keeps the file's byte order).
 
 #include <cstddef>
 #include <span>
@@ -14,6 +15,11 @@ namespace vc::io::detail {
 bool is_png(std::span<const std::byte> head);
 ImageInfo png_info(std::span<const std::byte> data, const Source& src);
 AnyImage decode_png(std::span<const std::byte> data, const Source& src);
+// Non-interlaced, one IHDR, IDAT chunks (one per deflate segment), IEND. Level 0: stored,
+// no filter; 1: adaptive filters, zlib level 1 with run-length matches only (Z_RLE, as
+// cv::imwrite's default); 2..9: adaptive filters, zlib at that level with its default
+// strategy and each segment primed with the 32 KiB before it. The bytes do not depend on
+// the thread count.
 std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& options,
                                   const Target& dst);
 

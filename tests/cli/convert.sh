@@ -1,5 +1,5 @@
-# viscomp convert: formats, depth, grey (OpenCV's fixed-point BT.601), atomic failure,
-# stdout, threads and --bench.
+# viscomp convert: formats, depth, grey (OpenCV's fixed-point BT.601), PNG compression
+# levels, atomic failure, stdout, threads and --bench.
 source "$(dirname "$0")/testlib.bash"
 
 # Grey: Y = 0.299 R + 0.587 G + 0.114 B as cv::cvtColor(RGB2GRAY) computes it for u8, in
@@ -41,6 +41,31 @@ expect_grep '^format: bmp$' "$T/out"
 expect_exit 0 convert "$card" "$T/noext" --format jpg
 expect_exit 0 info "$T/noext"
 expect_grep '^format: jpeg$' "$T/out"
+
+# PNG --compression 0..9: every level decodes to the same pixels, for us and for Pillow (a
+# decoder nobody here wrote: zlib's inflate and its own filter code); level 0 is stored, so
+# the largest; a level out of range is bad usage. The bytes do not depend on --threads.
+for level in 0 1 6 9; do
+  expect_exit 0 convert "$card" "$T/z$level.png" --compression "$level"
+  expect_exit 0 convert "$T/z$level.png" "$T/z$level.ppm"
+  cmp -s "$T/a.ppm" "$T/z$level.ppm" || fail "--compression $level changed pixels"
+done
+[ "$(stat -c %s "$T/z0.png")" -gt "$(stat -c %s "$T/z1.png")" ] || fail "level 0 not the largest"
+[ "$(stat -c %s "$T/z9.png")" -lt "$(stat -c %s "$T/z0.png")" ] || fail "level 9 not smaller than 0"
+/usr/bin/python3 - "$T/a.ppm" "$T/z0.png" "$T/z1.png" "$T/z6.png" "$T/z9.png" <<'PY' >&2 || fail "Pillow decodes our PNGs differently"
+import sys
+from PIL import Image
+want = Image.open(sys.argv[1]).convert("RGB").tobytes()
+for path in sys.argv[2:]:
+    im = Image.open(path)
+    im.load()
+    if im.mode != "RGB" or im.tobytes() != want:
+        sys.exit(path + ": " + im.mode + " pixels differ")
+PY
+expect_exit 0 convert "$card" "$T/z6t1.png" --compression 6 --threads 1
+expect_exit 0 convert "$card" "$T/z6t2.png" --compression 6 --threads 2
+cmp -s "$T/z6t1.png" "$T/z6t2.png" || fail "PNG bytes depend on --threads"
+expect_exit 2 convert "$card" "$T/z10.png" --compression 10
 
 # stdout: PNG unless --format says otherwise.
 "$VISCOMP" convert "$card" - >"$T/stdout.bin" 2>"$T/err" || fail "convert to stdout failed"

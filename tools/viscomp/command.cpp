@@ -98,10 +98,19 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
                  "print the first call apart from the steady state on stderr")
       ->check(CLI::Range(0, 100000));
   app.add_flag("--quiet", options.quiet, "No progress line on the terminal");
+  app.add_option("--compression", options.compression,
+                 "PNG compression of the output: 0 stored, 1 fast (the default, OpenCV's level), "
+                 "2..9 zlib levels, smaller and slower")
+      ->check(CLI::Range(0, 9));
 }
+
+namespace {
+int g_png_compression = -1;  // the process's --compression (one command runs per process)
+}  // namespace
 
 void apply_common_options(const CommonOptions& options) {
   if (options.threads > 0) set_threads(options.threads);
+  g_png_compression = options.compression;
 }
 
 void report_bench(const std::string& name, double first_ms, std::vector<double> ms,
@@ -121,6 +130,7 @@ AnyImage read_input(const std::string& path) {
 void write_output(const std::string& path, const AnyImage& image, const io::WriteOptions& options) {
   io::WriteOptions o = options;
   if (!o.format && path == "-") o.format = io::ImageFormat::Png;  // stdout: PNG unless told
+  if (g_png_compression >= 0) o.png_compression = g_png_compression;
   io::write_image(path, image, o);
 }
 

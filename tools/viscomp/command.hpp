@@ -69,14 +69,16 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// --threads N and --bench N, shared by every processing subcommand.
+// --threads N, --bench N and --compression L, shared by every processing subcommand.
 struct CommonOptions {
-  int threads = 0;     // 0: VC_THREADS or all hardware threads
-  int bench = 0;       // 0: run once; N: one warm-up, then N timed runs
-  bool quiet = false;  // no progress line on the terminal (progress.hpp)
+  int threads = 0;       // 0: VC_THREADS or all hardware threads
+  int bench = 0;         // 0: run once; N: the first call and N more, timed
+  bool quiet = false;    // no progress line on the terminal (progress.hpp)
+  int compression = -1;  // PNG level of the outputs 0..9; -1: io::WriteOptions' default
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
-// Sets the thread count from the options (call first in a runner).
+// Sets the thread count and the outputs' PNG level from the options (call first in a
+// runner).
 void apply_common_options(const CommonOptions& options);
 
 // Runs fn once, or with --bench N once more than N times, all timed, printing
@@ -90,7 +92,8 @@ auto run_timed(const std::string& name, const CommonOptions& options, F&& fn,
 void report_bench(const std::string& name, double first_ms, std::vector<double> ms,
                   const std::string& extra);
 
-// Image input and output; "-" is stdin/stdout. Output is written atomically.
+// Image input and output; "-" is stdin/stdout. Output is written atomically, PNG at the
+// --compression level when one was given.
 AnyImage read_input(const std::string& path);
 void write_output(const std::string& path, const AnyImage& image,
                   const io::WriteOptions& options = {});

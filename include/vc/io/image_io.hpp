@@ -37,7 +37,8 @@ struct ReadOptions {
 struct WriteOptions {
   std::optional<ImageFormat> format;  // default: from the extension
   int quality = 95;                   // JPEG quality 1..100
-  int png_compression = 6;            // zlib level 0..9
+  int png_compression = 1;            // 0: stored; 1 (cv::imwrite's level): fast, run-length
+                                      // deflate; 2..9: zlib levels, smaller and slower
   bool pnm_ascii = false;             // P1/P2/P3 instead of P4/P5/P6
   bool pnm_bitmap = false;            // grey u8 as a PBM bitmap (P4/P1): pixel < 128 is black;
                                       // write_image sets it for a ".pbm" extension
