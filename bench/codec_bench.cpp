@@ -1,10 +1,16 @@
 // Codec and conversion speed against OpenCV, measured in the same run: PNG and JPEG decode and
-// encode (ours: libspng / libjpeg-turbo through vc::io; OpenCV: imdecode / imencode) and the
-// u8 <-> f32 conversion (vc::convert vs Mat::convertTo), on a 1920x1080 RGB picture with
-// photo-like content, at 1 and 2 threads. Prints the median of several runs of each and the
-// ratio ours / OpenCV (below 1: ours is faster).
+// encode (ours: libspng / our PNG encoder / libjpeg-turbo through vc::io; OpenCV: imdecode /
+// imencode) and the u8 <-> f32 conversion (vc::convert vs Mat::convertTo), on a 1920x1080 RGB
+// picture with photo-like content, at 1 and 2 threads. Prints the median of several runs of
+// each and the ratio ours / OpenCV (below 1: ours is faster). PNG encoding is timed at each
+// side's default (ours level 1, OpenCV's imwrite without parameters: level 1, Z_RLE) and at
+// level 6, on that picture and on an odd-sized RGBA one (1001x777), in the steady state and as
+// a first call: one encode in a fresh process of this program (`--child`), thread pool start,
+// dispatch and allocation included, median of --first-runs processes a side.
 //
-//   codec_bench [--runs N]
+//   codec_bench [--runs N] [--first-runs N]
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -77,6 +83,110 @@ double median_ms(int runs, F&& fn) {
   return ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
 }
 
+// The picture of a PNG row: "photo" 1920x1080 RGB, or "rgba" 1001x777 RGBA (the photo's
+// top-left corner with a radial alpha).
+vc::AnyImage png_picture(const std::string& name) {
+  vc::Image<vc::u8> photo = photo_like(1920, 1080);
+  if (name == "photo") return vc::AnyImage(std::move(photo));
+  const vc::Index w = 1001, h = 777;
+  vc::Image<vc::u8> img(w, h, 4);
+  for (vc::Index y = 0; y < h; ++y)
+    for (vc::Index x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) img.at(x, y, c) = photo.at(x, y, c);
+      const double r = std::hypot(double(x - w / 2), double(y - h / 2)) / double(w / 2);
+      img.at(x, y, 3) = vc::saturate<vc::u8>(255.0 * std::max(0.0, 1.0 - r * r));
+    }
+  return vc::AnyImage(std::move(img));
+}
+
+// One PNG encode of a side: ours at `level` (0: our default), OpenCV at `level` (0: imencode
+// without parameters).
+struct PngEncode {
+  const vc::AnyImage& img;
+  cv::Mat mat;
+  int level;
+  explicit PngEncode(const vc::AnyImage& image, int lv) : img(image), level(lv) {
+    const auto& px = img.get<vc::u8>();
+    mat = cv::Mat(int(px.height()), int(px.width()), CV_8UC(px.channels()),
+                  const_cast<vc::u8*>(px.data()), size_t(px.stride_bytes()));
+  }
+  std::size_t ours() const {
+    vc::io::WriteOptions o;
+    if (level > 0) o.png_compression = level;
+    return vc::io::encode_image(img, vc::io::ImageFormat::Png, o).size();
+  }
+  std::size_t opencv() const {
+    std::vector<uchar> b;
+    std::vector<int> params;
+    if (level > 0) params = {cv::IMWRITE_PNG_COMPRESSION, level};
+    cv::imencode(".png", mat, b, params);
+    return b.size();
+  }
+};
+
+// A child process: the first PNG encode of one side, printed in ms.
+int png_child(const std::string& picture, int level, int threads, bool ours) {
+  const vc::AnyImage img = png_picture(picture);
+  const PngEncode enc(img, level);
+  vc::set_threads(threads);
+  cv::setNumThreads(threads);
+  const auto t0 = Clock::now();
+  (void)(ours ? enc.ours() : enc.opencv());
+  std::printf("%.4f\n", std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  return 0;
+}
+
+// Median first-encode time of a side over `runs` fresh processes of this program.
+double first_png_ms(const std::string& self, const std::string& picture, int level, int threads,
+                    bool ours, int runs) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const std::string cmd = "'" + self + "' --child " + picture + " " + std::to_string(level) +
+                            " " + std::to_string(threads) + (ours ? " ours" : " cv");
+    FILE* p = popen(cmd.c_str(), "r");
+    double v = -1;
+    if (p) {
+      if (std::fscanf(p, "%lf", &v) != 1) v = -1;
+      pclose(p);
+    }
+    if (v >= 0) ms.push_back(v);
+  }
+  if (ms.empty()) return -1;
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// PNG encode rows: steady state and first call, both sides, at each side's default and at
+// level 6.
+void png_encode_rows(const std::string& self, int runs, int first_runs) {
+  std::printf("\nPNG encode; first call: median of %d fresh processes a side\n", first_runs);
+  std::printf("%-24s %7s %9s %9s %10s %10s %7s %9s %9s %7s\n", "op", "threads", "ours_B",
+              "opencv_B", "ours_ms", "opencv_ms", "ratio", "first_ours", "first_cv", "ratio");
+  for (const char* picture : {"photo", "rgba"}) {
+    const vc::AnyImage img = png_picture(picture);
+    for (int level : {0, 6}) {
+      const PngEncode enc(img, level);
+      const std::size_t ours_b = enc.ours(), cv_b = enc.opencv();
+      for (int threads : {1, 2}) {
+        vc::set_threads(threads);
+        cv::setNumThreads(threads);
+        const double a = median_ms(runs, [&] { (void)enc.ours(); });
+        const double b = median_ms(runs, [&] { (void)enc.opencv(); });
+        double fa = -1, fb = -1;
+        if (first_runs > 0) {
+          fa = first_png_ms(self, picture, level, threads, true, first_runs);
+          fb = first_png_ms(self, picture, level, threads, false, first_runs);
+        }
+        const std::string op =
+            std::string("png_encode ") + picture + (level == 0 ? " default" : " level6");
+        std::printf("%-24s %7d %9zu %9zu %10.3f %10.3f %7.2f %9.3f %9.3f %7.2f\n", op.c_str(),
+                    threads, ours_b, cv_b, a, b, a / b, fa, fb, fb > 0 ? fa / fb : 0.0);
+        std::fflush(stdout);
+      }
+    }
+  }
+}
+
 void row(const std::string& op, int threads, double ours, double theirs) {
   std::printf("%-22s %7d %10.3f %10.3f %7.2f\n", op.c_str(), threads, ours, theirs, ours / theirs);
   std::fflush(stdout);
@@ -85,10 +195,15 @@ void row(const std::string& op, int threads, double ours, double theirs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 9;
+  if (argc == 6 && std::strcmp(argv[1], "--child") == 0)
+    return png_child(argv[2], std::atoi(argv[3]), std::atoi(argv[4]),
+                     std::strcmp(argv[5], "ours") == 0);
+  int runs = 9, first_runs = 5;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
       runs = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--first-runs") == 0 && i + 1 < argc)
+      first_runs = std::max(0, std::atoi(argv[++i]));
   }
   const vc::Index w = 1920, h = 1080;
   vc::AnyImage photo(photo_like(w, h));
@@ -113,7 +228,9 @@ int main(int argc, char** argv) {
               (long long)h, runs, vc::simd_target_name());
   std::printf("sizes: PNG level 6 ours %zu B, OpenCV %zu B; JPEG q95 ours %zu B, OpenCV %zu B\n",
               png.size(), cv_png_bytes.size(), jpg.size(), cv_jpg_bytes.size());
-  std::printf("decoders read the same bytes (ours' encoding); encoders use the same settings\n\n");
+  std::printf(
+      "decoders read the same bytes (ours' encoding, level 6); JPEG encoders use the same "
+      "settings\n\n");
   std::printf("%-22s %7s %10s %10s %7s\n", "op", "threads", "ours_ms", "opencv_ms", "ratio");
 
   const std::vector<uchar> png_u(reinterpret_cast<const uchar*>(png.data()),
@@ -132,13 +249,6 @@ int main(int argc, char** argv) {
     row("png_decode", threads,
         median_ms(runs, [&] { (void)vc::io::decode_image(png, "bench.png"); }),
         median_ms(runs, [&] { (void)cv::imdecode(png_u, cv::IMREAD_UNCHANGED); }));
-    row("png_encode", threads,
-        median_ms(runs,
-                  [&] { (void)vc::io::encode_image(photo, vc::io::ImageFormat::Png, png_opts); }),
-        median_ms(runs, [&] {
-          std::vector<uchar> b;
-          cv::imencode(".png", mat, b, cv_png);
-        }));
     row("jpeg_decode", threads,
         median_ms(runs, [&] { (void)vc::io::decode_image(jpg, "bench.jpg"); }),
         median_ms(runs, [&] { (void)cv::imdecode(jpg_u, cv::IMREAD_UNCHANGED); }));
@@ -158,5 +268,9 @@ int main(int argc, char** argv) {
         median_ms(3 * runs, [&] { vc::convert<vc::f32, vc::u8>(f.cview(), back.view(), 255.f); }),
         median_ms(3 * runs, [&] { cv_f.convertTo(cv_back, CV_8U, 255.0); }));
   }
+  char self[4096] = {};
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  png_encode_rows(n > 0 ? std::string(self, std::size_t(n)) : std::string(argv[0]), runs,
+                  first_runs);
   return 0;
 }
