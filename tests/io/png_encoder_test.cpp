@@ -68,16 +68,17 @@ TEST(PngEncoder, EveryLevelDecodesWithLibpng) {
     }
 }
 
-TEST(PngEncoder, LevelOutOfRangeIsInvalidArgument) {
+// Levels above 9 are InvalidArgument; a negative level is the default, 1.
+TEST(PngEncoder, LevelAboveNineIsInvalidArgumentNegativeIsTheDefault) {
   const AnyImage img(make_pattern<u8>(4, 4, 1));
-  for (int level : {-1, 10}) {
-    try {
-      encode_at(img, level);
-      FAIL() << "no error at level " << level;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
-    }
+  try {
+    encode_at(img, 10);
+    FAIL() << "no error at level 10";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
   }
+  EXPECT_TRUE(encode_at(img, -1) == encode_at(img, 1));
+  EXPECT_TRUE(encode_image(img, ImageFormat::Png) == encode_at(img, 1));
 }
 
 // 420x260 RGB (328 KB of rows) and 190x180 RGBA u16 (274 KB) make two segments; rows of

@@ -37,6 +37,8 @@ const char* chapter_title(Chapter chapter) {
       return "Features and matching";
     case Chapter::Regions:
       return "Regions and morphology";
+    case Chapter::Drawing:
+      return "Drawing and text";
     case Chapter::Cameras:
       return "Cameras and calibration";
     case Chapter::Rendering:
@@ -99,8 +101,8 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
       ->check(CLI::Range(0, 100000));
   app.add_flag("--quiet", options.quiet, "No progress line on the terminal");
   app.add_option("--compression", options.compression,
-                 "PNG compression of the output: 0 stored, 1 fast (the default, OpenCV's level), "
-                 "2..9 zlib levels, smaller and slower")
+                 "zlib level of the output 0..9: PNG (0 stored, 1 fast: the default, as "
+                 "cv::imwrite; 2..9 smaller and slower), TIFF Deflate and EXR ZIP (default 6)")
       ->check(CLI::Range(0, 9));
 }
 

@@ -43,6 +43,7 @@ enum class Chapter {
   Edges,
   Features,
   Regions,
+  Drawing,
   Cameras,
   Rendering,
   Meshes,
@@ -74,7 +75,7 @@ struct CommonOptions {
   int threads = 0;       // 0: VC_THREADS or all hardware threads
   int bench = 0;         // 0: run once; N: the first call and N more, timed
   bool quiet = false;    // no progress line on the terminal (progress.hpp)
-  int compression = -1;  // PNG level of the outputs 0..9; -1: io::WriteOptions' default
+  int compression = -1;  // zlib level of the outputs 0..9; -1: the format's default
 };
 void add_common_options(CLI::App& app, CommonOptions& options);
 // Sets the thread count and the outputs' PNG level from the options (call first in a
