@@ -1,6 +1,7 @@
 #pragma once
 // PNG: every bit depth and colour type on read (libspng, png_codec.cpp); u8/u16 with 1–4
-// channels on write (png_encoder.cpp: our filters, zlib deflated in parallel). 16-bit samples
+// channels on write (png_encoder.cpp: our filters, zlib deflated in parallel; palette files
+// through libspng). 16-bit samples
 // are big-endian in the file and host-order in the image (libspng's SPNG_FMT_PNG converts;
 // only SPNG_FMT_RAW keeps the file's byte order).
 
@@ -22,5 +23,10 @@ AnyImage decode_png(std::span<const std::byte> data, const Source& src);
 // the thread count.
 std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& options,
                                   const Target& dst);
+// A palette PNG (options.indexed, at most 256 colours) through libspng.
+std::vector<std::byte> encode_png_indexed(const AnyImage& image, const WriteOptions& options,
+                                          const Target& dst);
+// The zlib level of options.png_compression (-1: 1); above 9 is InvalidArgument.
+int png_level(const WriteOptions& options, const Target& dst);
 
 }  // namespace vc::io::detail

@@ -87,13 +87,19 @@ std::vector<DeflatedSegment> deflate_image(const Image<T>& img, int level) {
 
 }  // namespace
 
+int png_level(const WriteOptions& options, const Target& dst) {
+  if (options.png_compression > 9)
+    fail(ErrorCode::InvalidArgument, dst, "PNG compression level must be in 0..9");
+  return options.png_compression < 0 ? 1 : options.png_compression;
+}
+
 std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& options,
                                   const Target& dst) {
   check_encodable(image, dst, "PNG", true);
-  const int level = options.png_compression < 0 ? 1 : options.png_compression;  // -1: default
-  if (level > 9) fail(ErrorCode::InvalidArgument, dst, "PNG compression level must be in 0..9");
+  const int level = png_level(options, dst);
   if (image.width() > 0x7fffffff || image.height() > 0x7fffffff)
     fail(ErrorCode::Unsupported, dst, "PNG width and height must be below 2^31");
+  if (options.indexed) return encode_png_indexed(image, options, dst);
   const std::vector<DeflatedSegment> segments =
       image.visit([&](const auto& img) -> std::vector<DeflatedSegment> {
         using T = typename std::remove_cvref_t<decltype(img)>::value_type;

@@ -65,9 +65,11 @@ struct ReadOptions {
 struct WriteOptions {
   std::optional<ImageFormat> format;  // default: from the extension
   int quality = 95;                   // JPEG and lossy WebP quality 1..100; TIFF JPEG too
-  // zlib level 0..9 of PNG, TIFF Deflate and EXR ZIP/ZIPS; -1: the format's default, for PNG
-  // 1 (cv::imwrite's: fast, run-length matches), for TIFF and EXR 6. PNG 0 is stored.
+  // PNG: zlib level 0..9 (0 stored); -1: the default, 1 (cv::imwrite's: fast, run-length
+  // matches only)
   int png_compression = -1;
+  int zip_level = -1;  // TIFF Deflate and EXR ZIP/ZIPS: zlib level 1..9; -1: the library's own
+                       // default (libtiff 6, OpenEXR 4)
   Compression compression = Compression::Default;  // TIFF and EXR method
   bool lossless = false;                           // WebP: lossless (the pixels come back exactly)
   bool pnm_ascii = false;                          // P1/P2/P3 instead of P4/P5/P6
