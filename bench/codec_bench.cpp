@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "fresh_process.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/core/saturate.hpp"
@@ -139,21 +140,10 @@ int png_child(const std::string& picture, int level, int threads, bool ours) {
 // Median first-encode time of a side over `runs` fresh processes of this program.
 double first_png_ms(const std::string& self, const std::string& picture, int level, int threads,
                     bool ours, int runs) {
-  std::vector<double> ms;
-  for (int i = 0; i < runs; ++i) {
-    const std::string cmd = "'" + self + "' --child " + picture + " " + std::to_string(level) +
-                            " " + std::to_string(threads) + (ours ? " ours" : " cv");
-    FILE* p = popen(cmd.c_str(), "r");
-    double v = -1;
-    if (p) {
-      if (std::fscanf(p, "%lf", &v) != 1) v = -1;
-      pclose(p);
-    }
-    if (v >= 0) ms.push_back(v);
-  }
-  if (ms.empty()) return -1;
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return vc::bench::median_child_ms("'" + self + "' --child " + picture + " " +
+                                        std::to_string(level) + " " + std::to_string(threads) +
+                                        (ours ? " ours" : " cv"),
+                                    runs);
 }
 
 // PNG encode rows: steady state and first call, both sides, at each side's default and at

@@ -33,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "fresh_process.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/clahe.hpp"
@@ -278,21 +279,9 @@ int grid_child(const char* source, const char* row, int threads, bool ours) {
 // Median first-call time of a side over `runs` fresh processes of this program.
 double first_call_ms(const std::string& self, const GridSource& gs, const GridRow& r, int threads,
                      bool ours, int runs) {
-  std::vector<double> ms;
-  for (int i = 0; i < runs; ++i) {
-    const std::string cmd = "'" + self + "' --child " + gs.name + " '" + grid_name(r) + "' " +
-                            std::to_string(threads) + (ours ? " ours" : " cv");
-    FILE* p = popen(cmd.c_str(), "r");
-    double v = -1;
-    if (p) {
-      if (std::fscanf(p, "%lf", &v) != 1) v = -1;
-      pclose(p);
-    }
-    if (v >= 0) ms.push_back(v);
-  }
-  if (ms.empty()) return -1;
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return vc::bench::median_child_ms("'" + self + "' --child " + gs.name + " '" + grid_name(r) +
+                                        "' " + std::to_string(threads) + (ours ? " ours" : " cv"),
+                                    runs);
 }
 
 void resize_grid(const std::string& filter, const std::string& self, int first_runs) {
