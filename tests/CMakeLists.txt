@@ -26,7 +26,7 @@ vc_test(math vc::math glm::glm)
 vc_test(raster vc::raster ${OpenCV_LIBS} PkgConfig::FREEGLUT)
 vc_test(mesh vc::mesh)
 vc_test(io vc::io ${OpenCV_LIBS} PkgConfig::TIFF PkgConfig::GIF PkgConfig::WEBP PkgConfig::OPENEXR
-  PkgConfig::SPNG ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PkgConfig::SPNG ZLIB::ZLIB nlohmann_json::nlohmann_json hwy::hwy)
 vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 vc_test(pipeline vc::pipeline vc::io PkgConfig::OSMESA)
 vc_test(gl vc::gl vc::io PkgConfig::OSMESA)

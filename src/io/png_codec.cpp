@@ -1,4 +1,5 @@
-// PNG (ISO/IEC 15948, W3C PNG 2nd ed.) through libspng. Decoding is progressive, row by row
+// PNG decoding (ISO/IEC 15948, W3C PNG 2nd ed.) and palette writing through libspng
+// (png_encoder.cpp writes the other colour types). Decoding is progressive, row by row
 // straight into the padded Image rows (interlaced files visit rows several times, in the
 // order libspng's row info gives), so no second full-size buffer is needed.
 
@@ -176,6 +177,33 @@ struct BufferFree {
   void operator()(void* p) const { std::free(p); }
 };
 
+}  // namespace
+
+bool is_png(std::span<const std::byte> head) {
+  static constexpr unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return head.size() >= 8 && std::memcmp(head.data(), sig, 8) == 0;
+}
+
+ImageInfo png_info(std::span<const std::byte> data, const Source& src) {
+  spng_ihdr h{};
+  Ctx ctx = open_decoder(data, src, h);
+  const Layout l = choose_layout(ctx.get(), h);
+  return make_info(ImageFormat::Png, Index(h.width), Index(h.height), l.channels, int(h.bit_depth));
+}
+
+AnyImage decode_png(std::span<const std::byte> data, const Source& src) {
+  spng_ihdr h{};
+  Ctx ctx = open_decoder(data, src, h);
+  const Layout l = choose_layout(ctx.get(), h);
+  const std::size_t elem = l.bit_depth == 16 ? 2 : 1;
+  check_image_size(src, Index(h.width), Index(h.height), l.channels, elem);
+  check_chunks_complete(data, h, h.color_type == SPNG_COLOR_TYPE_INDEXED ? 1 : file_channels(h),
+                        src);
+  if (h.color_type == SPNG_COLOR_TYPE_INDEXED) check_palette_indices(data, src);
+  if (elem == 2) return decode_rows<u16>(ctx.get(), h, l, src);
+  return decode_rows<u8>(ctx.get(), h, l, src);
+}
+
 // A palette PNG (colour type 3) of an image of at most 256 colours: PLTE, a tRNS chunk when
 // some colour is not opaque, and indices of the fewest bits that hold them.
 std::vector<std::byte> encode_png_indexed(const AnyImage& image, const WriteOptions& options,
@@ -188,7 +216,7 @@ std::vector<std::byte> encode_png_indexed(const AnyImage& image, const WriteOpti
   Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) fail(ErrorCode::LimitExceeded, dst, "out of memory for the PNG encoder");
   spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.png_compression);
+  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, png_level(options, dst));
   auto check = [&](int e, std::string_view stage) {
     if (e)
       fail(ErrorCode::Io, dst,
@@ -225,84 +253,6 @@ std::vector<std::byte> encode_png_indexed(const AnyImage& image, const WriteOpti
     const int e = spng_encode_row(ctx.get(), row.data(), row.size());
     if (e != 0 && !(e == SPNG_EOI && y + 1 == img.height())) check(e, "row");
   }
-  std::size_t len = 0;
-  int err = 0;
-  std::unique_ptr<void, BufferFree> buf(spng_get_png_buffer(ctx.get(), &len, &err));
-  if (!buf || err) check(err ? err : SPNG_EINTERNAL, "output");
-  const auto* p = static_cast<const std::byte*>(buf.get());
-  return std::vector<std::byte>(p, p + len);
-}
-
-}  // namespace
-
-bool is_png(std::span<const std::byte> head) {
-  static constexpr unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  return head.size() >= 8 && std::memcmp(head.data(), sig, 8) == 0;
-}
-
-ImageInfo png_info(std::span<const std::byte> data, const Source& src) {
-  spng_ihdr h{};
-  Ctx ctx = open_decoder(data, src, h);
-  const Layout l = choose_layout(ctx.get(), h);
-  return make_info(ImageFormat::Png, Index(h.width), Index(h.height), l.channels, int(h.bit_depth));
-}
-
-AnyImage decode_png(std::span<const std::byte> data, const Source& src) {
-  spng_ihdr h{};
-  Ctx ctx = open_decoder(data, src, h);
-  const Layout l = choose_layout(ctx.get(), h);
-  const std::size_t elem = l.bit_depth == 16 ? 2 : 1;
-  check_image_size(src, Index(h.width), Index(h.height), l.channels, elem);
-  check_chunks_complete(data, h, h.color_type == SPNG_COLOR_TYPE_INDEXED ? 1 : file_channels(h),
-                        src);
-  if (h.color_type == SPNG_COLOR_TYPE_INDEXED) check_palette_indices(data, src);
-  if (elem == 2) return decode_rows<u16>(ctx.get(), h, l, src);
-  return decode_rows<u8>(ctx.get(), h, l, src);
-}
-
-std::vector<std::byte> encode_png(const AnyImage& image, const WriteOptions& options,
-                                  const Target& dst) {
-  check_encodable(image, dst, "PNG", true);
-  if (options.png_compression < 0 || options.png_compression > 9)
-    fail(ErrorCode::InvalidArgument, dst, "PNG compression level must be in 0..9");
-  if (image.width() > 0x7fffffff || image.height() > 0x7fffffff)
-    fail(ErrorCode::Unsupported, dst, "PNG width and height must be below 2^31");
-  if (options.indexed) return encode_png_indexed(image, options, dst);
-
-  Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
-  if (!ctx) fail(ErrorCode::LimitExceeded, dst, "out of memory for the PNG encoder");
-  spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.png_compression);
-
-  static constexpr std::uint8_t color_types[5] = {
-      0, SPNG_COLOR_TYPE_GRAYSCALE, SPNG_COLOR_TYPE_GRAYSCALE_ALPHA, SPNG_COLOR_TYPE_TRUECOLOR,
-      SPNG_COLOR_TYPE_TRUECOLOR_ALPHA};
-  spng_ihdr h{};
-  h.width = std::uint32_t(image.width());
-  h.height = std::uint32_t(image.height());
-  h.bit_depth = image.depth() == Depth::U16 ? 16 : 8;
-  h.color_type = color_types[image.channels()];
-  auto check = [&](int e, std::string_view stage) {
-    if (e)
-      fail(ErrorCode::Io, dst,
-           std::string("PNG encoder: ") + std::string(stage) + ": " + spng_strerror(e));
-  };
-  check(spng_set_ihdr(ctx.get(), &h), "header");
-  check(spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
-                          SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
-        "start");
-
-  image.visit([&](const auto& img) {
-    using T = typename std::remove_cvref_t<decltype(img)>::value_type;
-    const std::size_t row_bytes = std::size_t(img.row_elements()) * sizeof(T);
-    std::vector<unsigned char> row(row_bytes);
-    for (Index y = 0; y < img.height(); ++y) {
-      std::memcpy(row.data(), img.row(y), row_bytes);  // libspng may not take a const row
-      const int e = spng_encode_row(ctx.get(), row.data(), row_bytes);
-      if (e != 0 && !(e == SPNG_EOI && y + 1 == img.height())) check(e, "row");
-    }
-  });
-
   std::size_t len = 0;
   int err = 0;
   std::unique_ptr<void, BufferFree> buf(spng_get_png_buffer(ctx.get(), &len, &err));

@@ -65,7 +65,9 @@ struct ReadOptions {
 struct WriteOptions {
   std::optional<ImageFormat> format;  // default: from the extension
   int quality = 95;                   // JPEG and lossy WebP quality 1..100; TIFF JPEG too
-  int png_compression = 6;            // PNG: zlib level 0..9
+  // PNG: zlib level 0..9 (0 stored); -1: the default, 1 (cv::imwrite's: fast, run-length
+  // matches only)
+  int png_compression = -1;
   int zip_level = -1;  // TIFF Deflate and EXR ZIP/ZIPS: zlib level 1..9; -1: the library's own
                        // default (libtiff 6, OpenEXR 4)
   Compression compression = Compression::Default;  // TIFF and EXR method
