@@ -494,6 +494,8 @@ AnyImage decode_page(TIFF* tif, const Page& p, MemoryFile& f, std::span<const st
     case Depth::F32:
       img = read_pixels<f32>(tif, p, f, src);
       break;
+    case Depth::S32:  // never chosen for a page: 32-bit integer samples are refused above
+      fail(ErrorCode::Unsupported, src, "TIFF 32-bit integer samples are not read");
   }
   if (p.xyz) xyz_to_rgb(img.get<f32>());
   if (src.orient && p.orientation != ORIENTATION_TOPLEFT)
