@@ -33,7 +33,7 @@ void print_csv(const std::vector<imgproc::BlobProperties>& blobs) {
 }
 
 const bool registered = register_command(
-    {"label",
+    {"label", Chapter::Regions,
      "Connected components (4/8) of the non-zero pixels: a label picture; --csv prints per-blob "
      "statistics",
      "viscomp threshold in.png - --otsu | viscomp label - blobs.png --csv > blobs.csv",
