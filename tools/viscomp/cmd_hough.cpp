@@ -1,0 +1,179 @@
+// viscomp hough IN OUT.png --lines | --segments [...]: the Hough transforms for lines, as
+// cv::HoughLines and cv::HoughLinesP, drawn over the input and printed (--csv); the accumulator
+// of the standard transform as a picture (--accumulator).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "imgproc1_cli.hpp"
+#include "regions_cli.hpp"
+#include "vc/imgproc/canny.hpp"
+#include "vc/imgproc/channels.hpp"
+#include "vc/imgproc/colour.hpp"
+#include "vc/imgproc/hough_lines.hpp"
+#include "vc/imgproc/hough_lines_p.hpp"
+#include "vc/raster/drawing.hpp"
+
+namespace vc::cli::cmd_hough {
+namespace {
+
+struct Options {
+  ip1::IoOptions io;
+  bool lines = false, segments = false, csv = false;
+  double rho = 1, theta_deg = 1;
+  int threshold = -1;  // -1: 100 for lines, 50 for segments
+  double min_theta_deg = 0, max_theta_deg = 180, srn = 0, stn = 0;
+  double min_length = 0, max_gap = 0;
+  std::uint64_t seed = imgproc::kOpenCVSeed;
+  std::string canny, accumulator, colour = "255,0,0";
+  int thickness = 1;
+};
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
+// The picture the results are drawn on: the input as 8-bit RGB (or RGBA).
+Image<u8> canvas(const Image<u8>& in) {
+  if (in.channels() >= 3) return in.clone();
+  if (in.channels() == 1) return imgproc::grey_to_rgb(in.view());
+  return imgproc::grey_to_rgb(imgproc::extract_channel(in.view(), 0).cview());
+}
+
+// The edge points: Canny of the grey input with --canny LOW,HIGH, else the non-zero pixels.
+Image<u8> edge_map(const AnyImage& input, const std::string& canny) {
+  if (canny.empty()) return regions::foreground_mask(input);
+  const Image<u8>& in = input.get<u8>();
+  const std::vector<double> t = ip1::parse_list(canny, 2, "--canny");
+  if (in.channels() == 1) return imgproc::canny(in.view(), t[0], t[1]);
+  const Image<u8> grey =
+      in.channels() >= 3 ? imgproc::rgb_to_grey(in.view()) : imgproc::extract_channel(in.view(), 0);
+  return imgproc::canny(grey.view(), t[0], t[1]);
+}
+
+// The two ends of a polar line, far outside the picture (drawing clips them).
+std::pair<raster::Point, raster::Point> line_ends(const imgproc::PolarLine& l, Index w, Index h) {
+  const double c = std::cos(double(l.theta)), s = std::sin(double(l.theta));
+  const double x0 = double(l.rho) * c, y0 = double(l.rho) * s, far = 2.0 * double(w + h);
+  return {{Index(std::lround(x0 - far * s)), Index(std::lround(y0 + far * c))},
+          {Index(std::lround(x0 + far * s)), Index(std::lround(y0 - far * c))}};
+}
+
+void run(const Options& o) {
+  apply_common_options(o.io.common);
+  if (o.lines == o.segments) throw UsageError("give one of --lines and --segments");
+  if (o.csv && o.io.out == "-")
+    throw UsageError("--csv prints to stdout: OUT cannot be '-' as well");
+  if (!o.accumulator.empty() && !o.lines)
+    throw UsageError("--accumulator is the standard transform's: it needs --lines");
+  if (o.segments && (o.srn != 0 || o.stn != 0 || o.min_theta_deg != 0 || o.max_theta_deg != 180))
+    throw UsageError("--srn, --stn, --min-theta and --max-theta are options of --lines");
+  const std::vector<double> rgb = ip1::parse_list(o.colour, 3, "--colour");
+  const AnyImage input = read_input(o.io.in);
+  if (!input.holds<u8>())
+    throw Error(ErrorCode::Unsupported, "hough", o.io.in, "needs an 8-bit image");
+  const Image<u8>& in = input.get<u8>();
+  const Image<u8> edges = edge_map(input, o.canny);
+  Image<u8> out = canvas(in);
+  const raster::Colour colour{rgb[0], rgb[1], rgb[2], 255};
+  const raster::Stroke stroke{o.thickness, raster::LineType::AntiAliased, 0};
+  std::string csv;
+  Image<u8> acc_picture;
+  std::size_t found = 0;
+  if (o.lines) {
+    imgproc::HoughLinesOptions h;
+    h.rho = o.rho;
+    h.theta = o.theta_deg * kDeg;
+    h.threshold = o.threshold < 0 ? 100 : o.threshold;
+    h.srn = o.srn;
+    h.stn = o.stn;
+    h.min_theta = o.min_theta_deg * kDeg;
+    h.max_theta = o.max_theta_deg * kDeg;
+    const auto lines =
+        run_timed("hough", o.io.common, [&] { return imgproc::hough_lines(edges.view(), h); });
+    if (!o.accumulator.empty())
+      acc_picture = imgproc::accumulator_picture(imgproc::hough_line_accumulator(edges.view(), h),
+                                                 h.srn == 0 && h.stn == 0
+                                                     ? std::span<const imgproc::PolarLine>(lines)
+                                                     : std::span<const imgproc::PolarLine>());
+    csv = "rho,theta,votes\n";
+    for (const imgproc::PolarLine& l : lines) {
+      const auto [a, b] = line_ends(l, out.width(), out.height());
+      raster::line(out.view(), a, b, colour, stroke);
+      csv += fmt::format("{},{},{}\n", l.rho, l.theta, l.votes);
+    }
+    found = lines.size();
+  } else {
+    imgproc::HoughLinesPOptions p;
+    p.rho = o.rho;
+    p.theta = o.theta_deg * kDeg;
+    p.threshold = o.threshold < 0 ? 50 : o.threshold;
+    p.min_length = o.min_length;
+    p.max_gap = o.max_gap;
+    p.seed = o.seed;
+    const auto segs =
+        run_timed("hough", o.io.common, [&] { return imgproc::hough_lines_p(edges.view(), p); });
+    csv = "x0,y0,x1,y1\n";
+    for (const imgproc::Segment& s : segs) {
+      raster::line(out.view(), {s.x0, s.y0}, {s.x1, s.y1}, colour, stroke);
+      csv += fmt::format("{},{},{},{}\n", s.x0, s.y0, s.x1, s.y1);
+    }
+    found = segs.size();
+  }
+  // Everything is computed before anything is written: a failure leaves no output behind.
+  write_output(o.io.out, AnyImage(std::move(out)));
+  if (!o.accumulator.empty()) write_output(o.accumulator, AnyImage(std::move(acc_picture)));
+  if (o.csv)
+    std::cout << csv;
+  else
+    report_stream(o.io.out) << (o.lines ? "lines: " : "segments: ") << found << "\n";
+}
+
+const bool registered = register_command(
+    {"hough", Chapter::Features,
+     "Hough transforms for lines (cv::HoughLines) and segments (cv::HoughLinesP), drawn over "
+     "the input; --csv prints them, --accumulator saves the (rho, theta) votes as a picture",
+     "viscomp hough photo.jpg lines.png --lines --canny 50,150 --threshold 120 "
+     "--accumulator acc.png --csv > lines.csv",
+     [](CLI::App& app) -> Runner {
+       auto o = std::make_shared<Options>();
+       ip1::add_io(app, o->io);
+       app.add_flag("--lines", o->lines,
+                    "Standard transform: lines rho = x cos(theta) + y sin(theta)");
+       app.add_flag("--segments", o->segments, "Probabilistic transform: line segments");
+       app.add_option("--rho", o->rho, "Distance step, pixels (default 1)");
+       app.add_option("--theta", o->theta_deg, "Angle step, degrees (default 1)");
+       app.add_option("--threshold", o->threshold,
+                      "Votes a line must exceed (--lines, default 100) or reach (--segments, "
+                      "default 50)")
+           ->check(CLI::NonNegativeNumber);
+       app.add_option("--min-theta", o->min_theta_deg, "Smallest angle, degrees (--lines; 0)");
+       app.add_option("--max-theta", o->max_theta_deg, "Largest angle, degrees (--lines; 180)");
+       app.add_option("--srn", o->srn, "Multi-scale distance divisor (--lines; with --stn)");
+       app.add_option("--stn", o->stn, "Multi-scale angle divisor (--lines; with --srn)");
+       app.add_option("--min-length", o->min_length, "Shortest segment kept, pixels (--segments)");
+       app.add_option("--max-gap", o->max_gap, "Longest gap bridged, pixels (--segments)");
+       app.add_option("--seed", o->seed,
+                      "Random order of the points (--segments; default OpenCV's, whose segments "
+                      "come out)");
+       app.add_option("--canny", o->canny,
+                      "LOW,HIGH: Canny edges of the grey input are the edge points (default: "
+                      "the non-zero pixels of IN)");
+       app.add_option("--accumulator", o->accumulator,
+                      "Write the accumulator as a picture: theta across, rho down, the lines "
+                      "ringed (--lines)");
+       app.add_option("--colour", o->colour, "r,g,b of the drawn lines (default 255,0,0)");
+       app.add_option("--thickness", o->thickness, "Of the drawn lines, pixels (default 1)")
+           ->check(CLI::Range(1, 64));
+       app.add_flag("--csv", o->csv,
+                    "Print to stdout a header and one row per result: rho,theta,votes (theta in "
+                    "radians, OpenCV's order) or x0,y0,x1,y1");
+       app.footer(app.get_footer() +
+                  "\n\nAn 8-bit input. Edge points are the pixels with any channel non-zero, or "
+                  "with --canny the Canny edges of its grey version; the results are drawn over "
+                  "the input (grey becomes RGB). Without --csv the count is printed.");
+       return [o] { run(*o); };
+     }});
+
+}  // namespace
+}  // namespace vc::cli::cmd_hough
