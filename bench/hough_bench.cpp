@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) only_threads = std::atoi(argv[++i]);
   }
-  const cv::Mat photo = picture("brick.png", 1920, 1080);
+  const cv::Mat photo = picture("camera.png", 1920, 1080);
   const cv::Mat photo_edges = edges_of(photo), lines_edges = synthetic_lines(1920, 1080);
   const Image<u8> photo_edges_v = from_mat(photo_edges), lines_edges_v = from_mat(lines_edges);
   std::printf("edge points: photograph %d, synthetic lines %d\n", cv::countNonZero(photo_edges),
