@@ -181,6 +181,21 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_CURRENT_INDEX:
       out.set(K::Float, {s.current_index});
       return true;
+    case GL_CURRENT_RASTER_POSITION:
+      out.set_vec(K::Float, &s.raster.window.x, 4);
+      return true;
+    case GL_CURRENT_RASTER_POSITION_VALID:
+      out.set(K::Boolean, {double(s.raster.valid)});
+      return true;
+    case GL_CURRENT_RASTER_COLOR:
+      out.set_vec(K::Normalised, &s.raster.colour.x, 4);
+      return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+      out.set_vec(K::Float, &s.raster.tex_coord.x, 4);
+      return true;
+    case GL_CURRENT_RASTER_DISTANCE:
+      out.set(K::Float, {s.raster.distance});
+      return true;
     case GL_EDGE_FLAG:
       out.set(K::Boolean, {double(s.current_edge_flag)});
       return true;

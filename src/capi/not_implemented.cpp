@@ -31,9 +31,6 @@ GLboolean GLAPIENTRY glAreTexturesResident(GLsizei, const GLuint*, GLboolean*) {
 void GLAPIENTRY glBindTexture(GLenum, GLuint) {
   missing("glBindTexture");
 }
-void GLAPIENTRY glBitmap(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) {
-  missing("glBitmap");
-}
 void GLAPIENTRY glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
   missing("glClearAccum");
 }
@@ -281,78 +278,6 @@ void GLAPIENTRY glPushClientAttrib(GLbitfield) {
 void GLAPIENTRY glPushName(GLuint) {
   missing("glPushName");
 }
-void GLAPIENTRY glRasterPos2d(GLdouble, GLdouble) {
-  missing("glRasterPos2d");
-}
-void GLAPIENTRY glRasterPos2dv(const GLdouble*) {
-  missing("glRasterPos2dv");
-}
-void GLAPIENTRY glRasterPos2f(GLfloat, GLfloat) {
-  missing("glRasterPos2f");
-}
-void GLAPIENTRY glRasterPos2fv(const GLfloat*) {
-  missing("glRasterPos2fv");
-}
-void GLAPIENTRY glRasterPos2i(GLint, GLint) {
-  missing("glRasterPos2i");
-}
-void GLAPIENTRY glRasterPos2iv(const GLint*) {
-  missing("glRasterPos2iv");
-}
-void GLAPIENTRY glRasterPos2s(GLshort, GLshort) {
-  missing("glRasterPos2s");
-}
-void GLAPIENTRY glRasterPos2sv(const GLshort*) {
-  missing("glRasterPos2sv");
-}
-void GLAPIENTRY glRasterPos3d(GLdouble, GLdouble, GLdouble) {
-  missing("glRasterPos3d");
-}
-void GLAPIENTRY glRasterPos3dv(const GLdouble*) {
-  missing("glRasterPos3dv");
-}
-void GLAPIENTRY glRasterPos3f(GLfloat, GLfloat, GLfloat) {
-  missing("glRasterPos3f");
-}
-void GLAPIENTRY glRasterPos3fv(const GLfloat*) {
-  missing("glRasterPos3fv");
-}
-void GLAPIENTRY glRasterPos3i(GLint, GLint, GLint) {
-  missing("glRasterPos3i");
-}
-void GLAPIENTRY glRasterPos3iv(const GLint*) {
-  missing("glRasterPos3iv");
-}
-void GLAPIENTRY glRasterPos3s(GLshort, GLshort, GLshort) {
-  missing("glRasterPos3s");
-}
-void GLAPIENTRY glRasterPos3sv(const GLshort*) {
-  missing("glRasterPos3sv");
-}
-void GLAPIENTRY glRasterPos4d(GLdouble, GLdouble, GLdouble, GLdouble) {
-  missing("glRasterPos4d");
-}
-void GLAPIENTRY glRasterPos4dv(const GLdouble*) {
-  missing("glRasterPos4dv");
-}
-void GLAPIENTRY glRasterPos4f(GLfloat, GLfloat, GLfloat, GLfloat) {
-  missing("glRasterPos4f");
-}
-void GLAPIENTRY glRasterPos4fv(const GLfloat*) {
-  missing("glRasterPos4fv");
-}
-void GLAPIENTRY glRasterPos4i(GLint, GLint, GLint, GLint) {
-  missing("glRasterPos4i");
-}
-void GLAPIENTRY glRasterPos4iv(const GLint*) {
-  missing("glRasterPos4iv");
-}
-void GLAPIENTRY glRasterPos4s(GLshort, GLshort, GLshort, GLshort) {
-  missing("glRasterPos4s");
-}
-void GLAPIENTRY glRasterPos4sv(const GLshort*) {
-  missing("glRasterPos4sv");
-}
 GLint GLAPIENTRY glRenderMode(GLenum) {
   missing("glRenderMode");
   return 0;
@@ -423,54 +348,6 @@ void GLAPIENTRY glTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, G
 void GLAPIENTRY glTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei,
                                 GLenum, GLenum, const void*) {
   missing("glTexSubImage3D");
-}
-void GLAPIENTRY glWindowPos2d(GLdouble, GLdouble) {
-  missing("glWindowPos2d");
-}
-void GLAPIENTRY glWindowPos2dv(const GLdouble*) {
-  missing("glWindowPos2dv");
-}
-void GLAPIENTRY glWindowPos2f(GLfloat, GLfloat) {
-  missing("glWindowPos2f");
-}
-void GLAPIENTRY glWindowPos2fv(const GLfloat*) {
-  missing("glWindowPos2fv");
-}
-void GLAPIENTRY glWindowPos2i(GLint, GLint) {
-  missing("glWindowPos2i");
-}
-void GLAPIENTRY glWindowPos2iv(const GLint*) {
-  missing("glWindowPos2iv");
-}
-void GLAPIENTRY glWindowPos2s(GLshort, GLshort) {
-  missing("glWindowPos2s");
-}
-void GLAPIENTRY glWindowPos2sv(const GLshort*) {
-  missing("glWindowPos2sv");
-}
-void GLAPIENTRY glWindowPos3d(GLdouble, GLdouble, GLdouble) {
-  missing("glWindowPos3d");
-}
-void GLAPIENTRY glWindowPos3dv(const GLdouble*) {
-  missing("glWindowPos3dv");
-}
-void GLAPIENTRY glWindowPos3f(GLfloat, GLfloat, GLfloat) {
-  missing("glWindowPos3f");
-}
-void GLAPIENTRY glWindowPos3fv(const GLfloat*) {
-  missing("glWindowPos3fv");
-}
-void GLAPIENTRY glWindowPos3i(GLint, GLint, GLint) {
-  missing("glWindowPos3i");
-}
-void GLAPIENTRY glWindowPos3iv(const GLint*) {
-  missing("glWindowPos3iv");
-}
-void GLAPIENTRY glWindowPos3s(GLshort, GLshort, GLshort) {
-  missing("glWindowPos3s");
-}
-void GLAPIENTRY glWindowPos3sv(const GLshort*) {
-  missing("glWindowPos3sv");
 }
 
 }  // extern "C"

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "programs.hpp"
+#include "record.hpp"
 #include "vc/core/error.hpp"
 #include "vc/math/projection.hpp"
 #include "vc/math/transform.hpp"
@@ -56,22 +57,6 @@ void Context::resize(Index width, Index height, bool depth, bool stencil,
   desc.depth = depth;
   desc.stencil = stencil;
   fb_ = pipeline::Framebuffer(desc);
-}
-
-// A call that changes state draws the gathered batches first, then records itself (below).
-template <class F>
-bool Context::record(F&& f) {
-  if (s_->batch.active) flush();
-  return record_call(std::forward<F>(f));
-}
-
-// While a list is being compiled (and not while one is being called), f joins it; true when
-// the call must not run now (GL_COMPILE).
-template <class F>
-bool Context::record_call(F&& f) {
-  if (s_->list_name == 0 || s_->list_depth > 0) return false;
-  s_->list_new->commands.emplace_back(std::forward<F>(f));
-  return !s_->list_execute;
 }
 
 // --- display lists (GL 2.1 §5.4) ---

@@ -18,6 +18,7 @@
 //  - glRotate with a zero axis is a no-op (as Mesa).
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -113,6 +114,22 @@ class Context {
   void tex_coord(float s, float t = 0.f, float r = 0.f, float q = 1.f);
   void index(float i);  // colour-index mode's current index: kept, not drawn (RGBA only)
   void edge_flag(bool on);
+
+  // --- raster position and bitmaps (§2.13, §3.7.5; src/gl/raster_pos.cpp) ---
+  // glRasterPos: the point goes through the modelview and projection, is clip-tested against
+  // the view volume and the enabled clip planes (invalid outside), and through the viewport;
+  // the raster colour is the current colour, or with lighting on the lit front colour.
+  void raster_pos(float x, float y, float z = 0.f, float w = 1.f);
+  // glWindowPos (GL 1.4): window coordinates directly; z is clamped to [0, 1] and mapped
+  // through the depth range; always valid.
+  void window_pos(float x, float y, float z = 0.f);
+  // glBitmap: width x height bits, `rows` bottom row first, (width + 7) / 8 bytes a row, most
+  // significant bit leftmost (the unpacked form; the C API applies glPixelStore). Each set bit
+  // is a fragment at (floor(x_r - xorig) + i, floor(y_r - yorig) + j) with the raster colour
+  // and z, through scissor, stencil, depth, blending and the colour mask; then the raster
+  // position moves by (xmove, ymove). Nothing is drawn or moved while it is invalid.
+  void bitmap(int width, int height, float xorig, float yorig, float xmove, float ymove,
+              std::span<const std::uint8_t> rows);
 
   // --- arrays (§2.8) ---
   void draw_arrays(Mode mode, const VertexArrays& arrays, Index first, Index count);
@@ -235,6 +252,7 @@ class Context {
             bool indexed, bool restart = false);
   void append_to_batch(Mode mode, std::span<const Vertex> vertices);
   void check_outside_begin(const char* op) const;
+  void bitmap_fragment(Index x, Index y);
   void track_colour_material();
   template <class F>
   bool record(F&& f);

@@ -67,6 +67,16 @@ struct DisplayList {
 };
 inline constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING, as Mesa
 
+// The current raster position (GL 2.1 §2.13): where glBitmap draws, set by glRasterPos through
+// the transforms or by glWindowPos directly, and moved by each glBitmap.
+struct RasterPos {
+  math::Vec4 window{0.f, 0.f, 0.f, 1.f};  // window x, y, z in [0, 1], clip w
+  bool valid = true;
+  math::Vec4 colour{1.f, 1.f, 1.f, 1.f};  // the current (or lit) colour at the call
+  math::Vec4 tex_coord{0.f, 0.f, 0.f, 1.f};
+  float distance = 0.f;  // eye distance (GL_CURRENT_RASTER_DISTANCE)
+};
+
 struct ContextState {
   MatrixStack modelview{kMaxModelviewStackDepth, "modelview"};
   MatrixStack projection{kMaxProjectionStackDepth, "projection"};
@@ -79,6 +89,8 @@ struct ContextState {
   Vertex current;                 // current normal, colour, texcoord
   float current_index = 1.f;      // glIndex (colour-index mode is accepted, drawn in RGBA)
   bool current_edge_flag = true;  // glEdgeFlag
+
+  RasterPos raster;
 
   std::array<bool, std::size_t(Cap::Count)> caps{};
   std::array<Light, kMaxLights> lights;
