@@ -123,8 +123,11 @@ void Context::bitmap(int width, int height, float xorig, float yorig, float xmov
   RasterPos& r = s_->raster;
   if (!r.valid) return;
   flush();
-  const Index x0 = Index(std::floor(r.window.x - xorig));
-  const Index y0 = Index(std::floor(r.window.y - yorig));
+  // Mesa's (and SGI's) truncation with a small epsilon: a raster position that lands a
+  // rounding error below a pixel corner (glRasterPos2i(8, 8) under glOrtho) starts at that pixel.
+  constexpr float kEpsilon = 1e-4f;
+  const Index x0 = Index(std::floor(r.window.x + kEpsilon - xorig));
+  const Index y0 = Index(std::floor(r.window.y + kEpsilon - yorig));
   for (int j = 0; j < height; ++j) {
     const Index y = y0 + j;
     if (y < 0 || y >= fb_.height()) continue;

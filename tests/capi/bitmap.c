@@ -3,8 +3,9 @@
  * forms through modelview and projection (valid and clipped positions, the raster colour
  * taken at the call, a lit raster colour), glWindowPos, bitmaps with unpack alignment,
  * row length, skipped pixels and rows and LSB-first bits, the pen moving by xmove/ymove, a
- * NULL bitmap that only moves, a bitmap in a display list, and bitmaps through the depth
- * test, blending and the colour mask.
+ * NULL bitmap that only moves, a bitmap in a display list, whole-pixel positions that float
+ * rounding puts just short of a pixel corner, and bitmaps through the depth test, blending
+ * and the colour mask.
  */
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos is GL 1.4: Mesa declares it in glext.h */
 #include <GL/gl.h>
@@ -91,6 +92,29 @@ static void unpack(void) {
   glCallList(list);
   glCallList(list);
   glDeleteLists(list, 1);
+  /* Whole-pixel positions through glOrtho(0, 60, 0, 45) in a 60 x 45 viewport (a GLUT text
+   * label's set-up): in float the window position falls a rounding error short of the pixel
+   * corner, and the bitmap starts where Mesa's truncation puts it. */
+  glViewport(0, 0, 60, 45);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glOrtho(0, 60, 0, 45, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  {
+    int i;
+    for (i = 0; i < 6; ++i) {
+      glRasterPos2i(1 + 9 * i, 36 - 5 * i);
+      glBitmap(7, 9, 0, 0, 8, 0, letter_f);
+    }
+  }
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glViewport(0, 0, W, H);
 }
 
 /* Mesa 22 keeps consecutive bitmaps in a cache and draws them later, and a change of depth
