@@ -43,6 +43,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(SDL2 REQUIRED)
 
 # Library modules, in dependency order (see docs/architecture.md).
 add_subdirectory(src/core)
@@ -56,6 +57,7 @@ add_subdirectory(src/gl)
 add_subdirectory(src/glu)
 add_subdirectory(src/shapes)
 add_subdirectory(src/scene)
+add_subdirectory(src/app)
 add_subdirectory(src/capi)
 
 add_library(vc_vc INTERFACE)

@@ -47,3 +47,10 @@ add_executable(fuzz_text ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_text.cpp)
 target_compile_options(fuzz_text PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_text PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_text PRIVATE vc::raster)
+
+# GLUT events files: the parser alone (events_file.cpp, not the GLUT state).
+add_executable(fuzz_events ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_events.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/events_file.cpp)
+target_compile_options(fuzz_events PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_events PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_events PRIVATE vc::core)
