@@ -16,7 +16,7 @@ target_include_directories(viscomp_gl
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(viscomp_gl PRIVATE ${VC_WARNINGS} $<$<BOOL:${VC_WERROR}>:-Werror>)
 target_compile_definitions(viscomp_gl PRIVATE VC_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(viscomp_gl PRIVATE vc::gl)
+target_link_libraries(viscomp_gl PRIVATE vc::gl vc::app)
 # -Bsymbolic-functions: the library's calls of its own gl* functions (glTranslated ->
 # glTranslatef) stay inside it even when another libGL is loaded first.
 target_link_options(viscomp_gl PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined

@@ -1,0 +1,391 @@
+/*
+ * GL/glut.h: the OpenGL Utility Toolkit, API version 3 (GLUT 3.7), for viscomp's software GL
+ * (libviscomp-gl). Written from Kilgard's specification, "The OpenGL Utility Toolkit (GLUT)
+ * Programming Interface, API Version 3" (1996), with the values GLUT 3.7 and freeglut give
+ * its names, so that programs written for either build unchanged. The freeglut extensions are
+ * in GL/freeglut_ext.h (GL/freeglut.h includes both).
+ *
+ * Programs run in a window when a display is there ($DISPLAY, through SDL2) and headless
+ * otherwise (or with VC_GLUT_HEADLESS=1): a virtual clock, scripted input from
+ * VC_GLUT_EVENTS, every presented frame written to VC_GLUT_CAPTURE (docs/glut.md).
+ *
+ * GLU is not part of viscomp's C API yet: this header includes <GL/gl.h> only.
+ */
+#ifndef VISCOMP_GLUT_H
+#define VISCOMP_GLUT_H
+
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GLUT_API_VERSION 4
+#define GLUT_XLIB_IMPLEMENTATION 13
+#define FREEGLUT 1
+#define FREEGLUT_VERSION_2_0 1
+#define VISCOMP_GLUT 1
+
+/* The library exports these names (FGAPI, as freeglut's headers call it). */
+#ifndef FGAPI
+#if defined(__GNUC__) || defined(__clang__)
+#define FGAPI __attribute__((visibility("default")))
+#else
+#define FGAPI
+#endif
+#endif
+#ifndef FGAPIENTRY
+#define FGAPIENTRY
+#endif
+
+/* Special keys (glutSpecialFunc). */
+#define GLUT_KEY_F1 0x0001
+#define GLUT_KEY_F2 0x0002
+#define GLUT_KEY_F3 0x0003
+#define GLUT_KEY_F4 0x0004
+#define GLUT_KEY_F5 0x0005
+#define GLUT_KEY_F6 0x0006
+#define GLUT_KEY_F7 0x0007
+#define GLUT_KEY_F8 0x0008
+#define GLUT_KEY_F9 0x0009
+#define GLUT_KEY_F10 0x000A
+#define GLUT_KEY_F11 0x000B
+#define GLUT_KEY_F12 0x000C
+#define GLUT_KEY_LEFT 0x0064
+#define GLUT_KEY_UP 0x0065
+#define GLUT_KEY_RIGHT 0x0066
+#define GLUT_KEY_DOWN 0x0067
+#define GLUT_KEY_PAGE_UP 0x0068
+#define GLUT_KEY_PAGE_DOWN 0x0069
+#define GLUT_KEY_HOME 0x006A
+#define GLUT_KEY_END 0x006B
+#define GLUT_KEY_INSERT 0x006C
+
+/* Mouse buttons and states, entry states. */
+#define GLUT_LEFT_BUTTON 0x0000
+#define GLUT_MIDDLE_BUTTON 0x0001
+#define GLUT_RIGHT_BUTTON 0x0002
+#define GLUT_DOWN 0x0000
+#define GLUT_UP 0x0001
+#define GLUT_LEFT 0x0000
+#define GLUT_ENTERED 0x0001
+
+/* Display modes (glutInitDisplayMode). */
+#define GLUT_RGB 0x0000
+#define GLUT_RGBA 0x0000
+#define GLUT_INDEX 0x0001
+#define GLUT_SINGLE 0x0000
+#define GLUT_DOUBLE 0x0002
+#define GLUT_ACCUM 0x0004
+#define GLUT_ALPHA 0x0008
+#define GLUT_DEPTH 0x0010
+#define GLUT_STENCIL 0x0020
+#define GLUT_MULTISAMPLE 0x0080
+#define GLUT_STEREO 0x0100
+#define GLUT_LUMINANCE 0x0200
+
+/* Menu usage, visibility and window status. */
+#define GLUT_MENU_NOT_IN_USE 0x0000
+#define GLUT_MENU_IN_USE 0x0001
+#define GLUT_NOT_VISIBLE 0x0000
+#define GLUT_VISIBLE 0x0001
+#define GLUT_HIDDEN 0x0000
+#define GLUT_FULLY_RETAINED 0x0001
+#define GLUT_PARTIALLY_RETAINED 0x0002
+#define GLUT_FULLY_COVERED 0x0003
+
+/* Fonts: the addresses of these objects name them, as in GLUT 3.7 on X11. */
+extern FGAPI void *glutStrokeRoman;
+extern FGAPI void *glutStrokeMonoRoman;
+extern FGAPI void *glutBitmap9By15;
+extern FGAPI void *glutBitmap8By13;
+extern FGAPI void *glutBitmapTimesRoman10;
+extern FGAPI void *glutBitmapTimesRoman24;
+extern FGAPI void *glutBitmapHelvetica10;
+extern FGAPI void *glutBitmapHelvetica12;
+extern FGAPI void *glutBitmapHelvetica18;
+#define GLUT_STROKE_ROMAN ((void *)&glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *)&glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15 ((void *)&glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *)&glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)&glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)&glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)&glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)&glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)&glutBitmapHelvetica18)
+
+/* glutGet. */
+#define GLUT_WINDOW_X 0x0064
+#define GLUT_WINDOW_Y 0x0065
+#define GLUT_WINDOW_WIDTH 0x0066
+#define GLUT_WINDOW_HEIGHT 0x0067
+#define GLUT_WINDOW_BUFFER_SIZE 0x0068
+#define GLUT_WINDOW_STENCIL_SIZE 0x0069
+#define GLUT_WINDOW_DEPTH_SIZE 0x006A
+#define GLUT_WINDOW_RED_SIZE 0x006B
+#define GLUT_WINDOW_GREEN_SIZE 0x006C
+#define GLUT_WINDOW_BLUE_SIZE 0x006D
+#define GLUT_WINDOW_ALPHA_SIZE 0x006E
+#define GLUT_WINDOW_ACCUM_RED_SIZE 0x006F
+#define GLUT_WINDOW_ACCUM_GREEN_SIZE 0x0070
+#define GLUT_WINDOW_ACCUM_BLUE_SIZE 0x0071
+#define GLUT_WINDOW_ACCUM_ALPHA_SIZE 0x0072
+#define GLUT_WINDOW_DOUBLEBUFFER 0x0073
+#define GLUT_WINDOW_RGBA 0x0074
+#define GLUT_WINDOW_PARENT 0x0075
+#define GLUT_WINDOW_NUM_CHILDREN 0x0076
+#define GLUT_WINDOW_COLORMAP_SIZE 0x0077
+#define GLUT_WINDOW_NUM_SAMPLES 0x0078
+#define GLUT_WINDOW_STEREO 0x0079
+#define GLUT_WINDOW_CURSOR 0x007A
+#define GLUT_WINDOW_FORMAT_ID 0x007B
+#define GLUT_SCREEN_WIDTH 0x00C8
+#define GLUT_SCREEN_HEIGHT 0x00C9
+#define GLUT_SCREEN_WIDTH_MM 0x00CA
+#define GLUT_SCREEN_HEIGHT_MM 0x00CB
+#define GLUT_MENU_NUM_ITEMS 0x012C
+#define GLUT_DISPLAY_MODE_POSSIBLE 0x0190
+#define GLUT_INIT_WINDOW_X 0x01F4
+#define GLUT_INIT_WINDOW_Y 0x01F5
+#define GLUT_INIT_WINDOW_WIDTH 0x01F6
+#define GLUT_INIT_WINDOW_HEIGHT 0x01F7
+#define GLUT_INIT_DISPLAY_MODE 0x01F8
+#define GLUT_ELAPSED_TIME 0x02BC
+
+/* glutDeviceGet. */
+#define GLUT_HAS_KEYBOARD 0x0258
+#define GLUT_HAS_MOUSE 0x0259
+#define GLUT_HAS_SPACEBALL 0x025A
+#define GLUT_HAS_DIAL_AND_BUTTON_BOX 0x025B
+#define GLUT_HAS_TABLET 0x025C
+#define GLUT_NUM_MOUSE_BUTTONS 0x025D
+#define GLUT_NUM_SPACEBALL_BUTTONS 0x025E
+#define GLUT_NUM_BUTTON_BOX_BUTTONS 0x025F
+#define GLUT_NUM_DIALS 0x0260
+#define GLUT_NUM_TABLET_BUTTONS 0x0261
+#define GLUT_DEVICE_IGNORE_KEY_REPEAT 0x0262
+#define GLUT_DEVICE_KEY_REPEAT 0x0263
+#define GLUT_HAS_JOYSTICK 0x0264
+#define GLUT_OWNS_JOYSTICK 0x0265
+#define GLUT_JOYSTICK_BUTTONS 0x0266
+#define GLUT_JOYSTICK_AXES 0x0267
+#define GLUT_JOYSTICK_POLL_RATE 0x0268
+
+/* glutLayerGet and the layers. */
+#define GLUT_OVERLAY_POSSIBLE 0x0320
+#define GLUT_LAYER_IN_USE 0x0321
+#define GLUT_HAS_OVERLAY 0x0322
+#define GLUT_TRANSPARENT_INDEX 0x0323
+#define GLUT_NORMAL_DAMAGED 0x0324
+#define GLUT_OVERLAY_DAMAGED 0x0325
+#define GLUT_NORMAL 0x0000
+#define GLUT_OVERLAY 0x0001
+
+/* glutVideoResizeGet. */
+#define GLUT_VIDEO_RESIZE_POSSIBLE 0x0384
+#define GLUT_VIDEO_RESIZE_IN_USE 0x0385
+#define GLUT_VIDEO_RESIZE_X_DELTA 0x0386
+#define GLUT_VIDEO_RESIZE_Y_DELTA 0x0387
+#define GLUT_VIDEO_RESIZE_WIDTH_DELTA 0x0388
+#define GLUT_VIDEO_RESIZE_HEIGHT_DELTA 0x0389
+#define GLUT_VIDEO_RESIZE_X 0x038A
+#define GLUT_VIDEO_RESIZE_Y 0x038B
+#define GLUT_VIDEO_RESIZE_WIDTH 0x038C
+#define GLUT_VIDEO_RESIZE_HEIGHT 0x038D
+
+/* glutGetModifiers. */
+#define GLUT_ACTIVE_SHIFT 0x0001
+#define GLUT_ACTIVE_CTRL 0x0002
+#define GLUT_ACTIVE_ALT 0x0004
+
+/* glutSetCursor. */
+#define GLUT_CURSOR_RIGHT_ARROW 0x0000
+#define GLUT_CURSOR_LEFT_ARROW 0x0001
+#define GLUT_CURSOR_INFO 0x0002
+#define GLUT_CURSOR_DESTROY 0x0003
+#define GLUT_CURSOR_HELP 0x0004
+#define GLUT_CURSOR_CYCLE 0x0005
+#define GLUT_CURSOR_SPRAY 0x0006
+#define GLUT_CURSOR_WAIT 0x0007
+#define GLUT_CURSOR_TEXT 0x0008
+#define GLUT_CURSOR_CROSSHAIR 0x0009
+#define GLUT_CURSOR_UP_DOWN 0x000A
+#define GLUT_CURSOR_LEFT_RIGHT 0x000B
+#define GLUT_CURSOR_TOP_SIDE 0x000C
+#define GLUT_CURSOR_BOTTOM_SIDE 0x000D
+#define GLUT_CURSOR_LEFT_SIDE 0x000E
+#define GLUT_CURSOR_RIGHT_SIDE 0x000F
+#define GLUT_CURSOR_TOP_LEFT_CORNER 0x0010
+#define GLUT_CURSOR_TOP_RIGHT_CORNER 0x0011
+#define GLUT_CURSOR_BOTTOM_RIGHT_CORNER 0x0012
+#define GLUT_CURSOR_BOTTOM_LEFT_CORNER 0x0013
+#define GLUT_CURSOR_INHERIT 0x0064
+#define GLUT_CURSOR_NONE 0x0065
+#define GLUT_CURSOR_FULL_CROSSHAIR 0x0066
+
+/* Colour-map components, key repeat, joystick buttons, game mode. */
+#define GLUT_RED 0x0000
+#define GLUT_GREEN 0x0001
+#define GLUT_BLUE 0x0002
+#define GLUT_KEY_REPEAT_OFF 0x0000
+#define GLUT_KEY_REPEAT_ON 0x0001
+#define GLUT_KEY_REPEAT_DEFAULT 0x0002
+#define GLUT_JOYSTICK_BUTTON_A 0x0001
+#define GLUT_JOYSTICK_BUTTON_B 0x0002
+#define GLUT_JOYSTICK_BUTTON_C 0x0004
+#define GLUT_JOYSTICK_BUTTON_D 0x0008
+#define GLUT_GAME_MODE_ACTIVE 0x0000
+#define GLUT_GAME_MODE_POSSIBLE 0x0001
+#define GLUT_GAME_MODE_WIDTH 0x0002
+#define GLUT_GAME_MODE_HEIGHT 0x0003
+#define GLUT_GAME_MODE_PIXEL_DEPTH 0x0004
+#define GLUT_GAME_MODE_REFRESH_RATE 0x0005
+#define GLUT_GAME_MODE_DISPLAY_CHANGED 0x0006
+
+/* Initialisation. */
+FGAPI void glutInit(int *pargc, char **argv);
+FGAPI void glutInitWindowPosition(int x, int y);
+FGAPI void glutInitWindowSize(int width, int height);
+FGAPI void glutInitDisplayMode(unsigned int displayMode);
+FGAPI void glutInitDisplayString(const char *displayMode);
+
+/* The event loop. */
+FGAPI void glutMainLoop(void);
+
+/* Windows. */
+FGAPI int glutCreateWindow(const char *title);
+FGAPI int glutCreateSubWindow(int window, int x, int y, int width, int height);
+FGAPI void glutDestroyWindow(int window);
+FGAPI void glutSetWindow(int window);
+FGAPI int glutGetWindow(void);
+FGAPI void glutSetWindowTitle(const char *title);
+FGAPI void glutSetIconTitle(const char *title);
+FGAPI void glutReshapeWindow(int width, int height);
+FGAPI void glutPositionWindow(int x, int y);
+FGAPI void glutShowWindow(void);
+FGAPI void glutHideWindow(void);
+FGAPI void glutIconifyWindow(void);
+FGAPI void glutPushWindow(void);
+FGAPI void glutPopWindow(void);
+FGAPI void glutFullScreen(void);
+FGAPI void glutPostWindowRedisplay(int window);
+FGAPI void glutPostRedisplay(void);
+FGAPI void glutSwapBuffers(void);
+FGAPI void glutWarpPointer(int x, int y);
+FGAPI void glutSetCursor(int cursor);
+
+/* Overlays (none are possible here, as on most visuals). */
+FGAPI void glutEstablishOverlay(void);
+FGAPI void glutRemoveOverlay(void);
+FGAPI void glutUseLayer(GLenum layer);
+FGAPI void glutPostOverlayRedisplay(void);
+FGAPI void glutPostWindowOverlayRedisplay(int window);
+FGAPI void glutShowOverlay(void);
+FGAPI void glutHideOverlay(void);
+
+/* Menus. */
+FGAPI int glutCreateMenu(void (*callback)(int menu));
+FGAPI void glutDestroyMenu(int menu);
+FGAPI int glutGetMenu(void);
+FGAPI void glutSetMenu(int menu);
+FGAPI void glutAddMenuEntry(const char *label, int value);
+FGAPI void glutAddSubMenu(const char *label, int subMenu);
+FGAPI void glutChangeToMenuEntry(int item, const char *label, int value);
+FGAPI void glutChangeToSubMenu(int item, const char *label, int value);
+FGAPI void glutRemoveMenuItem(int item);
+FGAPI void glutAttachMenu(int button);
+FGAPI void glutDetachMenu(int button);
+
+/* Callbacks. */
+FGAPI void glutTimerFunc(unsigned int time, void (*callback)(int), int value);
+FGAPI void glutIdleFunc(void (*callback)(void));
+FGAPI void glutKeyboardFunc(void (*callback)(unsigned char, int, int));
+FGAPI void glutSpecialFunc(void (*callback)(int, int, int));
+FGAPI void glutReshapeFunc(void (*callback)(int, int));
+FGAPI void glutVisibilityFunc(void (*callback)(int));
+FGAPI void glutDisplayFunc(void (*callback)(void));
+FGAPI void glutMouseFunc(void (*callback)(int, int, int, int));
+FGAPI void glutMotionFunc(void (*callback)(int, int));
+FGAPI void glutPassiveMotionFunc(void (*callback)(int, int));
+FGAPI void glutEntryFunc(void (*callback)(int));
+FGAPI void glutKeyboardUpFunc(void (*callback)(unsigned char, int, int));
+FGAPI void glutSpecialUpFunc(void (*callback)(int, int, int));
+FGAPI void glutJoystickFunc(void (*callback)(unsigned int, int, int, int), int pollInterval);
+FGAPI void glutMenuStateFunc(void (*callback)(int));
+FGAPI void glutMenuStatusFunc(void (*callback)(int, int, int));
+FGAPI void glutOverlayDisplayFunc(void (*callback)(void));
+FGAPI void glutWindowStatusFunc(void (*callback)(int));
+FGAPI void glutSpaceballMotionFunc(void (*callback)(int, int, int));
+FGAPI void glutSpaceballRotateFunc(void (*callback)(int, int, int));
+FGAPI void glutSpaceballButtonFunc(void (*callback)(int, int));
+FGAPI void glutButtonBoxFunc(void (*callback)(int, int));
+FGAPI void glutDialsFunc(void (*callback)(int, int));
+FGAPI void glutTabletMotionFunc(void (*callback)(int, int));
+FGAPI void glutTabletButtonFunc(void (*callback)(int, int, int, int));
+
+/* State. */
+FGAPI int glutGet(GLenum query);
+FGAPI int glutDeviceGet(GLenum query);
+FGAPI int glutGetModifiers(void);
+FGAPI int glutLayerGet(GLenum query);
+
+/* Fonts. */
+FGAPI void glutBitmapCharacter(void *font, int character);
+FGAPI int glutBitmapWidth(void *font, int character);
+FGAPI void glutStrokeCharacter(void *font, int character);
+FGAPI int glutStrokeWidth(void *font, int character);
+FGAPI GLfloat glutStrokeWidthf(void *font, int character);
+FGAPI int glutBitmapLength(void *font, const unsigned char *string);
+FGAPI int glutStrokeLength(void *font, const unsigned char *string);
+FGAPI GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
+
+/* Solids and wireframes. */
+FGAPI void glutWireCube(double size);
+FGAPI void glutSolidCube(double size);
+FGAPI void glutWireSphere(double radius, GLint slices, GLint stacks);
+FGAPI void glutSolidSphere(double radius, GLint slices, GLint stacks);
+FGAPI void glutWireCone(double base, double height, GLint slices, GLint stacks);
+FGAPI void glutSolidCone(double base, double height, GLint slices, GLint stacks);
+FGAPI void glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void glutSolidTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void glutWireDodecahedron(void);
+FGAPI void glutSolidDodecahedron(void);
+FGAPI void glutWireOctahedron(void);
+FGAPI void glutSolidOctahedron(void);
+FGAPI void glutWireTetrahedron(void);
+FGAPI void glutSolidTetrahedron(void);
+FGAPI void glutWireIcosahedron(void);
+FGAPI void glutSolidIcosahedron(void);
+FGAPI void glutWireTeapot(double size);
+FGAPI void glutSolidTeapot(double size);
+
+/* Game mode. */
+FGAPI void glutGameModeString(const char *string);
+FGAPI int glutEnterGameMode(void);
+FGAPI void glutLeaveGameMode(void);
+FGAPI int glutGameModeGet(GLenum query);
+
+/* Video resizing (not possible here). */
+FGAPI int glutVideoResizeGet(GLenum query);
+FGAPI void glutSetupVideoResizing(void);
+FGAPI void glutStopVideoResizing(void);
+FGAPI void glutVideoResize(int x, int y, int width, int height);
+FGAPI void glutVideoPan(int x, int y, int width, int height);
+
+/* Colour maps (windows are RGBA). */
+FGAPI void glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+FGAPI GLfloat glutGetColor(int color, int component);
+FGAPI void glutCopyColormap(int window);
+
+/* Miscellaneous. */
+FGAPI void glutIgnoreKeyRepeat(int ignore);
+FGAPI void glutSetKeyRepeat(int repeatMode);
+FGAPI void glutForceJoystickFunc(void);
+FGAPI int glutExtensionSupported(const char *extension);
+FGAPI void glutReportErrors(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* VISCOMP_GLUT_H */
