@@ -4,7 +4,8 @@
 #     with vc::GL) against it;
 #  2. compile and run a program with `pkg-config --cflags --libs viscomp`;
 #  3. move the installed tree elsewhere and build a C program against the C API with
-#     `cc prog.c $(pkg-config --cflags --libs viscomp-gl) -lm` (viscomp-gl.pc is relocatable).
+#     `cc prog.c $(pkg-config --cflags --libs viscomp-gl) -lm` (viscomp-gl.pc is relocatable),
+#     and a GLUT program (tests/glut/teapot.c) that runs headless.
 #   scripts/check-consumer.sh [BUILD_DIR]     (default build/release, the `make` build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,4 +40,10 @@ moved_pc=${libdir/#$prefix/$tmp/moved}
 cc tests/consumer/gl_main.c $(PKG_CONFIG_PATH="$moved_pc" pkg-config --cflags --libs viscomp-gl) -lm \
   -o "$tmp/gl_app"
 "$tmp/gl_app"
+# A classic GLUT program from the moved tree, run headless with one scripted key.
+cc -std=gnu17 tests/glut/teapot.c $(PKG_CONFIG_PATH="$moved_pc" pkg-config --cflags --libs viscomp-gl) \
+  -o "$tmp/glut_app"
+printf 'key x\n' > "$tmp/events"
+env -u DISPLAY VC_GLUT_EVENTS="$tmp/events" VC_GLUT_CAPTURE="$tmp/glut-%d.ppm" "$tmp/glut_app"
+[ -s "$tmp/glut-1.ppm" ] && [ ! -e "$tmp/glut-2.ppm" ] || { echo "consumer: the GLUT program did not draw its two frames" >&2; exit 1; }
 echo "consumer: ok"

@@ -90,3 +90,28 @@ if(TARGET viscomp_gl)
   endif()
 endif()
 
+# GLUT (tests/glut): a classic GLUT program built unchanged against viscomp and against
+# freeglut + Mesa (freeglut_driver.c delivers the events file there), run headless, under its
+# own Xvfb, and driven with xdotool (teapot.sh).
+if(TARGET viscomp_gl)
+  pkg_check_modules(SYSTEM_GL REQUIRED IMPORTED_TARGET gl)
+  add_executable(glut_teapot_vc glut/teapot.c)
+  target_link_libraries(glut_teapot_vc PRIVATE vc::GL)
+  add_executable(glut_teapot_freeglut glut/teapot.c glut/freeglut_driver.c)
+  target_link_libraries(glut_teapot_freeglut PRIVATE PkgConfig::FREEGLUT PkgConfig::SYSTEM_GL)
+  set(wrapped glutSwapBuffers glutIdleFunc glutKeyboardFunc glutSpecialFunc glutMouseFunc
+    glutMotionFunc glutPassiveMotionFunc glutCreateMenu glutAddMenuEntry glutAddSubMenu
+    glutAttachMenu glutMainLoop)
+  list(TRANSFORM wrapped PREPEND "-Wl,--wrap=")
+  target_link_options(glut_teapot_freeglut PRIVATE ${wrapped})
+  foreach(t glut_teapot_vc glut_teapot_freeglut)
+    set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS ON)
+    target_compile_options(${t} PRIVATE -Wall -Wextra $<$<BOOL:${VC_WERROR}>:-Werror>)
+  endforeach()
+  add_executable(glut_frames glut/glut_frames.cpp)
+  target_compile_options(glut_frames PRIVATE ${VC_WARNINGS} $<$<BOOL:${VC_WERROR}>:-Werror>)
+  add_test(NAME glut.teapot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glut/teapot.sh
+    $<TARGET_FILE:glut_teapot_vc> $<TARGET_FILE:glut_teapot_freeglut> $<TARGET_FILE:glut_frames>
+    ${CMAKE_CURRENT_SOURCE_DIR}/glut/teapot.events)
+  set_tests_properties(glut.teapot PROPERTIES TIMEOUT 180)
+endif()
