@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -152,16 +153,14 @@ int same(const std::string& a, const std::string& b, int n) {
 
 int shot(const std::string& xwd, const std::string& pattern, bool last) {
   const Rgb s = read_xwd(xwd);
-  int found = -1, n = 0;
-  for (;; ++n) {
-    const auto f = read_ppm(frame_path(pattern, n));
-    if (!f) break;
-    if (*f == s) found = n;
-  }
-  if (found >= 0 && (!last || found == n - 1)) {
-    std::printf("%s is frame %d of %d\n", xwd.c_str(), found, n);
-    return 0;
-  }
+  int n = 0;
+  while (std::filesystem::exists(frame_path(pattern, n))) ++n;
+  // Newest first: the window shows a recent frame (frames are written whole, then renamed).
+  for (int i = n - 1; i >= (last ? n - 1 : 0); --i)
+    if (const auto f = read_ppm(frame_path(pattern, i)); f && *f == s) {
+      std::printf("%s is frame %d of %d\n", xwd.c_str(), i, n);
+      return 0;
+    }
   std::cerr << xwd << ": the window does not show " << (last ? "the last" : "any") << " of the "
             << n << " captured frames\n";
   return 1;

@@ -60,21 +60,26 @@ VC_GLUT_FRAMES=3 VC_GLUT_CAPTURE=$tmp/window-%d.ppm "$ours"
 "$frames" same "$tmp/ours-%d.ppm" "$tmp/window-%d.ppm" 3
 
 # Keys and the menu through the X server. The program spins until it is told to quit.
-run_windowed() {
-  VC_GLUT_CAPTURE=$tmp/$1-%d.ppm timeout -k 5 60 "$ours" &
-  program=$!
-  window=$(xdotool search --sync --name '^teapot$' | head -1)
-  xdotool mousemove --window "$window" 100 100
-}
-# An xwd screenshot that shows a captured frame (the last one with `last`): the window may be a
-# frame behind for a moment on a busy machine, so a few tries.
-shoot() {
+# An xwd screenshot that shows a captured frame of the current run (the last one with `last`):
+# the window may be a frame behind for a moment on a busy machine, so a few tries.
+shoot() {  # NAME [last]
   for _ in $(seq 40); do
     sleep 0.1
     xwd -silent -id "$window" > "$tmp/$1.xwd"
-    "$frames" shot "$tmp/$1.xwd" "$tmp/$1-%d.ppm" ${2:-} 2>/dev/null && return 0
+    "$frames" shot "$tmp/$1.xwd" "$tmp/$run-%d.ppm" ${2:-} 2>/dev/null && return 0
   done
-  "$frames" shot "$tmp/$1.xwd" "$tmp/$1-%d.ppm" ${2:-}
+  "$frames" shot "$tmp/$1.xwd" "$tmp/$run-%d.ppm" ${2:-}
+}
+# Starts the program in a window, capturing to $tmp/NAME-%d.ppm, and waits until the window
+# shows its frames (input sent before the window is mapped would go to the root window).
+run_windowed() {
+  run=$1
+  VC_GLUT_CAPTURE=$tmp/$run-%d.ppm timeout -k 5 60 "$ours" &
+  program=$!
+  window=$(xdotool search --sync --name '^teapot$' | head -1)
+  for _ in $(seq 100); do [ -e "$tmp/$run-0.ppm" ] && break; sleep 0.05; done
+  shoot "$run-mapped"
+  xdotool mousemove --window "$window" 100 100
 }
 run_windowed keys
 xdotool key space  # the spin stops
