@@ -62,6 +62,8 @@ TEST_P(TiffRoundTrip, EveryDepthAndLayout) {
       case Depth::F32:
         expect_round_trip<f32>(ch, o);
         break;
+      case Depth::S32:  // labels, not a file depth: never a parameter here
+        FAIL() << "no TIFF round trip for s32";
     }
   }
 }
