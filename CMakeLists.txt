@@ -49,6 +49,7 @@ pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(EXIF REQUIRED IMPORTED_TARGET libexif)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(SDL2 REQUIRED)
 
 # Library modules, in dependency order (see docs/architecture.md).
 add_subdirectory(src/core)
@@ -63,6 +64,7 @@ add_subdirectory(src/gl)
 add_subdirectory(src/glu)
 add_subdirectory(src/shapes)
 add_subdirectory(src/scene)
+add_subdirectory(src/app)
 add_subdirectory(src/capi)
 
 add_library(vc_vc INTERFACE)

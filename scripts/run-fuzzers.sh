@@ -2,9 +2,9 @@
 # Builds the libFuzzer targets (preset `fuzz`, clang) and runs each parser's fuzzer for
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
 # PNM, BMP, TIFF, GIF, WebP, EXR, ICO), EXIF blocks, the mesh readers (OBJ, PLY, STL, OFF,
-# MTL), the scene-file and camera-file readers (JSON), put_text and the structuring-element
-# text of viscomp morph. Seeds: the valid files of scripts/make-bad-corpus.sh and small mesh,
-# scene and camera files written below.
+# MTL), the scene-file and camera-file readers (JSON), put_text, the structuring-element
+# text of viscomp morph and GLUT events files. Seeds: the valid files of
+# scripts/make-bad-corpus.sh and small mesh, scene, camera and events files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
 #   scripts/run-fuzzers.sh [SECONDS]
@@ -12,7 +12,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl off mtl scene camera text element"
+formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl off mtl scene camera text element events"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -49,6 +49,7 @@ seed off cube.off 'OFF\n# cube\n8 6 12\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1
 seed off all.off 'STCN4OFF 3 1 0\n0 0 0 1 0 0 1 255 0 0 255 0 0\n1 0 0 1 0 0 1 0 1.0 0 1 1 0\n0 1 0 2 0 0 1 0 0 1 0.5 0 1\n3 0 1 2\n'
 seed off ndim.off 'nOFF\n3\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n'
 seed mtl m.mtl 'newmtl\nKa 0.1\nKd 1 0 0\nKs 1 1 1\nNs 50\nd -halo 0.5\nTr 0.2\nillum 2\nmap_Kd -o 0.5 0.5 -s 2 2 1 -clamp on wood grain.png\nmap_d -imfchan m a.png\nbump -bm 0.5 b.png\nnorm n.png\nNi 1.5\nPBR 1\nnewmtl b\nmap_Ka -mm 0 1 -texres 64 -blendu off x.png\n'
+seed events teapot.events "$(cat tests/glut/teapot.events)\nmouse left down 3 4\nmotion 5 6\npassive 7 8\nwheel UP 1 2\nreshape 64 48\nwindow 1\nspecial F12\nkey ESC\n"
 seed text ascii.txt '\x03\x40\x01\x02\x04\x10Hello, world! 0123 \xc3\xa9\xe2\x82\xac'
 seed element cross.txt 'anchor 1 1\n// a cross\n.#.\n###\n.#.\n'
 seed element hitmiss.txt '0, 1, 0\n1 -1 1\n0 1 0\n'

@@ -70,3 +70,9 @@ add_executable(fuzz_camera ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_camera.cpp
 target_compile_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
 target_link_options(fuzz_camera PRIVATE -fsanitize=fuzzer,address)
 target_link_libraries(fuzz_camera PRIVATE vc::io nlohmann_json::nlohmann_json)
+# GLUT events files: the parser alone (events_file.cpp, not the GLUT state).
+add_executable(fuzz_events ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_events.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/events_file.cpp)
+target_compile_options(fuzz_events PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_events PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_events PRIVATE vc::core)
