@@ -217,7 +217,7 @@ void Renderer::bind_texture(const Material& m) {
       m.texture_clamp ? pipeline::Wrap::ClampToEdge : pipeline::Wrap::Repeat;
   sampler.mag_filter = sampler.min_filter = pipeline::Filter::Linear;
   sampler.mipmap = pipeline::MipmapMode::Linear;  // GL_LINEAR_MIPMAP_LINEAR
-  gl_.bind_texture(m.texture, sampler);
+  gl_.bind_texture(*m.texture, sampler);
   gl_.tex_env(gl::TexEnv::Modulate);
   gl_.enable(gl::Cap::Texture2D);
   gl_.matrix_mode(gl::MatrixMode::Texture);
