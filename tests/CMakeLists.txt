@@ -51,9 +51,9 @@ file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${cli_tests})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:viscomp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
-  # Under ASan every viscomp start costs ~0.3 s: bad_files runs it a thousand times.
+  # Under ASan every viscomp start costs ~0.15 s: bad_files runs it hundreds of times.
   if(VC_SANITIZE)
-    set_tests_properties(cli.${n} PROPERTIES TIMEOUT 1500)
+    set_tests_properties(cli.${n} PROPERTIES TIMEOUT 1500 ENVIRONMENT VC_BAD_FILES_EVERY=3)
   else()
     set_tests_properties(cli.${n} PROPERTIES TIMEOUT 300)
   endif()

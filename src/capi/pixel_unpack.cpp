@@ -50,43 +50,6 @@ Packed packed_of(GLenum type) {
   }
 }
 
-// The RGBA channel each of a colour format's components goes to; 0 for a format that is not
-// a colour format. Luminance goes to R (and is copied to G and B afterwards).
-int colour_components(GLenum format, int (&idx)[4]) {
-  switch (format) {
-    case GL_RGBA:
-      idx[0] = 0, idx[1] = 1, idx[2] = 2, idx[3] = 3;
-      return 4;
-    case GL_BGRA:
-      idx[0] = 2, idx[1] = 1, idx[2] = 0, idx[3] = 3;
-      return 4;
-    case GL_RGB:
-      idx[0] = 0, idx[1] = 1, idx[2] = 2;
-      return 3;
-    case GL_BGR:
-      idx[0] = 2, idx[1] = 1, idx[2] = 0;
-      return 3;
-    case GL_RED:
-    case GL_LUMINANCE:
-      idx[0] = 0;
-      return 1;
-    case GL_GREEN:
-      idx[0] = 1;
-      return 1;
-    case GL_BLUE:
-      idx[0] = 2;
-      return 1;
-    case GL_ALPHA:
-      idx[0] = 3;
-      return 1;
-    case GL_LUMINANCE_ALPHA:
-      idx[0] = 0, idx[1] = 3;
-      return 2;
-    default:
-      return 0;
-  }
-}
-
 int plain_type_bytes(GLenum type) {
   switch (type) {
     case GL_UNSIGNED_BYTE:
@@ -150,6 +113,43 @@ std::uint8_t to_unorm8(double v) {
 }
 
 }  // namespace
+
+// The RGBA channel each of a colour format's components goes to; 0 for a format that is not
+// a colour format. Luminance goes to R (and is copied to G and B afterwards).
+int colour_components(GLenum format, int (&idx)[4]) {
+  switch (format) {
+    case GL_RGBA:
+      idx[0] = 0, idx[1] = 1, idx[2] = 2, idx[3] = 3;
+      return 4;
+    case GL_BGRA:
+      idx[0] = 2, idx[1] = 1, idx[2] = 0, idx[3] = 3;
+      return 4;
+    case GL_RGB:
+      idx[0] = 0, idx[1] = 1, idx[2] = 2;
+      return 3;
+    case GL_BGR:
+      idx[0] = 2, idx[1] = 1, idx[2] = 0;
+      return 3;
+    case GL_RED:
+    case GL_LUMINANCE:
+      idx[0] = 0;
+      return 1;
+    case GL_GREEN:
+      idx[0] = 1;
+      return 1;
+    case GL_BLUE:
+      idx[0] = 2;
+      return 1;
+    case GL_ALPHA:
+      idx[0] = 3;
+      return 1;
+    case GL_LUMINANCE_ALPHA:
+      idx[0] = 0, idx[1] = 3;
+      return 2;
+    default:
+      return 0;
+  }
+}
 
 GLenum check_colour_format_type(GLenum format, GLenum type) {
   int idx[4];

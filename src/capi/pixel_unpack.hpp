@@ -21,6 +21,10 @@ namespace vc::capi {
 // fit the format.
 GLenum check_colour_format_type(GLenum format, GLenum type);
 
+// The RGBA channel (0..3) each of a colour format's components goes to, in `idx`; returns the
+// number of components, 0 for a format that is not a colour format. Luminance goes to R.
+int colour_components(GLenum format, int (&idx)[4]);
+
 // The image as RGBA8, row 0 first (format and type checked before).
 std::vector<std::uint8_t> unpack_rgba8(const PixelStore& store, const void* pixels, GLsizei width,
                                        GLsizei height, GLenum format, GLenum type);

@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "context.hpp"
+#include "pixel_unpack.hpp"
 #include "vc/pipeline/framebuffer.hpp"
 
 using vc::capi::Context;
@@ -20,35 +21,8 @@ namespace {
 
 // The components a format holds, as indices into (r, g, b, a) or -1 for depth/stencil/index.
 int format_components(GLenum format, int (&idx)[4]) {
+  if (const int n = vc::capi::colour_components(format, idx)) return n;
   switch (format) {
-    case GL_RGBA:
-      idx[0] = 0, idx[1] = 1, idx[2] = 2, idx[3] = 3;
-      return 4;
-    case GL_BGRA:
-      idx[0] = 2, idx[1] = 1, idx[2] = 0, idx[3] = 3;
-      return 4;
-    case GL_RGB:
-      idx[0] = 0, idx[1] = 1, idx[2] = 2;
-      return 3;
-    case GL_BGR:
-      idx[0] = 2, idx[1] = 1, idx[2] = 0;
-      return 3;
-    case GL_RED:
-    case GL_LUMINANCE:
-      idx[0] = 0;
-      return 1;
-    case GL_GREEN:
-      idx[0] = 1;
-      return 1;
-    case GL_BLUE:
-      idx[0] = 2;
-      return 1;
-    case GL_ALPHA:
-      idx[0] = 3;
-      return 1;
-    case GL_LUMINANCE_ALPHA:
-      idx[0] = 0, idx[1] = 3;
-      return 2;
     case GL_DEPTH_COMPONENT:
     case GL_STENCIL_INDEX:
     case GL_COLOR_INDEX:

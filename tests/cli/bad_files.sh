@@ -26,12 +26,18 @@ for f in "$work"/corpus/valid/*; do
 done
 
 # The bad files are checked in one shard per core (under ASan each start of viscomp costs a
-# few tenths of a second, and there are a thousand files); each shard logs its failures.
+# few tenths of a second, and there are two thousand files); each shard logs its failures.
+# VC_BAD_FILES_EVERY=N checks every Nth file only: the sanitizer build sets it, since the
+# library's BadCorpus test already reads every file there and the release build runs them all
+# through the CLI; what the CLI adds (exit code, one line naming the file) is the same code for
+# every file.
+every="${VC_BAD_FILES_EVERY:-1}"
 check_bad() {  # check_bad SHARD NSHARDS: the files whose position % NSHARDS == SHARD
   local shard="$1" nshards="$2" i=0 f name rc lines err="$work/err.$1"
   for f in "$work"/corpus/bad/*; do
     i=$((i + 1))
     [ $((i % nshards)) -eq "$shard" ] || continue
+    [ $((i / nshards % every)) -eq 0 ] || continue
     name="$(basename "$f")"
     local args=("${probe[@]}" "$f")
     [ "${probe[0]}" = convert ] && args+=("$work/out.$shard.png")
@@ -64,5 +70,5 @@ rc=$?
 leftovers=$(find "$work" -maxdepth 1 -name '.out.png.tmp*' | wc -l)
 [ "$leftovers" -eq 0 ] || fail "temporary files left behind"
 
-echo "bad_files: $count bad files, $failures failures"
+echo "bad_files: $count bad files (1 in ${every} checked), $failures failures"
 [ "$failures" -eq 0 ]
