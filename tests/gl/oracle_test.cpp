@@ -487,7 +487,7 @@ void mipmapped_texture(Context& c, const pipeline::Texture2D& t) {
   pipeline::Sampler s;
   s.mag_filter = s.min_filter = pipeline::Filter::Linear;
   s.mipmap = pipeline::MipmapMode::Linear;
-  c.bind_texture(std::make_shared<pipeline::Texture2D>(t), s);
+  c.bind_texture(t, s);
 }
 
 TEST(GlOracle, MipmappedTextureModulatesALitSphere) {
