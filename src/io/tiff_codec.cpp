@@ -709,9 +709,16 @@ ImageInfo tiff_info(std::span<const std::byte> data, const Source& src) {
   ImageInfo info =
       make_info(ImageFormat::Tiff, Index(p.width), Index(p.height), p.channels, int(p.bps));
   info.orientation = p.orientation;
+  // The chain of directories is walked with the checks decode_tiff makes (each directory whole
+  // in the file, no loop, a corrupt one an error), so that info and reading agree on a file.
   int pages = 1;
-  // TIFFReadDirectory detects loops in the chain of directories.
-  while (pages < 65535 && TIFFReadDirectory(tif.get())) ++pages;
+  std::vector<std::uint64_t> seen;
+  for (std::uint64_t next = check_directory(tif.get(), data, seen, src); next != 0 && pages < 65535;
+       next = check_directory(tif.get(), data, seen, src)) {
+    f.error.clear();
+    if (!TIFFReadDirectory(tif.get())) bad_format(src, libtiff_reason(f, "directory not read"));
+    ++pages;
+  }
   info.images = pages;
   return info;
 }
