@@ -5,5 +5,7 @@ set -euo pipefail
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$1" "$tmp/ours.rec"
-"$2" "$tmp/mesa.rec"
+# Under the sanitizers, leak checks are off for the Mesa build: LeakSanitizer reports libOSMesa's
+# own allocations (texture objects it keeps past OSMesaDestroyContext), which are not ours.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$2" "$tmp/mesa.rec"
 "$3" "$tmp/ours.rec" "$tmp/mesa.rec"

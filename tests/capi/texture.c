@@ -330,7 +330,7 @@ static void generation(GLuint name2d, GLuint name1d) {
 static void queries(void) {
   GLuint names[3], unused = 0;
   GLint v[8], i;
-  GLfloat f[4];
+  GLfloat f[5];
   unsigned char t[4 * 4 * 4];
   memset(t, 0x80, sizeof t);
   glGenTextures(3, names);
@@ -372,7 +372,7 @@ static void queries(void) {
   rec_ints("parameters", 6, v);
   glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, f);
   glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, f + 1);
-  rec_floats("priority_border", 4, f);
+  rec_floats("priority_border", 5, f);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
   glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v[0]);
   glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);

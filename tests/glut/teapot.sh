@@ -11,6 +11,8 @@
 # Parts 2 and 3 need Xvfb and xdotool (deps/debian.txt); without them they are skipped.
 set -euo pipefail
 ours=$1 freeglut=$2 frames=$3 events=$4
+# Under the sanitizers: leaks of the system libraries a window uses are not ours (lsan.supp).
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(cd "$(dirname "$0")" && pwd)/lsan.supp"
 tmp=$(mktemp -d)
 xvfb_pid=
 cleanup() {
@@ -52,7 +54,10 @@ for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
 export DISPLAY=:$(head -1 "$tmp/display")
 
 # 2. freeglut + Mesa on the display, the same events.
-VC_GLUT_EVENTS=$events VC_GLUT_CAPTURE=$tmp/mesa-%d.ppm "$freeglut"
+# Under the sanitizers, LeakSanitizer reports Mesa's own allocations (its DRI driver, unloaded
+# at exit, keeps its frame buffers): not ours to fix, so leak checks are off for this program.
+VC_GLUT_EVENTS=$events VC_GLUT_CAPTURE=$tmp/mesa-%d.ppm \
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$freeglut"
 "$frames" near "$tmp/ours-%d.ppm" "$tmp/mesa-%d.ppm" 14
 
 # 3. viscomp in a window: three frames of the spin, as headless.
