@@ -20,15 +20,22 @@ constexpr vc::io::ImageFormat kFormat = vc::io::ImageFormat::VC_FUZZ_FORMAT;
 
 bool same_pixels(const vc::AnyImage& a, const vc::AnyImage& b) {
   if (a.depth() != b.depth() || a.width() != b.width() || a.height() != b.height()) return false;
-  if (a.channels() == 3 && b.channels() == 1 && a.holds<std::uint8_t>()) {
-    // GIF reads an image whose colour tables are all grey as grey: an RGB image of grey
-    // colours comes back with one channel of the same values.
+  if (a.channels() != b.channels() && a.holds<std::uint8_t>()) {
+    // GIF reads each image with the channels its colour tables need: all-grey tables as grey,
+    // a declared transparent index as RGBA. A re-encoded image whose colours are grey, or
+    // whose pixels are all opaque, comes back with fewer channels of the same colours, so both
+    // are compared as RGBA (grey g as (g, g, g, 255), RGB as (r, g, b, 255)).
     const auto& ia = a.get<std::uint8_t>();
     const auto& ib = b.get<std::uint8_t>();
+    const auto rgba = [](const vc::Image<std::uint8_t>& im, vc::Index x, vc::Index y, int c) {
+      const int n = im.channels();
+      if (c == 3) return n == 4 || n == 2 ? im.at(x, y, n - 1) : std::uint8_t(255);
+      return n >= 3 ? im.at(x, y, c) : im.at(x, y, 0);
+    };
     for (vc::Index y = 0; y < ia.height(); ++y)
       for (vc::Index x = 0; x < ia.width(); ++x)
-        for (int c = 0; c < 3; ++c)
-          if (ia.at(x, y, c) != ib.at(x, y)) return false;
+        for (int c = 0; c < 4; ++c)
+          if (rgba(ia, x, y, c) != rgba(ib, x, y, c)) return false;
     return true;
   }
   if (a.channels() != b.channels()) return false;
