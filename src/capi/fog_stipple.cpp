@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "context.hpp"
+#include "int_colour.hpp"
 
 using vc::capi::Context;
 using vc::capi::gl_call_outside_begin;
@@ -85,7 +86,7 @@ void GLAPIENTRY glFogiv(GLenum pname, const GLint* params) {
   float p[4] = {};
   if (params) {
     if (pname == GL_FOG_COLOR)  // integer colours map [-2^31, 2^31 - 1] onto [-1, 1]
-      for (int k = 0; k < 4; ++k) p[k] = float((2.0 * params[k] + 1.0) / 4294967295.0);
+      for (int k = 0; k < 4; ++k) p[k] = vc::capi::int_colour(params[k]);
     else
       p[0] = float(params[0]);
   }

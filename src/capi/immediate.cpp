@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 
 #include "context.hpp"
+#include "int_colour.hpp"
 
 using vc::capi::Context;
 using vc::capi::gl_call;
@@ -18,7 +19,7 @@ float norm_s(GLshort c) {
   return (2.f * float(c) + 1.f) / 65535.f;
 }
 float norm_i(GLint c) {
-  return float((2.0 * double(c) + 1.0) / 4294967295.0);
+  return vc::capi::int_colour(c);
 }
 float norm_ub(GLubyte c) {
   return float(c) / 255.f;

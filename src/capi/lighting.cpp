@@ -7,10 +7,12 @@
 #include <GL/gl.h>
 
 #include "context.hpp"
+#include "int_colour.hpp"
 
 using vc::capi::Context;
 using vc::capi::gl_call;
 using vc::capi::gl_call_outside_begin;
+using vc::capi::int_colour;
 using vc::math::Vec3;
 using vc::math::Vec4;
 
@@ -40,10 +42,6 @@ int light_values(GLenum pname) {
 bool is_colour(GLenum pname) {
   return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR ||
          pname == GL_EMISSION || pname == GL_AMBIENT_AND_DIFFUSE || pname == GL_LIGHT_MODEL_AMBIENT;
-}
-
-float int_colour(GLint v) {
-  return float((2.0 * double(v) + 1.0) / 4294967295.0);
 }
 
 // p: the values as floats (4 of them; the scalar forms pad with zeros).

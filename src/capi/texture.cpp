@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "context.hpp"
+#include "int_colour.hpp"
 #include "pixel_unpack.hpp"
 
 using vc::capi::Context;
@@ -235,10 +236,6 @@ bool to_min_filter(GLenum e, MinFilter& out) {
 }
 GLenum min_filter_enum(MinFilter f) {
   return int(f) < 2 ? GLenum(GL_NEAREST + int(f)) : GLenum(GL_NEAREST_MIPMAP_NEAREST + int(f) - 2);
-}
-
-float int_to_float_colour(GLint v) {
-  return float((2.0 * double(v) + 1.0) / 4294967295.0);
 }
 
 // p: the parameter's values as doubles (4 for GL_TEXTURE_BORDER_COLOR); vector: the call was
@@ -503,6 +500,15 @@ void fill(double* d, const T* v, int n) {
   for (int k = 0; k < n; ++k) d[k] = double(v[k]);
 }
 
+// An integer parameter vector of glTexParameteriv / glTexEnviv: a colour's four components
+// converted as GL converts integer colours, any other parameter's one value as it is.
+void int_params(double* d, const GLint* v, bool colour) {
+  if (colour)
+    for (int k = 0; k < 4; ++k) d[k] = vc::capi::int_colour(v[k]);
+  else
+    d[0] = double(v[0]);
+}
+
 }  // namespace
 
 extern "C" {
@@ -633,12 +639,7 @@ void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* par
 }
 void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
   double p[4] = {};
-  if (params) {
-    if (pname == GL_TEXTURE_BORDER_COLOR)
-      for (int k = 0; k < 4; ++k) p[k] = int_to_float_colour(params[k]);
-    else
-      p[0] = params[0];
-  }
+  if (params) int_params(p, params, pname == GL_TEXTURE_BORDER_COLOR);
   tex_parameter(target, pname, params ? p : nullptr, true);
 }
 void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
@@ -676,12 +677,7 @@ void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
 }
 void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
   double p[4] = {};
-  if (params) {
-    if (pname == GL_TEXTURE_ENV_COLOR)
-      for (int k = 0; k < 4; ++k) p[k] = int_to_float_colour(params[k]);
-    else
-      p[0] = params[0];
-  }
+  if (params) int_params(p, params, pname == GL_TEXTURE_ENV_COLOR);
   tex_env(target, pname, params ? p : nullptr, true);
 }
 void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
