@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "structured_picture.hpp"
 #include "vc/core/convert.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/canny.hpp"
@@ -40,23 +41,6 @@ double median_ms(const std::function<void()>& fn, int runs) {
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
-}
-
-// A picture with structure (gradients, discs, text-like bars) plus noise, deterministic.
-Image<u8> picture(Index w, Index h) {
-  Image<u8> img(w, h, 1);
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> noise(-12, 12);
-  for (Index y = 0; y < h; ++y)
-    for (Index x = 0; x < w; ++x) {
-      int v = int(60 + 120 * x / w);
-      const Index cx = x % 256 - 128, cy = y % 256 - 128;
-      if (cx * cx + cy * cy < 60 * 60) v = 220;
-      if ((x / 16 + y / 64) % 7 == 0) v = 30;
-      v += noise(rng);
-      img.at(x, y) = u8(std::clamp(v, 0, 255));
-    }
-  return img;
 }
 
 struct Row {
@@ -93,7 +77,7 @@ int main(int argc, char** argv) {
             : std::vector<std::pair<Index, Index>>{{1920, 1080}, {4096, 4096}};
   for (auto [w, h] : sizes) {
     if (only_size != 0 && only_size != int(h)) continue;
-    Image<u8> src = picture(w, h);
+    Image<u8> src = bench::structured_picture(w, h);
     // The colour picture: the grey one in three differently shifted channels.
     Image<u8> rgb(w, h, 3);
     for (Index y = 0; y < h; ++y)

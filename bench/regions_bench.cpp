@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "structured_picture.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/connected_components.hpp"
 #include "vc/imgproc/in_range.hpp"
@@ -37,24 +38,6 @@ double time_ms(const std::function<void()>& fn) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-// A picture with structure (a gradient, discs, bars) plus noise, deterministic; as
-// imgproc2_bench's.
-Image<u8> picture(Index w, Index h) {
-  Image<u8> img(w, h, 1);
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> noise(-12, 12);
-  for (Index y = 0; y < h; ++y)
-    for (Index x = 0; x < w; ++x) {
-      int v = int(60 + 120 * x / w);
-      const Index cx = x % 256 - 128, cy = y % 256 - 128;
-      if (cx * cx + cy * cy < 60 * 60) v = 220;
-      if ((x / 16 + y / 64) % 7 == 0) v = 30;
-      v += noise(rng);
-      img.at(x, y) = u8(std::clamp(v, 0, 255));
-    }
-  return img;
 }
 
 Image<u8> binary_noise(Index w, Index h, double p) {
@@ -98,7 +81,7 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<Index, Index>> sizes = {{1920, 1080}, {4096, 4096}, {999, 777}};
   for (auto [w, h] : sizes) {
     if (only_size != 0 && only_size != int(h) && only_size != int(w)) continue;
-    const Image<u8> grey = picture(w, h);
+    const Image<u8> grey = bench::structured_picture(w, h);
     Image<u8> bin(w, h, 1);
     for (Index y = 0; y < h; ++y)
       for (Index x = 0; x < w; ++x) bin.at(x, y) = grey.at(x, y) > 128 ? 255 : 0;
