@@ -13,6 +13,15 @@ option(VC_BUILD_BENCH "Build the benchmarks" ON)
 option(VC_BUILD_EXAMPLES "Build the examples" ON)
 option(VC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# The Python module is off under the sanitizers: an instrumented extension needs the ASan
+# runtime preloaded into an uninstrumented interpreter, whose own allocations then fill the
+# leak reports; its C++ underneath is the library the sanitizer suite already covers.
+if(VC_SANITIZE OR VC_FUZZ)
+  set(vc_python_default OFF)
+else()
+  set(vc_python_default ON)
+endif()
+option(VC_BUILD_PYTHON "Build the Python module when Python 3, NumPy and pybind11 are found" ${vc_python_default})
 
 # Floating-point results must not depend on whether the compiler fuses a*b+c (SIMD kernels
 # are held to scalar references bit for bit, on every Highway target).
@@ -76,6 +85,9 @@ install(TARGETS vc_vc EXPORT viscompTargets)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 add_subdirectory(tools/viscomp)
+if(VC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VC_BUILD_TESTS)
   enable_testing()
