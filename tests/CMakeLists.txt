@@ -127,3 +127,16 @@ if(TARGET viscomp_gl)
     ${CMAKE_CURRENT_SOURCE_DIR}/glut/teapot.events)
   set_tests_properties(glut.teapot PROPERTIES TIMEOUT 180)
 endif()
+
+# The Python module's tests (pytest), one ctest entry per file so that they run in parallel.
+if(TARGET _viscomp)
+  file(GLOB vc_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${vc_py_tests})
+    get_filename_component(n ${t} NAME_WE)
+    string(REGEX REPLACE "^test_" "" n ${n})
+    add_test(NAME python.${n}
+      COMMAND ${VC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
+    set_tests_properties(python.${n} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${VC_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;VC_THREADS=2")
+  endforeach()
+endif()

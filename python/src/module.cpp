@@ -95,6 +95,11 @@ n = 0 means every hardware thread. Results never depend on the thread count.
   m.def(
       "threads", [] { return vc::threads(); }, "The number of worker threads in use.");
 
+  m.def(
+      "_reads_in_place",
+      [](py::object img) { return InputImage(img, "_reads_in_place").is_view(); }, py::arg("img"),
+      "True when viscomp reads this array's pixels in place (no copy): for tests and the curious.");
+
   auto io =
       m.def_submodule("io", "Image files: read and write every format, from paths and bytes.");
   bind_io(io);
