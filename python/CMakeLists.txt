@@ -61,7 +61,16 @@ foreach(f ${vc_py_files})
   list(APPEND vc_py_copies ${VC_PYTHON_DIR}/viscomp/${n})
 endforeach()
 add_custom_target(python_files ALL DEPENDS ${vc_py_copies})
-add_custom_target(python DEPENDS _viscomp python_files)
+
+# Type stubs of the submodules, from the built extension's signatures (editors complete them).
+set(vc_py_stubs ${VC_PYTHON_DIR}/viscomp/io.pyi ${VC_PYTHON_DIR}/viscomp/imgproc.pyi
+  ${VC_PYTHON_DIR}/viscomp/scene.pyi)
+add_custom_command(OUTPUT ${vc_py_stubs}
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${VC_PYTHON_DIR} PYTHONDONTWRITEBYTECODE=1
+    ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen-python-stubs.py ${VC_PYTHON_DIR}/viscomp
+  DEPENDS _viscomp ${vc_py_copies} ${PROJECT_SOURCE_DIR}/scripts/gen-python-stubs.py VERBATIM)
+add_custom_target(python_stubs ALL DEPENDS ${vc_py_stubs})
+add_custom_target(python DEPENDS _viscomp python_files python_stubs)
 
 # `make install` puts the package into the interpreter's site directory under the install
 # prefix (Debian: lib/python3.N/dist-packages; its sysconfig scheme adds a local/ that the
@@ -73,4 +82,4 @@ if(NOT DEFINED VC_PYTHON_INSTALL_DIR)
   set(VC_PYTHON_INSTALL_DIR ${vc_site} CACHE STRING "Install directory of the Python package, relative to the prefix")
 endif()
 install(TARGETS _viscomp LIBRARY DESTINATION ${VC_PYTHON_INSTALL_DIR}/viscomp COMPONENT python)
-install(FILES ${vc_py_files} DESTINATION ${VC_PYTHON_INSTALL_DIR}/viscomp COMPONENT python)
+install(FILES ${vc_py_files} ${vc_py_stubs} DESTINATION ${VC_PYTHON_INSTALL_DIR}/viscomp COMPONENT python)
