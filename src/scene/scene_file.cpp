@@ -26,6 +26,7 @@ constexpr float kDegToRad = 3.14159265358979f / 180.f;
 class Reader {
  public:
   Reader(const std::string& file) : file_(file) {}
+  const std::string& file() const { return file_; }
 
   [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
     throw Error(ErrorCode::BadFormat, "read_scene", file_,
@@ -214,7 +215,7 @@ math::Mat4 read_transform(const Reader& r, const Json& j, const std::string& p) 
 Object read_object(const Reader& r, const Json& j, const std::string& p,
                    const std::filesystem::path& base_dir, std::vector<std::string>& warnings,
                    TextureCache& textures) {
-  r.expect_object(j, p, {"name", "shape", "mesh", "material", "transform"});
+  r.expect_object(j, p, {"name", "shape", "mesh", "material", "texture", "transform"});
   Object o;
   if (j.contains("name")) o.name = r.string(j["name"], p + ".name");
   if (j.contains("shape") == j.contains("mesh")) r.fail(p, "needs exactly one of shape or mesh");
@@ -244,6 +245,34 @@ Object read_object(const Reader& r, const Json& j, const std::string& p,
     if (o.name.empty()) o.name = rel.stem().string();
   }
   if (j.contains("material")) o.material = read_material(r, j["material"], p + ".material");
+  if (j.contains("texture")) {
+    // One image for the whole object, replacing any MTL texture: a missing or undecodable
+    // file is a warning, as an MTL's map_Kd is.
+    const std::string rel = r.string(j["texture"], p + ".texture");
+    const std::string file = io::find_texture(base_dir.string(), rel);
+    std::shared_ptr<const pipeline::Texture2D> t;
+    if (file.empty()) {
+      warnings.push_back("read_scene: " + r.file() + ": " + p + ".texture: '" + rel +
+                         "' not found: drawn untextured");
+    } else if (auto it = textures.find(file); it != textures.end()) {
+      t = it->second;
+    } else {
+      try {
+        t = load_texture(file);
+      } catch (const Error& e) {
+        warnings.push_back(std::string(e.what()) + ": " + p + ".texture drawn untextured");
+      }
+      textures.emplace(file, t);
+    }
+    o.material.texture = t;
+    for (MaterialRange& range : o.ranges) {
+      const Material plain;  // MTL -s/-o/-clamp belonged to the replaced map
+      range.material.texture = t;
+      range.material.texture_scale = plain.texture_scale;
+      range.material.texture_offset = plain.texture_offset;
+      range.material.texture_clamp = plain.texture_clamp;
+    }
+  }
   if (j.contains("transform")) o.transform = read_transform(r, j["transform"], p + ".transform");
   return o;
 }

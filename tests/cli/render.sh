@@ -51,6 +51,15 @@ mv "$work/tex/maps/RG.ppm" "$work/tex/maps/gone.ppm"
   || fail "missing texture warning: $(cat "$work/err")"
 cmp -s "$work/tex1.png" "$work/tex2.png" && fail "the texture changed nothing"
 
+# A scene file's object texture on a built-in shape (its own texture coordinates).
+mv "$work/tex/maps/gone.ppm" "$work/tex/maps/RG.ppm"
+printf '{"objects": [{"shape": "cube", "texture": "maps/RG.ppm"}]}' > "$work/tex/cube_t.json"
+printf '{"objects": [{"shape": "cube"}]}' > "$work/tex/cube.json"
+"$viscomp" render "$work/tex/cube_t.json" -o "$work/cube_t.png" --size 24x24 2> "$work/err" || fail "textured shape: $(cat "$work/err")"
+[ -s "$work/err" ] && fail "textured shape: unexpected stderr: $(cat "$work/err")"
+"$viscomp" render "$work/tex/cube.json" -o "$work/cube.png" --size 24x24 2> /dev/null || fail "untextured shape"
+cmp -s "$work/cube_t.png" "$work/cube.png" && fail "the shape's texture changed nothing"
+
 # A scene file: its size and objects; a mesh path relative to the file's folder; --size wins.
 mkdir -p "$work/scenes/models"
 cp "$work/tet.obj" "$work/scenes/models/tet.obj"

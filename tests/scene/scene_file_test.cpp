@@ -3,6 +3,7 @@
 // JSON path.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -197,6 +198,31 @@ TEST(SceneFile, ErrorsNameTheFileAndThePath) {
     EXPECT_NE(what.find("test.json"), std::string::npos) << what;
     EXPECT_NE(what.find(c.says), std::string::npos) << c.json << " -> " << what;
   }
+}
+
+TEST(SceneFile, AnObjectsTextureIsFoundBesideTheFileOrWarned) {
+  const auto dir = std::filesystem::temp_directory_path() / "vc_scene_texture_test";
+  std::filesystem::create_directories(dir / "img");
+  // A 1×2 PGM: the top row 10, the bottom row 200 (loaded bottom row first, at t = 0).
+  std::ofstream(dir / "img" / "Wood.pgm", std::ios::binary) << "P5\n1 2\n255\n\x0a\xc8";
+  std::ofstream(dir / "s.json") << R"({"objects": [{"shape": "teapot", "texture": "img/wood.PGM"},
+                                     {"shape": "cube", "texture": "img/none.png"}]})";
+  const SceneFile f = read_scene((dir / "s.json").string());
+  ASSERT_EQ(f.scene.objects.size(), 2u);
+  const auto& t = f.scene.objects[0].material.texture;
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->width(), 1);
+  // Texels are stored as u8 · (1 / 255): compare the byte they came from.
+  EXPECT_EQ(std::lround(t->fetch(0, 0, 0).x * 255.f), 200);
+  EXPECT_EQ(std::lround(t->fetch(0, 0, 1).x * 255.f), 10);
+  EXPECT_FALSE(f.scene.objects[1].material.texture);
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("objects[1].texture: 'img/none.png' not found"), std::string::npos)
+      << f.warnings[0];
+  EXPECT_NE(
+      error_of(R"({"objects": [{"shape": "cube", "texture": 3}]})").find("objects[0].texture"),
+      std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SceneFile, MissingFilesAreIoErrorsNamingThem) {
