@@ -50,17 +50,12 @@ void view_residuals(std::span<const double> q, std::span<const math::Vec3d> obj,
   if (fix_aspect) k.fx = k.fy * aspect;
   Distortion d(std::span<const double>(q.data() + kDist, 12));
   const double* pv = q.data() + pose_col;
-  DenseMatrix drdr;
-  const math::Mat3d rm = rodrigues(math::Vec3d(pv[0], pv[1], pv[2]), jac ? &drdr : nullptr);
-  double rot[9];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) rot[a * 3 + b] = rm(a, b);
-  const double t[3] = {pv[3], pv[4], pv[5]};
+  const detail::PoseRotation pr = detail::pose_rotation(pv, pv + 3, jac);
   for (std::size_t i = 0; i < obj.size(); ++i) {
     const double X[3] = {obj[i].x, obj[i].y, obj[i].z};
     double uv[2];
     detail::PointDerivatives der;
-    detail::project_one(rot, t, X, k, d, uv, jac ? &der : nullptr);
+    detail::project_one(pr.rot, pr.t, X, k, d, uv, jac ? &der : nullptr);
     const Index row = row0 + 2 * Index(i);
     r[std::size_t(row)] = uv[0] - img[i].x;
     r[std::size_t(row + 1)] = uv[1] - img[i].y;
@@ -73,15 +68,11 @@ void view_residuals(std::span<const double> q, std::span<const math::Vec3d> obj,
       jr[2] = a == 0 ? 1 : 0;
       jr[3] = a == 1 ? 1 : 0;
       for (int c = 0; c < 12; ++c) jr[kDist + c] = der.dk[a][c];
-      for (int c = 0; c < 3; ++c) {
-        double dr = 0;
-        for (int m = 0; m < 3; ++m)
-          dr += der.dp[a][m] *
-                (drdr(c, m * 3) * X[0] + drdr(c, m * 3 + 1) * X[1] + drdr(c, m * 3 + 2) * X[2]);
-        jr[pose_col + c] = dr;
-        jr[pose_col + 3 + c] = der.dp[a][c];
-      }
     }
+    double dpose[2][6];
+    detail::pose_derivatives(der, pr, X, dpose);
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 6; ++c) jac->row(row + a)[pose_col + c] = dpose[a][c];
   }
 }
 

@@ -5,8 +5,10 @@
 
 #include <cmath>
 
+#include "vc/calib/dense_matrix.hpp"
 #include "vc/calib/distortion.hpp"
 #include "vc/calib/intrinsics.hpp"
+#include "vc/calib/rodrigues.hpp"
 
 namespace vc::calib::detail {
 
@@ -98,6 +100,38 @@ inline void project_one(const double rot[9], const double t[3], const double X[3
   der->df[1][1] = yd;
   der->dskew[0] = yd;
   der->dskew[1] = 0;
+}
+
+// A pose as project_one takes it: R row-major, t, and dR/dr (3 × 9) when derivatives are
+// wanted.
+struct PoseRotation {
+  double rot[9];
+  double t[3];
+  DenseMatrix drdr;
+};
+inline PoseRotation pose_rotation(const double rvec[3], const double tvec[3], bool derivatives) {
+  PoseRotation p;
+  const math::Mat3d rm =
+      rodrigues(math::Vec3d(rvec[0], rvec[1], rvec[2]), derivatives ? &p.drdr : nullptr);
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) p.rot[a * 3 + b] = rm(a, b);
+    p.t[a] = tvec[a];
+  }
+  return p;
+}
+
+// d(u, v)/d(rvec, tvec) of object point X: d/dt = d/dX_c, d/dr_c = d/dX_c · (dR/dr_c) X.
+inline void pose_derivatives(const PointDerivatives& der, const PoseRotation& p, const double X[3],
+                             double out[2][6]) {
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 3; ++c) {
+      double dr = 0;
+      for (int m = 0; m < 3; ++m)
+        dr += der.dp[a][m] *
+              (p.drdr(c, m * 3) * X[0] + p.drdr(c, m * 3 + 1) * X[1] + p.drdr(c, m * 3 + 2) * X[2]);
+      out[a][c] = dr;
+      out[a][3 + c] = der.dp[a][c];
+    }
 }
 
 }  // namespace vc::calib::detail

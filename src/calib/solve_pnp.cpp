@@ -147,12 +147,7 @@ Pose solve_pnp(std::span<const math::Vec3d> object, std::span<const math::Vec2d>
                                 pose.tvec.x, pose.tvec.y, pose.tvec.z};
   detail::DenseLmProblem problem(
       [&](std::span<const double> q, std::vector<double>& r, DenseMatrix* jac) {
-        DenseMatrix drdr;
-        const math::Mat3d rm = rodrigues(math::Vec3d(q[0], q[1], q[2]), jac ? &drdr : nullptr);
-        double rot[9];
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) rot[a * 3 + b] = rm(a, b);
-        const double t[3] = {q[3], q[4], q[5]};
+        const detail::PoseRotation pr = detail::pose_rotation(q.data(), q.data() + 3, jac);
         r.assign(std::size_t(2 * n), 0.0);
         if (jac) *jac = DenseMatrix(2 * n, 6);
         for (Index i = 0; i < n; ++i) {
@@ -160,19 +155,14 @@ Pose solve_pnp(std::span<const math::Vec3d> object, std::span<const math::Vec2d>
           const double X[3] = {p.x, p.y, p.z};
           double uv[2];
           detail::PointDerivatives der;
-          detail::project_one(rot, t, X, k, d, uv, jac ? &der : nullptr);
+          detail::project_one(pr.rot, pr.t, X, k, d, uv, jac ? &der : nullptr);
           r[std::size_t(2 * i)] = uv[0] - pixels[std::size_t(i)].x;
           r[std::size_t(2 * i + 1)] = uv[1] - pixels[std::size_t(i)].y;
           if (!jac) continue;
+          double dpose[2][6];
+          detail::pose_derivatives(der, pr, X, dpose);
           for (int a = 0; a < 2; ++a)
-            for (int c = 0; c < 3; ++c) {
-              double dr = 0;
-              for (int qq = 0; qq < 3; ++qq)
-                dr += der.dp[a][qq] * (drdr(c, qq * 3) * X[0] + drdr(c, qq * 3 + 1) * X[1] +
-                                       drdr(c, qq * 3 + 2) * X[2]);
-              (*jac)(2 * i + a, c) = dr;
-              (*jac)(2 * i + a, 3 + c) = der.dp[a][c];
-            }
+            for (int c = 0; c < 6; ++c) (*jac)(2 * i + a, c) = dpose[a][c];
         }
       });
   detail::levenberg_marquardt(problem, params, {}, o.criteria);

@@ -28,6 +28,35 @@ math::Mat3d inverse3(const math::Mat3d& m, const char* op) {
   return math::inverse(m);
 }
 
+UndistortMap allocate_map(Size2 size, MapType type) {
+  UndistortMap m;
+  m.type = type;
+  if (type == MapType::Float) {
+    m.map_x = Image<f32>(size.width, size.height, 1);
+    m.map_y = Image<f32>(size.width, size.height, 1);
+  } else {
+    m.map_xy = Image<s16>(size.width, size.height, 2);
+    m.map_frac = Image<u16>(size.width, size.height, 1);
+  }
+  return m;
+}
+
+// Position (u, v) into pixel j of row i of the map, in its type (OpenCV's rounding and
+// saturation for the fixed-point one).
+void store(UndistortMap& m, Index i, Index j, double u, double v) {
+  if (m.type == MapType::Float) {
+    m.map_x.row(i)[j] = f32(u);
+    m.map_y.row(i)[j] = f32(v);
+    return;
+  }
+  const int iu = round_sat(u * imgproc::kInterTabSize);
+  const int iv = round_sat(v * imgproc::kInterTabSize);
+  m.map_xy.row(i)[2 * j] = s16(std::clamp(iu >> imgproc::kInterBits, -32768, 32767));
+  m.map_xy.row(i)[2 * j + 1] = s16(std::clamp(iv >> imgproc::kInterBits, -32768, 32767));
+  m.map_frac.row(i)[j] = u16((iv & (imgproc::kInterTabSize - 1)) * imgproc::kInterTabSize +
+                             (iu & (imgproc::kInterTabSize - 1)));
+}
+
 void check_size(Size2 s, const char* op, const char* arg) {
   check_arg(s.width >= 1 && s.height >= 1 && s.width <= 32767 && s.height <= 32767, op, arg,
             "width and height must be in 1..32767");
@@ -57,15 +86,7 @@ UndistortMap init_undistort_rectify_map(const Intrinsics& k, const Distortion& d
       check_arg(std::isfinite(rot.data()[i]), op, "r", "has a non-finite entry");
   }
   const math::Mat3d ir = inverse3(kn.matrix() * rot, op);
-  UndistortMap m;
-  m.type = type;
-  if (type == MapType::Float) {
-    m.map_x = Image<f32>(size.width, size.height, 1);
-    m.map_y = Image<f32>(size.width, size.height, 1);
-  } else {
-    m.map_xy = Image<s16>(size.width, size.height, 2);
-    m.map_frac = Image<u16>(size.width, size.height, 1);
-  }
+  UndistortMap m = allocate_map(size, type);
   const double u0 = k.cx, v0 = k.cy, fx = k.fx, fy = k.fy;
   const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4], k4 = d[5], k5 = d[6],
                k6 = d[7], s1 = d[8], s2 = d[9], s3 = d[10], s4 = d[11];
@@ -74,10 +95,6 @@ UndistortMap init_undistort_rectify_map(const Intrinsics& k, const Distortion& d
   parallel_rows(size.height, size.width, [&](Index y0, Index y1) {
     for (Index i = y0; i < y1; ++i) {
       double X = double(i) * i01 + i02, Y = double(i) * i11 + i12, W = double(i) * i21 + i22;
-      f32* mx = type == MapType::Float ? m.map_x.row(i) : nullptr;
-      f32* my = type == MapType::Float ? m.map_y.row(i) : nullptr;
-      s16* mxy = type == MapType::Fixed ? m.map_xy.row(i) : nullptr;
-      u16* mf = type == MapType::Fixed ? m.map_frac.row(i) : nullptr;
       for (Index j = 0; j < size.width; ++j, X += i00, Y += i10, W += i20) {
         const double w = 1. / W, x = X * w, y = Y * w;
         const double x2 = x * x, y2 = y * y, r2 = x2 + y2, xy2 = 2 * x * y;
@@ -86,17 +103,7 @@ UndistortMap init_undistort_rectify_map(const Intrinsics& k, const Distortion& d
         const double xd = x * kr + p1 * xy2 + p2 * (r2 + 2 * x2) + s1 * r2 + s2 * r2 * r2;
         const double yd = y * kr + p1 * (r2 + 2 * y2) + p2 * xy2 + s3 * r2 + s4 * r2 * r2;
         const double u = fx * xd + u0, v = fy * yd + v0;
-        if (mx) {
-          mx[j] = f32(u);
-          my[j] = f32(v);
-        } else {
-          const int iu = round_sat(u * imgproc::kInterTabSize);
-          const int iv = round_sat(v * imgproc::kInterTabSize);
-          mxy[2 * j] = s16(std::clamp(iu >> imgproc::kInterBits, -32768, 32767));  // saturate
-          mxy[2 * j + 1] = s16(std::clamp(iv >> imgproc::kInterBits, -32768, 32767));
-          mf[j] = u16((iv & (imgproc::kInterTabSize - 1)) * imgproc::kInterTabSize +
-                      (iu & (imgproc::kInterTabSize - 1)));
-        }
+        store(m, i, j, u, v);
       }
     }
   });
@@ -110,15 +117,7 @@ UndistortMap init_distort_map(const Intrinsics& k, const Distortion& d,
   check_size(size, op, "size");
   const Intrinsics p = ideal ? *ideal : k;
   check_intrinsics(p, op);
-  UndistortMap m;
-  m.type = type;
-  if (type == MapType::Float) {
-    m.map_x = Image<f32>(size.width, size.height, 1);
-    m.map_y = Image<f32>(size.width, size.height, 1);
-  } else {
-    m.map_xy = Image<s16>(size.width, size.height, 2);
-    m.map_frac = Image<u16>(size.width, size.height, 1);
-  }
+  UndistortMap m = allocate_map(size, type);
   constexpr double kTolerance = 1e-4;
   UndistortPointsOptions uo;
   uo.criteria = {50, kTolerance};
@@ -137,17 +136,7 @@ UndistortMap init_distort_map(const Intrinsics& k, const Distortion& d,
         // Unconverged: far outside any source (the border value is drawn).
         const double u = ok ? ideal_px[std::size_t(j)].x : -1e6;
         const double v = ok ? ideal_px[std::size_t(j)].y : -1e6;
-        if (type == MapType::Float) {
-          m.map_x.row(i)[j] = f32(u);
-          m.map_y.row(i)[j] = f32(v);
-        } else {
-          const int iu = round_sat(u * imgproc::kInterTabSize);
-          const int iv = round_sat(v * imgproc::kInterTabSize);
-          m.map_xy.row(i)[2 * j] = s16(std::clamp(iu >> imgproc::kInterBits, -32768, 32767));
-          m.map_xy.row(i)[2 * j + 1] = s16(std::clamp(iv >> imgproc::kInterBits, -32768, 32767));
-          m.map_frac.row(i)[j] = u16((iv & (imgproc::kInterTabSize - 1)) * imgproc::kInterTabSize +
-                                     (iu & (imgproc::kInterTabSize - 1)));
-        }
+        store(m, i, j, u, v);
       }
     }
   });

@@ -177,20 +177,27 @@ std::optional<MorphOp> parse_morph_op(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+template <PixelType T>
+void checked_erode_dilate(const char* op, ImageView<const T> src, ImageView<T> dst,
+                          const StructuringElement& se, int iterations, const MorphBorder& border,
+                          bool dilate) {
+  check_args(op, src, dst, se, iterations, border);
+  erode_dilate<T>(op, src, dst, se, iterations, border, dilate);
+  detail::trim_thread_scratch();
+}
+}  // namespace
+
 template <PixelType T>
 void erode(ImageView<const T> src, ImageView<T> dst, const StructuringElement& se, int iterations,
            MorphBorder border) {
-  check_args("erode", src, dst, se, iterations, border);
-  erode_dilate<T>("erode", src, dst, se, iterations, border, false);
-  detail::trim_thread_scratch();
+  checked_erode_dilate<T>("erode", src, dst, se, iterations, border, false);
 }
 
 template <PixelType T>
 void dilate(ImageView<const T> src, ImageView<T> dst, const StructuringElement& se, int iterations,
             MorphBorder border) {
-  check_args("dilate", src, dst, se, iterations, border);
-  erode_dilate<T>("dilate", src, dst, se, iterations, border, true);
-  detail::trim_thread_scratch();
+  checked_erode_dilate<T>("dilate", src, dst, se, iterations, border, true);
 }
 
 template <PixelType T>

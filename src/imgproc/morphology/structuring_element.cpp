@@ -78,27 +78,29 @@ StructuringElement structuring_element(MorphShape shape, Index width, Index heig
   return se;
 }
 
-StructuringElement disk(Index radius) {
-  check_arg(radius >= 0 && 2 * radius + 1 <= kMaxElementSize, "disk", "radius",
+namespace {
+// A (2r + 1)² element centred on its middle cell, holding the offsets (dx, dy) where inside.
+template <class Inside>
+StructuringElement centred(const char* op, Index radius, Inside inside) {
+  check_arg(radius >= 0 && 2 * radius + 1 <= kMaxElementSize, op, "radius",
             "must be in 0.." + std::to_string((kMaxElementSize - 1) / 2));
   const Index n = 2 * radius + 1;
   StructuringElement se = blank(n, n, {radius, radius});
   for (Index y = 0; y < n; ++y)
     for (Index x = 0; x < n; ++x)
-      se.values[std::size_t(y * n + x)] =
-          (x - radius) * (x - radius) + (y - radius) * (y - radius) <= radius * radius;
+      se.values[std::size_t(y * n + x)] = inside(x - radius, y - radius);
   return se;
+}
+}  // namespace
+
+StructuringElement disk(Index radius) {
+  return centred("disk", radius,
+                 [radius](Index dx, Index dy) { return dx * dx + dy * dy <= radius * radius; });
 }
 
 StructuringElement diamond(Index radius) {
-  check_arg(radius >= 0 && 2 * radius + 1 <= kMaxElementSize, "diamond", "radius",
-            "must be in 0.." + std::to_string((kMaxElementSize - 1) / 2));
-  const Index n = 2 * radius + 1;
-  StructuringElement se = blank(n, n, {radius, radius});
-  for (Index y = 0; y < n; ++y)
-    for (Index x = 0; x < n; ++x)
-      se.values[std::size_t(y * n + x)] = std::abs(x - radius) + std::abs(y - radius) <= radius;
-  return se;
+  return centred("diamond", radius,
+                 [radius](Index dx, Index dy) { return std::abs(dx) + std::abs(dy) <= radius; });
 }
 
 StructuringElement structuring_element_from_mask(ImageView<const u8> mask, raster::Point anchor) {
