@@ -140,6 +140,11 @@ void throw_dtype(const InputImage& in, std::initializer_list<Depth> accepted) {
                      " is not supported (takes " + list + ")");
 }
 
+Border border_named(const std::string& name, std::string_view op) {
+  return parse_name<Border>(parse_border, name, op, "border",
+                            "constant, replicate, reflect, reflect101, wrap");
+}
+
 void check_channels(const InputImage& in, int lo, int hi) {
   if (in.channels() < lo || in.channels() > hi) {
     std::string want =

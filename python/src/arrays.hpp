@@ -19,11 +19,20 @@
 #include <utility>
 
 #include "pch.hpp"
+#include "vc/core/border.hpp"
 #include "vc/core/image.hpp"
+
+namespace vc::imgproc {}
 
 namespace vc::python {
 
 namespace py = pybind11;
+namespace ip = vc::imgproc;
+using namespace pybind11::literals;
+
+// The element type of an ImageView, in the generic lambdas of dispatch().
+template <class V>
+using elem_t = typename V::element_type;
 
 // A dtype or array kind the operation does not take; Python sees viscomp.DTypeError (a
 // TypeError).
@@ -135,6 +144,21 @@ E parse_name(Parse parse, std::string_view name, std::string_view op, std::strin
   throw_invalid(op, arg,
                 "unknown name '" + std::string(name) + "' (one of " + std::string(choices) + ")");
 }
+
+// An enum from a fixed list of Python-side names, with the list in the error.
+template <class E>
+E choose(std::string_view name, std::string_view op, std::string_view arg,
+         std::initializer_list<std::pair<std::string_view, E>> names) {
+  std::string list;
+  for (const auto& [n, v] : names) {
+    if (n == name) return v;
+    list += (list.empty() ? "" : ", ") + std::string(n);
+  }
+  throw_invalid(op, arg, "unknown name '" + std::string(name) + "' (one of " + list + ")");
+}
+
+// A border mode by its C++ name (vc::parse_border).
+Border border_named(const std::string& name, std::string_view op);
 
 // Binders, one per file.
 void bind_io(py::module_& m);

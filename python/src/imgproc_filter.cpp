@@ -20,16 +20,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
-namespace ip = vc::imgproc;
-template <class V>
-using elem_t = typename V::element_type;
-
-Border border_named(const std::string& name, std::string_view op) {
-  return parse_name<Border>(parse_border, name, op, "border",
-                            "constant, replicate, reflect, reflect101, wrap");
-}
-
 // A 2-D array of weights as an ip::Kernel (any numeric dtype, converted to float32).
 ip::Kernel kernel_of(py::handle k, std::string_view op) {
   auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(k);
@@ -193,16 +183,11 @@ void bind_imgproc_filter(py::module_& m) {
       "edge_map",
       [](py::object img, const std::string& op, double threshold, int ksize) {
         InputImage in(img, "edge_map");
-        ip::EdgeOperator e = ip::EdgeOperator::Sobel;
-        if (op == "roberts")
-          e = ip::EdgeOperator::Roberts;
-        else if (op == "prewitt")
-          e = ip::EdgeOperator::Prewitt;
-        else if (op == "scharr")
-          e = ip::EdgeOperator::Scharr;
-        else if (op != "sobel")
-          throw_invalid("edge_map", "op",
-                        "unknown name '" + op + "' (one of roberts, prewitt, sobel, scharr)");
+        const auto e = choose<ip::EdgeOperator>(op, "edge_map", "op",
+                                                {{"roberts", ip::EdgeOperator::Roberts},
+                                                 {"prewitt", ip::EdgeOperator::Prewitt},
+                                                 {"sobel", ip::EdgeOperator::Sobel},
+                                                 {"scharr", ip::EdgeOperator::Scharr}});
         return dispatch<u8, u16, s16, f32>(in, [&](auto v) -> py::object {
           return to_numpy(nogil([&] { return ip::edge_map(v, e, threshold, ksize); }));
         });

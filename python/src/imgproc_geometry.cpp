@@ -15,11 +15,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
-namespace ip = vc::imgproc;
-template <class V>
-using elem_t = typename V::element_type;
-
 ip::Interpolation interp_named(const std::string& name, std::string_view op) {
   return parse_name<ip::Interpolation>(ip::parse_interpolation, name, op, "interp",
                                        "nearest, linear, cubic, lanczos4, area");
@@ -52,8 +47,7 @@ ip::WarpOptions warp_options(std::string_view op, const std::string& interp,
                              bool inverse_map) {
   ip::WarpOptions o;
   o.interp = interp_named(interp, op);
-  o.border = parse_name<Border>(parse_border, border, op, "border",
-                                "constant, replicate, reflect, reflect101, wrap");
+  o.border = border_named(border, op);
   o.border_value = border_value_of(border_value);
   if (!size.is_none()) {
     auto s = size.cast<std::pair<Index, Index>>();
@@ -104,14 +98,10 @@ void bind_imgproc_geometry(py::module_& m) {
       "flip",
       [](py::object img, const std::string& mode) {
         InputImage in(img, "flip");
-        ip::FlipMode f = ip::FlipMode::Horizontal;
-        if (mode == "vertical")
-          f = ip::FlipMode::Vertical;
-        else if (mode == "both")
-          f = ip::FlipMode::Both;
-        else if (mode != "horizontal")
-          throw_invalid("flip", "mode",
-                        "unknown name '" + mode + "' (one of horizontal, vertical, both)");
+        const auto f = choose<ip::FlipMode>(mode, "flip", "mode",
+                                            {{"horizontal", ip::FlipMode::Horizontal},
+                                             {"vertical", ip::FlipMode::Vertical},
+                                             {"both", ip::FlipMode::Both}});
         return dispatch<u8, u16, f32>(in, [&](auto v) -> py::object {
           return like_input(nogil([&] { return ip::flip(v, f); }), in);
         });
@@ -166,8 +156,7 @@ void bind_imgproc_geometry(py::module_& m) {
         if (my.depth() != Depth::F32) throw_dtype(my, {Depth::F32});
         ip::RemapOptions o;
         o.interp = interp_named(interp, "remap");
-        o.border = parse_name<Border>(parse_border, border, "remap", "border",
-                                      "constant, replicate, reflect, reflect101, wrap");
+        o.border = border_named(border, "remap");
         o.border_value = border_value_of(border_value);
         return dispatch<u8, u16, f32>(in, [&](auto v) -> py::object {
           return like_input(nogil([&] { return ip::remap(v, mx.view<f32>(), my.view<f32>(), o); }),

@@ -20,11 +20,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
-namespace ip = vc::imgproc;
-template <class V>
-using elem_t = typename V::element_type;
-
 // The C++ names ("inverse", "truncate", "tozero-inverse", with _ for -) and cv2's
 // (THRESH_BINARY_INV: "binary_inv", "trunc", "tozero_inv").
 std::optional<ip::ThresholdMode> threshold_mode_named(std::string_view name) {
@@ -163,10 +158,9 @@ void bind_imgproc_point(py::module_& m) {
          int block, double c) {
         InputImage in(img, "adaptive_threshold");
         check_channels(in, 1, 1);
-        if (method != "mean" && method != "gaussian")
-          throw_invalid("adaptive_threshold", "method",
-                        "unknown name '" + method + "' (one of mean, gaussian)");
-        auto am = method == "mean" ? ip::AdaptiveMethod::Mean : ip::AdaptiveMethod::Gaussian;
+        const auto am = choose<ip::AdaptiveMethod>(
+            method, "adaptive_threshold", "method",
+            {{"mean", ip::AdaptiveMethod::Mean}, {"gaussian", ip::AdaptiveMethod::Gaussian}});
         auto md = threshold_mode(mode, "adaptive_threshold");
         return dispatch<u8>(in, [&](auto v) -> py::object {
           return like_input(

@@ -17,11 +17,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
-namespace ip = vc::imgproc;
-template <class V>
-using elem_t = typename V::element_type;
-
 // A structuring element: a 2-D array (non-zero = in the element; -1 = "must be background"
 // for hitmiss) with its centre as the anchor, or an int k for a k × k rectangle.
 ip::StructuringElement element_of(py::handle se, std::string_view op) {
@@ -59,14 +54,10 @@ void bind_imgproc_regions(py::module_& m) {
   m.def(
       "structuring_element",
       [](const std::string& shape, Index width, Index height) {
-        ip::MorphShape s = ip::MorphShape::Rect;
-        if (shape == "cross")
-          s = ip::MorphShape::Cross;
-        else if (shape == "ellipse")
-          s = ip::MorphShape::Ellipse;
-        else if (shape != "rect")
-          throw_invalid("structuring_element", "shape",
-                        "unknown name '" + shape + "' (one of rect, cross, ellipse)");
+        const auto s = choose<ip::MorphShape>(shape, "structuring_element", "shape",
+                                              {{"rect", ip::MorphShape::Rect},
+                                               {"cross", ip::MorphShape::Cross},
+                                               {"ellipse", ip::MorphShape::Ellipse}});
         return element_array(ip::structuring_element(s, width, height));
       },
       "shape"_a, "width"_a, "height"_a,
@@ -90,8 +81,7 @@ void bind_imgproc_regions(py::module_& m) {
             "erode, dilate, open, close, gradient, tophat, blackhat, hitmiss, boundary");
         ip::StructuringElement e = element_of(se, "morphology");
         ip::MorphBorder b;
-        b.mode = parse_name<Border>(parse_border, border, "morphology", "border",
-                                    "constant, replicate, reflect, reflect101, wrap");
+        b.mode = border_named(border, "morphology");
         if (!border_value.is_none()) b.value = border_value.cast<double>();
         return dispatch<u8, u16, s16, f32>(in, [&](auto v) -> py::object {
           return like_input(nogil([&] { return ip::morphology(v, mop, e, iterations, b); }), in);

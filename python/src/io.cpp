@@ -13,8 +13,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
-
 py::array from_any(AnyImage&& img) {
   return img.visit([](auto& i) -> py::array { return to_numpy(std::move(i)); });
 }

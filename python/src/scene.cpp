@@ -13,7 +13,6 @@ namespace vc::python {
 
 namespace {
 
-using namespace pybind11::literals;
 namespace fs = std::filesystem;
 
 // A scene from a dict (the JSON object), JSON text, or the path of a .json file.
