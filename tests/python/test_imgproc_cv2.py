@@ -166,3 +166,44 @@ def test_match_template_equals_opencv(grey):
     # tests/imgproc/template_match_test.cpp: normed scores agree to 1e-4 (float sums).
     np.testing.assert_allclose(ours, theirs, atol=1e-4)
     assert np.unravel_index(np.argmax(ours), ours.shape) == (20, 30)
+
+
+def test_more_thresholds_equal_opencv(grey):
+    assert ip.triangle_threshold(grey) == cv2.threshold(grey, 0, 255, cv2.THRESH_TRIANGLE)[0]
+    for method, code in [("mean", cv2.ADAPTIVE_THRESH_MEAN_C), ("gaussian", cv2.ADAPTIVE_THRESH_GAUSSIAN_C)]:
+        np.testing.assert_array_equal(ip.adaptive_threshold(grey, 255, method, "binary", 11, 3),
+                                      cv2.adaptiveThreshold(grey, 255, code, cv2.THRESH_BINARY, 11, 3))
+
+
+def test_contrast_is_its_formula(rgb):
+    # tests/imgproc/point_ops_test.cpp holds contrast to its formula (cv2.convertScaleAbs
+    # computes in float32 and rounds some values the other way): clip(round(gain · I + bias)).
+    expected = np.clip(np.rint(1.3 * rgb.astype(np.float64) + 7), 0, 255)
+    np.testing.assert_array_equal(ip.contrast(rgb, 1.3, 7), expected)
+
+
+def test_convolve_flips_the_kernel_and_rotate_is_opencvs_rotation(rgb):
+    # Weights with no exact halves in the sums: both libraries sum in float32 in another
+    # order, so a value within float rounding of .5 could round either way (convolve_test.cpp).
+    k = np.array([[1, 2, 0], [0, 1, 1], [0, 0, 3]], np.float32) / 8.3
+    np.testing.assert_array_equal(ip.convolve(rgb, k), cv2.filter2D(rgb, -1, k[::-1, ::-1].copy(), anchor=(1, 1)))
+    m = cv2.getRotationMatrix2D(((80 - 1) / 2, (60 - 1) / 2), 25, 1.0)
+    np.testing.assert_array_equal(ip.rotate(rgb, 25), cv2.warpAffine(rgb, m, (80, 60)))
+
+
+def test_elements_equal_skimage():
+    from skimage.morphology import diamond, disk
+
+    np.testing.assert_array_equal(ip.disk(3), disk(3))
+    np.testing.assert_array_equal(ip.diamond(2), diamond(2))
+
+
+def test_channel_helpers(rgb):
+    g = ip.rgb_to_grey(rgb)
+    np.testing.assert_array_equal(ip.grey_to_rgb(g), cv2.cvtColor(g, cv2.COLOR_GRAY2RGB))
+    np.testing.assert_array_equal(ip.extract_channel(rgb, 1), rgb[..., 1])
+    fg = np.dstack([rgb, np.full(rgb.shape[:2], 255, np.uint8)])
+    np.testing.assert_array_equal(ip.alpha_compose(fg, np.zeros_like(fg))[..., :3], rgb)  # opaque fg wins
+    a = ip.add_gaussian_noise(rgb, 5, seed=3)
+    np.testing.assert_array_equal(a, ip.add_gaussian_noise(rgb, 5, seed=3))
+    assert 2 < np.abs(a.astype(int) - rgb).mean() < 6
