@@ -139,4 +139,8 @@ if(TARGET _viscomp)
     set_tests_properties(python.${n} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${VC_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;VC_THREADS=2")
   endforeach()
+  # The notebook-style tour of docs/python.md runs to the end.
+  add_test(NAME python.tour COMMAND ${VC_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python_tour.py
+    ${CMAKE_CURRENT_BINARY_DIR}/python_tour)
+  set_tests_properties(python.tour PROPERTIES ENVIRONMENT "PYTHONPATH=${VC_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -55,18 +55,20 @@ py::array histogram_array(const ip::Histogram& h) {
   return out;
 }
 
-// The point operations share one shape: img plus one number.
+// The point operations share one shape: img plus one number (with a default where C++ has
+// one: stretch's percentile).
 template <class Op>
-void def_point(py::module_& m, const char* name, const char* param, Op op, const char* doc) {
-  m.def(
-      name,
-      [name, op](py::object img, double p) {
-        InputImage in(img, name);
-        return dispatch<u8, u16, f32>(in, [&](auto v) -> py::object {
-          return like_input(nogil([&] { return op(v, p); }), in);
-        });
-      },
-      "img"_a, py::arg(param), doc);
+void def_point(py::module_& m, const char* name, const char* param, Op op, const char* doc,
+               std::optional<double> default_value = std::nullopt) {
+  auto f = [name, op](py::object img, double p) {
+    InputImage in(img, name);
+    return dispatch<u8, u16, f32>(
+        in, [&](auto v) -> py::object { return like_input(nogil([&] { return op(v, p); }), in); });
+  };
+  if (default_value)
+    m.def(name, f, "img"_a, py::arg(param) = *default_value, doc);
+  else
+    m.def(name, f, "img"_a, py::arg(param), doc);
 }
 
 }  // namespace
@@ -98,7 +100,8 @@ void bind_imgproc_point(py::module_& m) {
   def_point(
       m, "stretch", "percentile", [](auto v, double p) { return ip::stretch(v, p); },
       "Linear stretch of each channel between its percentile-th and (100 - percentile)-th "
-      "percentiles (0: min–max).\n\n>>> out = viscomp.imgproc.stretch(img, 1.0)");
+      "percentiles (0: min–max).\n\n>>> out = viscomp.imgproc.stretch(img, 1.0)",
+      0.0);
   def_point(
       m, "quantise", "levels", [](auto v, double l) { return ip::quantise(v, int(l)); },
       "Quantisation to `levels` evenly spaced grey levels.\n\n>>> out = "
