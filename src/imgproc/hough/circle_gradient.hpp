@@ -80,4 +80,9 @@ void order_and_suppress(std::vector<HoughCircle>& circles, float min_dist);
 std::vector<HoughCircle> centres_only(const std::vector<int>& cells, const std::int32_t* acc,
                                       const CircleGradientPlan& p);
 
+// The alternative method (HOUGH_GRADIENT_ALT, circle_alt.cpp); `threaded` splits its
+// per-centre work over threads (the same circles either way).
+std::vector<HoughCircle> hough_circles_alt(ImageView<const u8> grey, const HoughCirclesOptions& o,
+                                           bool threaded);
+
 }  // namespace vc::imgproc::hough

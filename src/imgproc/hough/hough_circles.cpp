@@ -1,5 +1,6 @@
 // cv::HoughCircles (OpenCV 4.6): the gradient method's fast path (votes by row bands and radii by
-// centres over threads) and the reference (OpenCV's loops, one thread).
+// centres over threads) and the reference (OpenCV's loops, one thread); the alternative method
+// is in circle_alt.cpp.
 #include "vc/imgproc/hough_circles.hpp"
 
 #include <algorithm>
@@ -189,12 +190,14 @@ std::vector<HoughCircle> gradient_reference(ImageView<const u8> grey,
 
 std::vector<HoughCircle> hough_circles(ImageView<const u8> grey, const HoughCirclesOptions& o) {
   check_grey(grey);
+  if (o.method == HoughCirclesMethod::GradientAlt) return hough::hough_circles_alt(grey, o, true);
   return gradient_fast(grey, o);
 }
 
 std::vector<HoughCircle> hough_circles_reference(ImageView<const u8> grey,
                                                  const HoughCirclesOptions& o) {
   check_grey(grey);
+  if (o.method == HoughCirclesMethod::GradientAlt) return hough::hough_circles_alt(grey, o, false);
   return gradient_reference(grey, o);
 }
 

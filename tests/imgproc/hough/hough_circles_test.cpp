@@ -20,8 +20,10 @@ using vc::test::as_mat;
 
 std::vector<HoughCircle> opencv_circles(const Image<u8>& grey, const HoughCirclesOptions& o) {
   std::vector<cv::Vec4f> c;
-  cv::HoughCircles(as_mat(grey), c, cv::HOUGH_GRADIENT, o.dp, o.min_dist, o.param1, o.param2,
-                   o.min_radius, o.max_radius);
+  cv::HoughCircles(
+      as_mat(grey), c,
+      o.method == HoughCirclesMethod::Gradient ? cv::HOUGH_GRADIENT : cv::HOUGH_GRADIENT_ALT, o.dp,
+      o.min_dist, o.param1, o.param2, o.min_radius, o.max_radius);
   std::vector<HoughCircle> out;
   for (const auto& v : c) out.push_back({v[0], v[1], v[2], int(v[3])});
   return out;
@@ -111,6 +113,39 @@ INSTANTIATE_TEST_SUITE_P(Params, HoughCirclesOracle,
                                            CirclesCase{1.3, 10, 100, 10, 20, 10},  // max <= min
                                            CirclesCase{1, 20, 100, 30, 0, -1}));   // centres only
 
+// HOUGH_GRADIENT_ALT. OpenCV appends each thread's circles as the thread finishes, and its final
+// merge of near-duplicates depends on that order, so OpenCV runs on one thread here (centre
+// order, the order ours keeps at any thread count).
+class HoughCirclesAltOracle : public ::testing::TestWithParam<CirclesCase> {};
+
+TEST_P(HoughCirclesAltOracle, RenderedCircles) {
+  const CirclesCase c = GetParam();
+  const HoughCirclesOptions o{.method = HoughCirclesMethod::GradientAlt,
+                              .dp = c.dp,
+                              .min_dist = c.min_dist,
+                              .param1 = c.param1,
+                              .param2 = c.param2,
+                              .min_radius = c.min_radius,
+                              .max_radius = c.max_radius};
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const auto theirs = opencv_circles(picture(), o);
+  cv::setNumThreads(cv_threads);
+  EXPECT_GE(theirs.size(), 3u);
+  expect_same_circles(hough_circles_reference(picture(), o), theirs);
+  for (int t : {1, 2}) {
+    set_threads(t);
+    expect_same_circles(hough_circles(picture(), o), theirs);
+  }
+  set_threads(0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Params, HoughCirclesAltOracle,
+                         ::testing::Values(CirclesCase{1.5, 10, 150, 0.8, 0, 0},
+                                           CirclesCase{1, 20, 100, 0.9, 10, 50},
+                                           CirclesCase{2, 8, 80, 0.6, 5, 60},
+                                           CirclesCase{1.3, 15, 120, 0.7, 45, 8}));  // reversed
+
 // The circles found are the drawn ones: centres within 1 pixel, radii within 1.5.
 TEST(HoughCircles, FindsTheDrawnDiscs) {
   const auto found = hough_circles(
@@ -136,6 +171,14 @@ TEST(HoughCircles, Photograph) {
     EXPECT_GE(theirs.size(), 15u);
     expect_same_circles(hough_circles(grey, o), theirs);
   }
+  const HoughCirclesOptions alt{.method = HoughCirclesMethod::GradientAlt, .dp = 1.5,
+                                .min_dist = 10, .param1 = 150, .param2 = 0.8};
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);  // OpenCV's order, as in HoughCirclesAltOracle
+  const auto theirs = opencv_circles(grey, alt);
+  cv::setNumThreads(cv_threads);
+  EXPECT_GE(theirs.size(), 10u);
+  expect_same_circles(hough_circles(grey, alt), theirs);
 }
 
 // An odd-sized picture, small, with a circle touching the border, at every thread count.
@@ -173,6 +216,8 @@ TEST(HoughCircles, BadArguments) {
   bad({.param2 = 0}, "param2");
   bad({.param2 = 1e300}, "param2");
   bad({.min_radius = 2000000000}, "min_radius");
+  bad({.method = HoughCirclesMethod::GradientAlt, .param2 = 1}, "param2");
+  bad({.method = HoughCirclesMethod::GradientAlt, .dp = -1}, "dp");
   EXPECT_THROW(hough_circles(Image<u8>(), {}), Error);
   EXPECT_THROW(hough_circles(Image<u8>::zeros(4, 4, 3), {}), Error);
 }
