@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # viscomp hough: lines and segments of a small edge map (one vertical, one horizontal line),
-# printed as CSV in OpenCV's order and drawn over the input; the accumulator picture; bad usage
-# exits 2 and bad input 1, with one line on stderr and no output written.
+# printed as CSV in OpenCV's order and drawn over the input; the accumulator picture; circles of
+# two discs (both methods) as CSV and JSON; bad usage exits 2 and bad input 1, with one line on
+# stderr and no output written.
 #   bash hough.sh /path/to/viscomp /path/to/tests/data
 source "$(dirname "$0")/testlib.bash"
 
@@ -42,25 +43,49 @@ expect_exit 0 hough "$T/square.pgm" "$T/sq.png" --lines --canny 50,150 --thresho
 [ "$(grep -c . "$T/out")" -ge 5 ] || fail "square: $(cat "$T/out")"
 expect_exit 0 hough --help
 expect_grep 'viscomp hough photo.jpg' "$T/out"
+expect_grep 'viscomp hough coins.png found.png --circles' "$T/out"
+
+# Circles: two discs (centres (30, 35) and (75, 30), radii 20 and 14) on a 97 x 71 picture.
+{ printf 'P5\n97 71\n255\n'; head -c $((97 * 71)) /dev/zero; } > "$T/black97.pgm"
+expect_exit 0 draw "$T/black97.pgm" "$T/discs.pgm" --colour 200 --fill --circle 30,35,20 \
+  --circle 75,30,14
+expect_exit 0 hough "$T/discs.pgm" "$T/circles.png" --circles --min-dist 10 --param1 100 \
+  --param2 10 --min-radius 8 --max-radius 30 --csv --json "$T/circles.json"
+# OpenCV's answer: centres at accumulator cell centres, the larger disc first.
+[ "$(cat "$T/out")" = "$(printf 'x,y,r,votes\n30.5,35.5,20.8,57\n75.5,30.5,14.7,39')" ] ||
+  fail "circles: $(cat "$T/out")"
+expect_grep '"x": 30.5,' "$T/circles.json"
+expect_grep '"r": 14.7,' "$T/circles.json"
+[ "$(grep -c '"votes"' "$T/circles.json")" = 2 ] || fail "circles.json: $(cat "$T/circles.json")"
+expect_exit 0 hough "$T/discs.pgm" "$T/circles.png" --circles --alt --min-dist 10 --param1 100 \
+  --param2 0.8 --csv
+expect_grep '^30,35,20\.[0-9]+,[0-9]+$' "$T/out"
+expect_grep '^75,30,14\.[0-9]+,[0-9]+$' "$T/out"
+expect_exit 0 hough "$T/discs.pgm" "$T/circles.png" --circles --param2 10
+expect_grep '^circles: [0-9]+$' "$T/out"
 
 # Bad usage (exit 2) and bad input (exit 1) write nothing.
 for args in "" "--lines --segments" "--segments --accumulator $T/bad_acc.png" "--lines --canny 5" \
-  "--lines --colour 1,2" "--segments --srn 2 --stn 2" "--lines --threshold -3"; do
-  rm -f "$T/bad.png" "$T/bad_acc.png"
+  "--lines --colour 1,2" "--segments --srn 2 --stn 2" "--lines --threshold -3" \
+  "--circles --lines" "--circles --canny 5,10" "--lines --alt" "--segments --json $T/bad.json"; do
+  rm -f "$T/bad.png" "$T/bad_acc.png" "$T/bad.json"
   # shellcheck disable=SC2086
   expect_exit 2 hough "$T/edges.pgm" "$T/bad.png" $args
   expect_one_error_line
-  [ -e "$T/bad.png" ] || [ -e "$T/bad_acc.png" ] && fail "hough $args wrote an output"
+  [ -e "$T/bad.png" ] || [ -e "$T/bad_acc.png" ] || [ -e "$T/bad.json" ] &&
+    fail "hough $args wrote an output"
 done
 acc="--accumulator $T/bad_acc.png"
 for args in "--lines --rho 0 $acc" "--lines --theta -1 $acc" "--lines --threshold 3072 $acc" \
   "--segments --max-gap -1" "--segments --threshold 3073" "--lines --srn 2 $acc" \
-  "--lines --min-theta 90 --max-theta 10 $acc"; do
-  rm -f "$T/bad.png" "$T/bad_acc.png"
+  "--lines --min-theta 90 --max-theta 10 $acc" "--circles --dp 0 --json $T/bad.json" \
+  "--circles --param2 0" "--circles --alt --param2 1.5 --json $T/bad.json"; do
+  rm -f "$T/bad.png" "$T/bad_acc.png" "$T/bad.json"
   # shellcheck disable=SC2086
   expect_exit 1 hough "$T/edges.pgm" "$T/bad.png" $args
   expect_one_error_line
-  [ -e "$T/bad.png" ] || [ -e "$T/bad_acc.png" ] && fail "hough $args wrote an output"
+  [ -e "$T/bad.png" ] || [ -e "$T/bad_acc.png" ] || [ -e "$T/bad.json" ] &&
+    fail "hough $args wrote an output"
 done
 expect_exit 1 hough "$T/missing.png" "$T/bad.png" --lines
 expect_one_error_line
