@@ -1,10 +1,10 @@
-// viscomp vs OpenCV 4.6, the Hough transforms for lines: cv::HoughLines and cv::HoughLinesP on
-// 1920x1080 edge maps (Canny of a photograph scaled up, and a synthetic scene of lines) and on an
-// odd-sized one with non-integer steps, at 1 and 2 threads (vc::set_threads / cv::setNumThreads),
-// ours and OpenCV's alternating, median of several runs, the first call apart, and the ratio
-// ours / OpenCV's. Both compute the same results (the tests hold them to each other); the bench
-// checks the counts agree.
-// A program, not a test. Run alone on a quiet machine:
+// viscomp vs OpenCV 4.6, the Hough transforms: cv::HoughLines and cv::HoughLinesP on 1920x1080
+// edge maps (Canny of a photograph scaled up, and a synthetic scene of lines) and on an odd-sized
+// one with non-integer steps; cv::HoughCircles (both methods) on a picture of discs and on a
+// photograph of coins at odd sizes and dp, at 1 and 2 threads (vc::set_threads /
+// cv::setNumThreads), ours and OpenCV's alternating, median of several runs, the first call apart,
+// and the ratio ours / OpenCV's. Both compute the same results (the tests hold them to each other);
+// the bench checks the counts agree. A program, not a test. Run alone on a quiet machine:
 //   hough_bench [--quick] [--runs N] [--only SUBSTRING] [--threads 1|2]
 #include <algorithm>
 #include <chrono>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "vc/core/parallel.hpp"
+#include "vc/imgproc/hough_circles.hpp"
 #include "vc/imgproc/hough_lines.hpp"
 #include "vc/imgproc/hough_lines_p.hpp"
 
@@ -77,6 +78,32 @@ cv::Mat synthetic_lines(int w, int h) {
   }
   for (int i = 0; i < w * h / 200; ++i) m.at<u8>(int(rng() % h), int(rng() % w)) = 255;
   return m;
+}
+
+// Discs and rings of random greys, centres and radii (8..70) on a grey gradient, noise, blurred.
+cv::Mat discs_picture(int w, int h) {
+  cv::Mat m(h, w, CV_8U);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) m.at<u8>(y, x) = u8(60 + 40 * x / w);
+  std::mt19937 rng(11);
+  for (int k = 0; k < 60; ++k)
+    cv::circle(m, {int(rng() % w), int(rng() % h)}, 8 + int(rng() % 63),
+               cv::Scalar(double(120 + rng() % 136)), k % 4 == 0 ? 3 : cv::FILLED);
+  cv::Mat noise(h, w, CV_8S);
+  cv::randn(noise, 0, 10);
+  cv::Mat out;
+  cv::add(m, noise, out, cv::noArray(), CV_8U);
+  cv::GaussianBlur(out, out, cv::Size(5, 5), 1.5);
+  return out;
+}
+
+std::vector<HoughCircle> opencv_circles(const cv::Mat& grey, const HoughCirclesOptions& o) {
+  std::vector<cv::Vec4f> c;
+  cv::HoughCircles(
+      grey, c,
+      o.method == HoughCirclesMethod::Gradient ? cv::HOUGH_GRADIENT : cv::HOUGH_GRADIENT_ALT, o.dp,
+      o.min_dist, o.param1, o.param2, o.min_radius, o.max_radius);
+  return std::vector<HoughCircle>(c.size());
 }
 
 struct Row {
@@ -165,6 +192,58 @@ int main(int argc, char** argv) {
                     cv::HoughLinesP(odd_edges, l, 1.5, 0.7 * CV_PI / 180, 40, 30, 5);
                     return l.size();
                   }});
+
+  // Circles: the grey pictures themselves (HoughCircles runs its own Sobel and Canny).
+  const cv::Mat discs = discs_picture(1280, 720);
+  cv::Mat coins;
+  cv::medianBlur(picture("coins.png", 1013, 757), coins, 5);
+  cv::Mat coins_small;
+  cv::medianBlur(picture("coins.png", 641, 479), coins_small, 5);
+  const Image<u8> discs_v = from_mat(discs), coins_v = from_mat(coins),
+                  coins_small_v = from_mat(coins_small);
+  struct CircleRow {
+    const char* name;
+    const cv::Mat* mat;
+    const Image<u8>* img;
+    HoughCirclesOptions o;
+  };
+  constexpr auto kAlt = HoughCirclesMethod::GradientAlt;
+  for (const CircleRow& c : {
+           CircleRow{"HoughCircles 1280x720 discs dp 1 r 8..80 p2 30",
+                     &discs,
+                     &discs_v,
+                     {.dp = 1,
+                     .min_dist = 10,
+                     .param1 = 100,
+                     .param2 = 30,
+                     .min_radius = 8,
+                     .max_radius = 80}},
+           CircleRow{"HoughCircles 1013x757 coins dp 1.5 r 20..100 p2 40",
+                     &coins,
+                     &coins_v,
+                     {.dp = 1.5,
+                     .min_dist = 30,
+                     .param1 = 120,
+                     .param2 = 40,
+                     .min_radius = 20,
+                     .max_radius = 100}},
+           CircleRow{"HoughCircles 641x479 coins dp 2 default radii p2 30",
+                     &coins_small,
+                     &coins_small_v,
+                     {.dp = 2, .min_dist = 20, .param1 = 120, .param2 = 30}},
+           CircleRow{"HoughCircles ALT 1280x720 discs dp 1.5 p2 0.8",
+                     &discs,
+                     &discs_v,
+                     {.method = kAlt,
+                     .dp = 1.5,
+                     .min_dist = 10,
+                     .param1 = 150,
+                     .param2 = 0.8,
+                     .max_radius = 80}},
+       }) {
+    rows.push_back({c.name, [c] { return hough_circles(c.img->view(), c.o).size(); },
+                    [c] { return opencv_circles(*c.mat, c.o).size(); }});
+  }
 
   std::printf("%-58s %3s %9s %9s %9s %9s %7s %6s\n", "operation", "thr", "ours_ms", "opencv_ms",
               "first_ms", "cv_first", "ratio", "found");

@@ -55,6 +55,9 @@ CircleGradientPlan circle_gradient_plan(Index width, Index height, const HoughCi
   const double reach = std::hypot(double(width), double(height)) + 4 * double(p.dp) + 2;
   const double reachable = std::max(0.0, (reach - p.min_radius) / p.dp * 10) + 2;
   p.bins = std::max(1, std::min(bins, int(std::min(reachable, double(1 << 30)))));
+  if (p.bins >= (1 << 22))
+    throw Error(ErrorCode::LimitExceeded, kCirclesOp, "dp",
+                "the radius histogram would have more than 2^22 bins (a larger dp needs fewer)");
   return p;
 }
 
@@ -124,6 +127,13 @@ int estimate_radius(std::span<const float> r2, const CircleGradientPlan& p, std:
     const int bin = cv_round((dist[k] - min_r) / p.dp * float(kBinsPerDp));
     ++bins[std::size_t(std::max(0, std::min(nbins - 1, bin)))];
   }
+  return radius_from_histogram(bins, p, r);
+}
+
+int radius_from_histogram(std::span<const int> bins, const CircleGradientPlan& p, float& r) {
+  constexpr int kBinsPerDp = 10;
+  const int nbins = p.bins;
+  const float min_r = float(p.min_radius);
   // From the largest distance down, each run of kBinsPerDp bins starting at an occupied bin is
   // a radius; the best has the most pixels per unit radius. As OpenCV, the bin below a run is
   // skipped, and bin 0 never starts one.

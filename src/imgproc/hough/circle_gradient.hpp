@@ -71,6 +71,9 @@ inline float squared_distance(float cx, float cy, int x, int y) {
   return dx * dx + dy * dy;
 }
 
+// The radius scan alone, over a filled histogram of plan.bins bins (the result as above).
+int radius_from_histogram(std::span<const int> bins, const CircleGradientPlan& p, float& r);
+
 // OpenCV's final order (support, larger r, smaller x, smaller y) and its min_dist suppression:
 // a circle closer than min_dist to one kept before it is dropped.
 void order_and_suppress(std::vector<HoughCircle>& circles, float min_dist);

@@ -1,12 +1,13 @@
 // cv::HoughCircles (OpenCV 4.6): the gradient method's fast path (votes by row bands and radii by
-// centres over threads) and the reference (OpenCV's loops, one thread); the alternative method
-// is in circle_alt.cpp.
+// centres over threads, the radius histograms in SIMD) and the reference (OpenCV's loops, one
+// thread); the alternative method is in circle_alt.cpp.
 #include "vc/imgproc/hough_circles.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "hough/circle_gradient.hpp"
+#include "hough/circle_radius_kernels.hpp"
 #include "vc/core/parallel.hpp"
 
 namespace vc::imgproc {
@@ -48,9 +49,9 @@ Index vote_rows(const hough::GradientEdges& g, const CircleGradientPlan& p, Inde
   return n;
 }
 
-// The voting pixels by rows: xs of row y are xs[start[y] .. start[y + 1]).
+// The voting pixels in raster order as floats; those of row y are [start[y], start[y + 1]).
 struct PointRows {
-  std::vector<std::int32_t> xs;
+  std::vector<float> xs, ys;
   std::vector<std::size_t> start;
 };
 
@@ -61,33 +62,43 @@ PointRows point_rows(ImageView<const u8> voted) {
     pr.start.push_back(pr.xs.size());
     const u8* v = voted.row(y);
     for (Index x = 0; x < voted.width(); ++x)
-      if (v[x]) pr.xs.push_back(std::int32_t(x));
+      if (v[x]) {
+        pr.xs.push_back(float(x));
+        pr.ys.push_back(float(y));
+      }
   }
   pr.start.push_back(pr.xs.size());
   return pr;
 }
 
-// The squared distances in [min_radius², max_radius²] of the voting pixels in the rows and
-// columns within max_radius + 1 of (cx, cy) (OpenCV's window, truncated to int as OpenCV's).
-std::size_t window_distances(const PointRows& pr, Index w, Index h, float cx, float cy,
-                             const CircleGradientPlan& p, float* out) {
+// The radius histogram of the centre (cx, cy) (hist: plan.bins + 1 ints). When there are more
+// voting pixels than max_radius², only the rows and columns within max_radius + 1 of the
+// centre are looked at (OpenCV's window, truncated to int as OpenCV's); else all of them.
+void centre_histogram(const PointRows& pr, Index w, Index h, float cx, float cy,
+                      const CircleGradientPlan& p, std::int32_t* hist) {
   const float lo = float(p.min_radius) * float(p.min_radius);
   const float hi = float(p.max_radius) * float(p.max_radius);
+  const float min_r = float(p.min_radius);
+  std::fill_n(hist, p.bins + 1, 0);
+  const auto n = Index(pr.xs.size());
+  if (double(n) < double(p.max_radius) * double(p.max_radius)) {
+    hough::radius_histogram(pr.xs.data(), pr.ys.data(), n, cx, cy, lo, hi, min_r, p.dp, p.bins,
+                            hist);
+    return;
+  }
   const float outer = float(p.max_radius + 1);
-  const Index x0 = std::max<Index>(Index(cx - outer), 0),
-              x1 = std::min<Index>(Index(cx + outer), w);
+  const auto x0 = float(std::max<Index>(Index(cx - outer), 0));
+  const auto x1 = float(std::min<Index>(Index(cx + outer), w));
   const Index y0 = std::max<Index>(Index(cy - outer), 0),
               y1 = std::min<Index>(Index(cy + outer), h);
-  std::size_t n = 0;
   for (Index y = y0; y < y1; ++y) {
-    const auto b = pr.xs.begin() + std::ptrdiff_t(pr.start[std::size_t(y)]);
-    const auto e = pr.xs.begin() + std::ptrdiff_t(pr.start[std::size_t(y) + 1]);
-    for (auto it = std::lower_bound(b, e, std::int32_t(x0)); it != e && *it < x1; ++it) {
-      const float r2 = hough::squared_distance(cx, cy, *it, int(y));
-      if (lo <= r2 && r2 <= hi) out[n++] = r2;
-    }
+    const float* b = pr.xs.data() + pr.start[std::size_t(y)];
+    const float* e = pr.xs.data() + pr.start[std::size_t(y) + 1];
+    const float* first = std::lower_bound(b, e, x0);
+    const float* last = std::lower_bound(first, e, x1);
+    hough::radius_histogram(first, pr.ys.data() + (first - pr.xs.data()), last - first, cx, cy, lo,
+                            hi, min_r, p.dp, p.bins, hist);
   }
-  return n;
 }
 
 std::vector<HoughCircle> gradient_fast(ImageView<const u8> grey, const HoughCirclesOptions& o) {
@@ -128,16 +139,15 @@ std::vector<HoughCircle> gradient_fast(ImageView<const u8> grey, const HoughCirc
   const int astep = int(p.astep());
   std::vector<HoughCircle> est(cells.size());
   parallel_for(0, Index(cells.size()), 4, [&](Index c0, Index c1) {
-    const auto n_pts = static_cast<std::size_t>(voters);
-    std::vector<float> r2(n_pts), dist(n_pts);
-    std::vector<int> bins(std::size_t(p.bins));
+    std::vector<std::int32_t> hist(std::size_t(p.bins) + 1);
     for (Index c = c0; c < c1; ++c) {
       const int cell = cells[std::size_t(c)];
       const float cx = hough::cell_centre(cell % astep, p.dp);
       const float cy = hough::cell_centre(cell / astep, p.dp);
-      const std::size_t n = window_distances(pr, w, h, cx, cy, p, r2.data());
+      centre_histogram(pr, w, h, cx, cy, p, hist.data());
       float r = 0;
-      const int support = hough::estimate_radius(std::span(r2.data(), n), p, bins, dist, r);
+      const int support =
+          hough::radius_from_histogram(std::span(hist.data(), std::size_t(p.bins)), p, r);
       est[std::size_t(c)] = {cx, cy, r, support};
     }
   });

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "../../support/hwy_targets.hpp"
 #include "hough_test_util.hpp"
 #include "vc/core/error.hpp"
 #include "vc/core/parallel.hpp"
@@ -171,8 +172,11 @@ TEST(HoughCircles, Photograph) {
     EXPECT_GE(theirs.size(), 15u);
     expect_same_circles(hough_circles(grey, o), theirs);
   }
-  const HoughCirclesOptions alt{.method = HoughCirclesMethod::GradientAlt, .dp = 1.5,
-                                .min_dist = 10, .param1 = 150, .param2 = 0.8};
+  const HoughCirclesOptions alt{.method = HoughCirclesMethod::GradientAlt,
+                                .dp = 1.5,
+                                .min_dist = 10,
+                                .param1 = 150,
+                                .param2 = 0.8};
   const int cv_threads = cv::getNumThreads();
   cv::setNumThreads(1);  // OpenCV's order, as in HoughCirclesAltOracle
   const auto theirs = opencv_circles(grey, alt);
@@ -190,6 +194,28 @@ TEST(HoughCircles, OddSizes) {
     EXPECT_GE(theirs.size(), 1u) << dp;
     expect_same_circles(hough_circles(img, o), theirs);
     expect_same_circles(hough_circles_reference(img, o), theirs);
+  }
+}
+
+// The SIMD radius histograms on every Highway target, both of their point selections (all
+// voting pixels, and the window around the centre when there are more pixels than max_radius²),
+// against the reference.
+TEST(HoughCircles, EveryTargetAgreesWithTheReference) {
+  for (const HoughCirclesOptions& o : {HoughCirclesOptions{.dp = 1.5,
+                                      .min_dist = 8,
+                                      .param1 = 80,
+                                      .param2 = 15,
+                                      .min_radius = 5,
+                                      .max_radius = 200},  // all pixels
+                                       HoughCirclesOptions{.dp = 1,
+                                       .min_dist = 8,
+                                       .param1 = 80,
+                                       .param2 = 15,
+                                       .min_radius = 5,
+                                       .max_radius = 25}}) {  // windows
+    const auto ref = hough_circles_reference(picture(), o);
+    EXPECT_GE(ref.size(), 5u);
+    vc::test::for_each_target([&] { expect_same_circles(hough_circles(picture(), o), ref); });
   }
 }
 
