@@ -197,8 +197,18 @@ void block_circles(const std::vector<ArcPoint>& nz, const Centre* cc, int nc, co
   const float min_r2 = float(p.min_radius * p.min_radius);
   const float max_r2 = float(p.max_radius * p.max_radius);
   const int nnz = int(nz.size());
+  // A pixel farther than max_radius + 1 in x or y from every centre of the block is out of
+  // range for all of them (OpenCV tests each and skips it alike): one test for the block.
+  float bx0 = cc[0].x, bx1 = cc[0].x, by0 = cc[0].y, by1 = cc[0].y;
+  for (int j = 1; j < nc; ++j) {
+    bx0 = std::min(bx0, cc[j].x), bx1 = std::max(bx1, cc[j].x);
+    by0 = std::min(by0, cc[j].y), by1 = std::max(by1, cc[j].y);
+  }
+  const float reach = float(p.max_radius + 1);
+  bx0 -= reach, bx1 += reach, by0 -= reach, by1 += reach;
   for (int i = 0; i < nnz; ++i) {
     const ArcPoint v = nz[std::size_t(i)];
+    if ((v.x < bx0 || v.x > bx1 || v.y < by0 || v.y > by1) && i < nnz - 1) continue;
     const float mag2 = v.vx * v.vx + v.vy * v.vy;
     const bool stop = v.stop();
     const bool last = i == nnz - 1;  // flushes every arc
