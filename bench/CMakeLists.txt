@@ -13,6 +13,9 @@ foreach(b ${benches})
   target_link_libraries(${n} PRIVATE vc::vc ${OpenCV_LIBS} benchmark::benchmark PkgConfig::OSMESA)
   if(n STREQUAL "codec_bench")
     target_link_libraries(${n} PRIVATE PkgConfig::GIF)  # giflib called directly, the GIF peer
+  elseif(n STREQUAL "composite_bench")
+    pkg_check_modules(PIXMAN REQUIRED IMPORTED_TARGET pixman-1)
+    target_link_libraries(${n} PRIVATE PkgConfig::PIXMAN)  # the compositing peer
   endif()
 endforeach()
 

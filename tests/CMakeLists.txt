@@ -5,6 +5,8 @@ find_package(glm REQUIRED)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa glu)
 # freeglut: its bitmap and stroke font tables are exported data symbols the font tests read.
 pkg_check_modules(FREEGLUT REQUIRED IMPORTED_TARGET glut)
+# pixman: the compositing tests' oracle (Cairo's and X's Porter–Duff operators).
+pkg_check_modules(PIXMAN REQUIRED IMPORTED_TARGET pixman-1)
 
 # One test executable per module: tests/<module>/*.cpp. Oracle tests link the peer they
 # compare against (OpenCV, GLM, OSMesa).
@@ -27,7 +29,7 @@ vc_test(raster vc::raster ${OpenCV_LIBS} PkgConfig::FREEGLUT)
 vc_test(mesh vc::mesh)
 vc_test(io vc::io ${OpenCV_LIBS} PkgConfig::TIFF PkgConfig::GIF PkgConfig::WEBP PkgConfig::OPENEXR
   PkgConfig::SPNG ZLIB::ZLIB nlohmann_json::nlohmann_json hwy::hwy)
-vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+vc_test(imgproc vc::imgproc vc::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json PkgConfig::PIXMAN)
 vc_test(pipeline vc::pipeline vc::io PkgConfig::OSMESA)
 vc_test(gl vc::gl vc::io PkgConfig::OSMESA)
 vc_test(glu vc::glu vc::io PkgConfig::OSMESA)

@@ -1,4 +1,4 @@
-// Channel split/merge/extract and alpha compositing.
+// Channel split, merge and extract.
 #include "vc/imgproc/channels.hpp"
 
 #include "checks.hpp"
@@ -60,48 +60,11 @@ Image<T> merge_channels(std::span<const ImageView<const T>> planes) {
   return out;
 }
 
-template <class T>
-void alpha_compose(ImageView<const T> fg, ImageView<const T> bg, ImageView<T> dst) {
-  detail::check_not_empty("alpha_compose", fg, "fg");
-  detail::check_channels("alpha_compose", fg, 4, 4, "fg");
-  detail::check_not_empty("alpha_compose", bg, "bg");
-  detail::check_channels("alpha_compose", bg, 3, 4, "bg");
-  check_arg(fg.size() == bg.size(), "alpha_compose", "bg", "must have the size of fg");
-  detail::check_dst("alpha_compose", bg, dst, bg.channels());
-  const int bc = bg.channels();
-  const float inv = float(1.0 / full_scale<T>());
-  const float full = float(full_scale<T>());
-  parallel_rows(fg.height(), fg.width(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const T* f = fg.row(y);
-      const T* b = bg.row(y);
-      T* d = dst.row(y);
-      for (Index x = 0; x < fg.width(); ++x) {
-        const float a = float(f[4 * x + 3]) * inv;
-        for (int c = 0; c < 3; ++c)
-          d[bc * x + c] = saturate<T>(float(f[4 * x + c]) * a + float(b[bc * x + c]) * (1 - a));
-        if (bc == 4) {
-          const float ba = float(b[4 * x + 3]) * inv;
-          d[4 * x + 3] = saturate<T>((a + ba * (1 - a)) * full);
-        }
-      }
-    }
-  });
-}
-template <class T>
-Image<T> alpha_compose(ImageView<const T> fg, ImageView<const T> bg) {
-  Image<T> out(bg.width(), bg.height(), bg.channels());
-  alpha_compose<T>(fg, bg, out.view());
-  return out;
-}
-
 #define VC_INSTANTIATE_CHANNELS(T)                                                      \
   template void extract_channel<T>(ImageView<const T>, ImageView<T>, int);              \
   template Image<T> extract_channel<T>(ImageView<const T>, int);                        \
   template std::vector<Image<T>> split_channels<T>(ImageView<const T>);                 \
-  template Image<T> merge_channels<T>(std::span<const ImageView<const T>>);             \
-  template void alpha_compose<T>(ImageView<const T>, ImageView<const T>, ImageView<T>); \
-  template Image<T> alpha_compose<T>(ImageView<const T>, ImageView<const T>);
+  template Image<T> merge_channels<T>(std::span<const ImageView<const T>>);
 VC_INSTANTIATE_CHANNELS(u8)
 VC_INSTANTIATE_CHANNELS(u16)
 VC_INSTANTIATE_CHANNELS(f32)

@@ -7,6 +7,7 @@
 #include "imgproc1_util.hpp"
 #include "vc/core/error.hpp"
 #include "vc/imgproc/channels.hpp"
+#include "vc/imgproc/composite.hpp"
 
 using namespace vc;
 using namespace vc::imgproc;
@@ -198,11 +199,11 @@ TEST(Channels, SplitMergeExtractAndCompose) {
   const u8 f[8] = {255, 0, 0, 255, 0, 0, 255, 64};
   std::copy_n(f, 8, fg.row(0));
   std::fill_n(bg.row(0), 6, u8(100));
-  auto o = alpha_compose<u8>(fg.cview(), bg.cview());
+  Image<u8> o(2, 1, 3);
+  composite<u8>(fg.cview(), bg.cview(), o.view(), CompositeOp::Over);
   EXPECT_EQ(o.at(0, 0, 0), 255);  // opaque red
   EXPECT_EQ(o.at(0, 0, 1), 0);
   // a = 64/255: blue 255 a + 100 (1 - a) = 138.9 -> 139; others 100 (1 - a) = 74.9 -> 75.
   EXPECT_EQ(o.at(1, 0, 2), 139);
   EXPECT_EQ(o.at(1, 0, 0), 75);
-  EXPECT_THROW(alpha_compose<u8>(bg.cview(), bg.cview()), Error);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Channel split, merge and extraction, and alpha compositing.
+// Channel split, merge and extraction (compositing: composite.hpp).
 
 #include <span>
 #include <vector>
@@ -19,13 +19,5 @@ template <class T>
 void extract_channel(ImageView<const T> src, ImageView<T> dst, int c);
 template <class T>
 Image<T> extract_channel(ImageView<const T> src, int c);
-
-// Porter & Duff (1984) "over": fg (RGBA, straight alpha) over bg (RGB or RGBA, same size):
-//   out = fg × a + bg × (1 - a),  a = fg.alpha / M  (alpha of an RGBA result: a + bg_a (1 - a))
-// computed in float and rounded. dst has bg's channel count; dst may be bg (in place).
-template <class T>
-void alpha_compose(ImageView<const T> fg, ImageView<const T> bg, ImageView<T> dst);
-template <class T>
-Image<T> alpha_compose(ImageView<const T> fg, ImageView<const T> bg);
 
 }  // namespace vc::imgproc
