@@ -143,7 +143,14 @@ void composite(ImageView<const T> a, ImageView<const T> b, ImageView<T> dst, Com
     }
   };
 
+  // A covering b exactly, all three RGBA and without row padding: one run per chunk of rows.
+  const bool flat = a.channels() == 4 && b.channels() == 4 && dch == 4 && at.x == 0 &&
+                    a.width() == W && a.is_contiguous() && b.is_contiguous() && dst.is_contiguous();
   parallel_rows(H, W, [&](Index y0, Index y1) {
+    if (flat && y0 >= at.y && y1 <= at.y + a.height()) {
+      run(a.row(y0 - at.y), b.row(y0), dst.row(y0), (y1 - y0) * W);
+      return;
+    }
     std::vector<T> ra, rb, rd;
     if (a.channels() != 4) ra.resize(std::size_t(4 * (x1 - x0)));
     if (b.channels() != 4) rb.resize(std::size_t(4 * W));

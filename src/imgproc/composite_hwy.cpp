@@ -34,6 +34,15 @@ void CompositePremultipliedU8(const u8* a, const u8* b, u8* dst, Index n, Factor
     // Constant factors 0 or 1: d = sat(a & ma + b & mb), whole vectors of bytes.
     const hn::ScalableTag<uint8_t> d8;
     const Index nb = Index(hn::Lanes(d8));
+    if (f.pa != 0 && f.pb != 0) {  // plus: no masks
+      for (; 4 * x + 2 * nb <= 4 * n; x += nb / 2) {
+        const auto s0 = hn::SaturatedAdd(hn::LoadU(d8, a + 4 * x), hn::LoadU(d8, b + 4 * x));
+        const auto s1 =
+            hn::SaturatedAdd(hn::LoadU(d8, a + 4 * x + nb), hn::LoadU(d8, b + 4 * x + nb));
+        hn::StoreU(s0, d8, dst + 4 * x);
+        hn::StoreU(s1, d8, dst + 4 * x + nb);
+      }
+    }
     const auto ma = hn::Set(d8, flip(f.pa)), mb = hn::Set(d8, flip(f.pb));
     for (; 4 * x + nb <= 4 * n; x += nb / 4) {
       const auto va = hn::And(hn::LoadU(d8, a + 4 * x), ma);

@@ -121,6 +121,15 @@ TEST(Composite, PremultipliedU8EqualsPixmanForEveryOperatorAndPlacement) {
             << composite_op_name(op) << " at " << at.x << "," << at.y;
       }
   });
+  // Rows of 32 RGBA pixels have no padding: a covering whole rows takes the one-run path.
+  const Image<u8> b32 = random_rgba(32, 9, 8, true), a32 = random_rgba(32, 5, 9, true);
+  for (CompositeOp op : {CompositeOp::Over, CompositeOp::Plus, CompositeOp::In})
+    for (raster::Point at : {raster::Point{0, 0}, raster::Point{0, 3}, raster::Point{0, -2}}) {
+      Image<u8> ours(32, 9, 4);
+      composite<u8>(a32.cview(), b32.cview(), ours.view(), op, at, AlphaMode::Premultiplied);
+      EXPECT_EQ(differences(ours, pixman_composite(a32, b32, op, at)), 0)
+          << composite_op_name(op) << " whole rows at " << at.y;
+    }
   // Colours above their alpha (not valid premultiplied data) saturate as pixman's do.
   const Image<u8> wild = random_rgba(37, 23, 3, false);
   for (CompositeOp op : {CompositeOp::Over, CompositeOp::Plus, CompositeOp::Xor}) {
