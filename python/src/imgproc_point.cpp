@@ -1,6 +1,6 @@
 // viscomp.imgproc, pixel by pixel: point operations, thresholds, colour spaces, histograms,
-// channels, equalisation, noise (vc::imgproc's point_ops, threshold, colour, histogram,
-// channels, equalize, clahe, in_range, noise).
+// channels, compositing, equalisation, noise (vc::imgproc's point_ops, threshold, colour,
+// histogram, channels, composite, equalize, clahe, in_range, noise).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "vc/imgproc/channels.hpp"
 #include "vc/imgproc/clahe.hpp"
 #include "vc/imgproc/colour.hpp"
+#include "vc/imgproc/composite.hpp"
 #include "vc/imgproc/equalize.hpp"
 #include "vc/imgproc/histogram.hpp"
 #include "vc/imgproc/in_range.hpp"
@@ -314,18 +315,31 @@ void bind_imgproc_point(py::module_& m) {
       "img"_a, "c"_a,
       "Channel c as an H×W array.\n\n>>> alpha = viscomp.imgproc.extract_channel(rgba, 3)");
   m.def(
-      "alpha_compose",
-      [](py::object fg, py::object bg) {
-        InputImage f(fg, "alpha_compose", "fg"), b(bg, "alpha_compose", "bg");
-        return dispatch<u8, u16, f32>(f, [&](auto v) -> py::object {
+      "composite",
+      [](py::object a, py::object b, const std::string& op, std::pair<int, int> at,
+         const std::string& alpha) {
+        InputImage ia(a, "composite", "a"), ib(b, "composite", "b");
+        auto cop = parse_name<ip::CompositeOp>(ip::parse_composite_op, op, "composite", "op",
+                                               "clear, src, dst, over, dst_over, in, dst_in, out, "
+                                               "dst_out, atop, dst_atop, xor, plus");
+        const auto am = choose<ip::AlphaMode>(alpha, "composite", "alpha",
+                                              {{"straight", ip::AlphaMode::Straight},
+                                               {"premultiplied", ip::AlphaMode::Premultiplied}});
+        return dispatch<u8, u16, f32>(ia, [&](auto v) -> py::object {
           using T = elem_t<decltype(v)>;
-          if (b.depth() != f.depth()) throw_dtype(b, {f.depth()});
-          return like_input(nogil([&] { return ip::alpha_compose<T>(v, b.view<T>()); }), f);
+          if (ib.depth() != ia.depth()) throw_dtype(ib, {ia.depth()});
+          return like_input(nogil([&] {
+                              return ip::composite<T>(v, ib.view<T>(), cop,
+                                                      raster::Point{at.first, at.second}, am);
+                            }),
+                            ib);
         });
       },
-      "fg"_a, "bg"_a,
-      "fg over bg (Porter–Duff) with fg's alpha channel.\n\n>>> out = "
-      "viscomp.imgproc.alpha_compose(logo_rgba, photo)");
+      "a"_a, "b"_a, "op"_a = "over", py::kw_only(), "at"_a = std::pair<int, int>{0, 0},
+      "alpha"_a = "straight",
+      R"(Porter–Duff compositing a OP b (op "over", "in", "out", "atop", "xor", "plus", "src", "dst", "dst_over", ..., as pixman and Cairo), a placed with its top-left corner at `at` = (x, y) in b's frame. Grey, grey+alpha, RGB or RGBA; alpha "straight" or "premultiplied". The result has b's size. uint8, uint16, float32.
+
+>>> out = viscomp.imgproc.composite(logo_rgba, photo, "over", at=(10, 10)))");
 
   m.def(
       "add_salt_pepper",

@@ -203,7 +203,10 @@ def test_channel_helpers(rgb):
     np.testing.assert_array_equal(ip.grey_to_rgb(g), cv2.cvtColor(g, cv2.COLOR_GRAY2RGB))
     np.testing.assert_array_equal(ip.extract_channel(rgb, 1), rgb[..., 1])
     fg = np.dstack([rgb, np.full(rgb.shape[:2], 255, np.uint8)])
-    np.testing.assert_array_equal(ip.alpha_compose(fg, np.zeros_like(fg))[..., :3], rgb)  # opaque fg wins
+    np.testing.assert_array_equal(ip.composite(fg, np.zeros_like(fg))[..., :3], rgb)  # opaque a wins
+    half = fg.copy()
+    half[..., 3] = 0
+    np.testing.assert_array_equal(ip.composite(half, fg[::-1].copy()), fg[::-1])  # transparent a: b
     a = ip.add_gaussian_noise(rgb, 5, seed=3)
     np.testing.assert_array_equal(a, ip.add_gaussian_noise(rgb, 5, seed=3))
     assert 2 < np.abs(a.astype(int) - rgb).mean() < 6
