@@ -18,6 +18,7 @@
 #include "structured_picture.hpp"
 #include "vc/core/parallel.hpp"
 #include "vc/imgproc/connected_components.hpp"
+#include "vc/imgproc/find_contours.hpp"
 #include "vc/imgproc/in_range.hpp"
 #include "vc/imgproc/moments.hpp"
 #include "vc/imgproc/morphology.hpp"
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
     std::vector<ComponentStats> stats;
     Image<u8> mask(w, h, 1);
     cv::Mat cl, cs, cc, cmask, cdst;
+    std::vector<std::vector<cv::Point>> ccontours;
+    std::vector<cv::Vec4i> chier;
     const double lo = 100, hi = 180;
     Image<u8> dst(w, h, 1);
     Image<f32> greyf(w, h, 1), dstf(w, h, 1);
@@ -132,6 +135,22 @@ int main(int argc, char** argv) {
            (void)connected_components<s32>(noise.view(), labels.view(), Connectivity::Four, &stats);
          },
          [&] { cv::connectedComponentsWithStats(mnoise, cl, cs, cc, 4, CV_32S); }},
+        {"findContours tree simple",
+         [&] { (void)find_contours(bin.view(), ContourMode::Tree, ContourApprox::Simple); },
+         [&] { cv::findContours(mbin, ccontours, chier, cv::RETR_TREE, cv::CHAIN_APPROX_SIMPLE); }},
+        {"findContours external none",
+         [&] { (void)find_contours(bin.view(), ContourMode::External, ContourApprox::None); },
+         [&] {
+           cv::findContours(mbin, ccontours, chier, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+         }},
+        {"findContours tree simple, noise",
+         [&] { (void)find_contours(noise.view(), ContourMode::Tree, ContourApprox::Simple); },
+         [&] {
+           cv::findContours(mnoise, ccontours, chier, cv::RETR_TREE, cv::CHAIN_APPROX_SIMPLE);
+         }},
+        {"findContours list none, noise",
+         [&] { (void)find_contours(noise.view(), ContourMode::List, ContourApprox::None); },
+         [&] { cv::findContours(mnoise, ccontours, chier, cv::RETR_LIST, cv::CHAIN_APPROX_NONE); }},
         {"inRange grey 100..180",
          [&] { in_range<u8>(grey.view(), mask.view(), std::span(&lo, 1), std::span(&hi, 1)); },
          [&] { cv::inRange(mgrey, cv::Scalar(100), cv::Scalar(180), cmask); }},
