@@ -1,16 +1,21 @@
 // Suzuki–Abe border following with OpenCV 4.6's conventions (find_contours.hpp).
 //
 // The working image is the mask with a frame of 0 around it, one signed byte per pixel:
-// 0 background, 1 foreground not yet on a followed border, and the border number NBD of the
-// border that first passed the pixel (the paper's NBD), negative (bit 7 set) when that pass
-// found the pixel's east neighbour to be 0 (the paper's −NBD). As in OpenCV the number is kept
-// in 7 bits (2..127, then 3..127 again), so the border that a label names is found by the
-// label, the bounding box of the candidates and, among several, by following the candidate's
-// border again to see whether it passes the pixel. With one number per border this is the
-// paper's rule; where numbers repeat it is OpenCV's, so the parents agree in every case.
+// 0 background, 1 foreground not yet on a followed border, and the number NBD of the border
+// that first passed the pixel, negative (bit 7 set) when a pass found the pixel's east
+// neighbour to be 0 (the paper's −NBD, which overwrites). As in OpenCV the number is kept in
+// 7 bits (2..127, then 3..127 again), and the parent step asks which border a pixel's number
+// names. OpenCV answers by following again the borders of that number whose box holds the
+// pixel, newest first: the newest border of that number that passed the pixel. A second image
+// keeps exactly that border's full index for every marked pixel, updated as borders pass, so
+// the answer costs one read. With fewer than 126 borders it is the paper's rule unchanged.
 #include "vc/imgproc/find_contours.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 
 #include "checks.hpp"
 #include "vc/core/error.hpp"
@@ -73,9 +78,6 @@ bool follow_border(const s8* img, const Neighbours& n, Offset i0, bool hole, int
 struct Border {
   bool hole = false;
   int parent = -1;  // index of the parent border, −1 for the frame
-  Offset origin = 0;
-  Index x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box in the padded image
-  int next_same_label = -1;              // the previous border with the same 7-bit number
 };
 
 class Scanner {
@@ -85,30 +87,39 @@ class Scanner {
         approx_(approx),
         w_(mask.width() + 2),
         h_(mask.height() + 2),
-        img_(std::size_t(w_ * h_), 0),
+        // 8 bytes of slack: the scan reads the rows 8 bytes at a time.
+        img_(new s8[std::size_t(w_ * h_ + 8)]),
+        // Read only where a border has written it: left uninitialised.
+        named_(mode == ContourMode::CComp || mode == ContourMode::Tree
+                   ? new int[std::size_t(w_ * h_)]
+                   : nullptr),
         n_(w_),
         offset_{offset.x - 1, offset.y - 1} {
     // Non-zero pixels are 1, inside a frame of 0.
+    s8* img = img_.get();
+    std::memset(img, 0, std::size_t(w_));
+    std::memset(img + (h_ - 1) * w_, 0, std::size_t(w_ + 8));
     parallel_rows(mask.height(), mask.width(), [&](Index y0, Index y1) {
       for (Index y = y0; y < y1; ++y) {
         const u8* src = mask.row(y);
-        s8* dst = img_.data() + (y + 1) * w_ + 1;
-        for (Index x = 0; x < mask.width(); ++x) dst[x] = s8(src[x] != 0);
+        s8* dst = img + (y + 1) * w_;
+        dst[0] = dst[w_ - 1] = 0;
+        for (Index x = 0; x < mask.width(); ++x) dst[x + 1] = s8(src[x] != 0);
       }
     });
-    head_.fill(-1);
   }
 
   // The raster scan (step 1 and 4 of the paper).
   void scan() {
-    s8* img = img_.data();
+    s8* img = img_.get();
     for (Index y = 1; y < h_ - 1; ++y) {
       s8* row = img + y * w_;
       Index lnbd = 0;  // x of the last marked pixel passed in this row; 0: the frame
       int prev = 0;
-      for (Index x = 1; x < w_ - 1; ++x) {
+      for (Index x = 1;; ++x) {
+        x = next_change(row, x, w_ - 1, prev);
+        if (x >= w_ - 1) break;
         const int p = row[x];
-        if (p == prev) continue;
         const bool outer = prev == 0 && p == 1;
         const bool hole = !outer && p == 0 && prev >= 1;
         if (outer || hole) {
@@ -127,41 +138,33 @@ class Scanner {
     }
   }
 
-  Contours result() const;
+  Contours result();
 
  private:
+  // The first x' >= x (below end) with row[x'] != value, else end; 8 pixels at a time.
+  static Index next_change(const s8* row, Index x, Index end, int value) {
+    if constexpr (std::endian::native == std::endian::little) {
+      const std::uint64_t pattern = 0x0101010101010101ull * u8(value);
+      for (; x < end; x += 8) {
+        std::uint64_t v;
+        std::memcpy(&v, row + x, 8);
+        v ^= pattern;
+        if (v != 0) return std::min(end, x + std::countr_zero(v) / 8);
+      }
+      return end;
+    }
+    while (x < end && row[x] == value) ++x;
+    return x;
+  }
+
   bool nested() const { return mode_ == ContourMode::CComp || mode_ == ContourMode::Tree; }
 
   // The parent of a border met in the scan with LNBD at img[lnbd] (step 2 of the paper).
   int parent_of(bool hole, Index lnbd_x, Offset lnbd) const {
     if (!nested() || (mode_ == ContourMode::CComp && !hole) || lnbd_x <= 0) return -1;
-    const Index lx = lnbd % w_, ly = lnbd / w_;
-    int par = -1;
-    bool found = false;
-    for (int c = head_[u8(img_[std::size_t(lnbd)]) & 0x7f]; c >= 0;
-         c = borders_[std::size_t(c)].next_same_label) {
-      const Border& b = borders_[std::size_t(c)];
-      if (lx < b.x0 || lx > b.x1 || ly < b.y0 || ly > b.y1) continue;
-      if (found && passes(borders_[std::size_t(par)], lnbd)) break;
-      par = c;
-      found = true;
-    }
-    if (!found) return -1;  // unreachable: the pixel was marked by a border of its number
-    const Border& b = borders_[std::size_t(par)];
+    const Border& b = borders_[std::size_t(named_[lnbd])];
     // The same kind (outer in outer's region, hole in hole's): a sibling; else the parent.
-    return b.hole == hole ? b.parent : par;
-  }
-
-  // Whether border b passes the pixel img[target] (OpenCV's re-tracing of a candidate).
-  bool passes(const Border& b, Offset target) const {
-    int s1 = 0;
-    bool hit = false;
-    const bool more =
-        follow_border(img_.data(), n_, b.origin, b.hole, &s1, [&](Offset i3, int, bool) {
-          hit = i3 == target;
-          return hit;
-        });
-    return more ? hit : b.origin == target;
+    return b.hole == hole ? b.parent : named_[lnbd];
   }
 
   // Follows the border starting at padded pixel (x, y), marks it and records it (step 3).
@@ -175,18 +178,18 @@ class Scanner {
     Border b;
     b.hole = hole;
     b.parent = parent;
-    b.origin = y * w_ + x;
-    b.x0 = b.x1 = x;
-    b.y0 = b.y1 = y;
+    const Offset origin = y * w_ + x;
+    const int id = int(borders_.size());
+    int* named = named_.get();
     std::vector<raster::Point> pts;
     raster::Point pt{x, y};
-    s8* img = img_.data();
+    s8* img = img_.get();
     const s8 mark = s8(nbd), mark_east = s8(nbd | 0x80);
     int first_s = 0, prev_s = -1;
     bool started = false;
     const bool simple = approx_ == ContourApprox::Simple;
     const bool more =
-        follow_border(img, n_, b.origin, hole, &first_s, [&](Offset i3, int s, bool east_zero) {
+        follow_border(img, n_, origin, hole, &first_s, [&](Offset i3, int s, bool east_zero) {
           if (!started) {
             prev_s = first_s ^ 4;  // OpenCV's start: a first step back along i1 → i0 is no turn
             started = true;
@@ -195,26 +198,17 @@ class Scanner {
             img[i3] = mark_east;
           else if (img[i3] == 1)
             img[i3] = mark;
-          if (!simple || s != prev_s) {
-            pts.push_back({pt.x + offset_.x, pt.y + offset_.y});
-            b.x0 = std::min(b.x0, pt.x);
-            b.x1 = std::max(b.x1, pt.x);
-            b.y0 = std::min(b.y0, pt.y);
-            b.y1 = std::max(b.y1, pt.y);
-          }
+          if (named && (u8(img[i3]) & 0x7f) == nbd) named[i3] = id;
+          if (!simple || s != prev_s) pts.push_back({pt.x + offset_.x, pt.y + offset_.y});
           prev_s = s;
           pt.x += kCodeDx[s];
           pt.y += kCodeDy[s];
           return false;
         });
     if (!more) {  // a single pixel
-      img[b.origin] = mark_east;
+      img[origin] = mark_east;
+      if (named) named[origin] = id;
       pts.push_back({pt.x + offset_.x, pt.y + offset_.y});
-    }
-    const int id = int(borders_.size());
-    if (nested()) {
-      b.next_same_label = head_[std::size_t(nbd)];
-      head_[std::size_t(nbd)] = id;
     }
     borders_.push_back(b);
     points_.push_back(std::move(pts));
@@ -223,18 +217,18 @@ class Scanner {
   ContourMode mode_;
   ContourApprox approx_;
   Index w_, h_;
-  std::vector<s8> img_;
+  std::unique_ptr<s8[]> img_;
+  std::unique_ptr<int[]> named_;  // per marked pixel: the border its number names
   Neighbours n_;
   raster::Point offset_;
   int nbd_ = 2;
-  std::array<int, 128> head_{};  // the last border given each 7-bit number
   std::vector<Border> borders_;
   std::vector<std::vector<raster::Point>> points_;
 };
 
 // OpenCV's contour tree: each border is put first among its parent's children (the frame's for
 // the top level), and the tree is listed depth first, a border before its children.
-Contours Scanner::result() const {
+Contours Scanner::result() {
   const int n = int(borders_.size());
   // Node 0 is the frame, border k is node k + 1.
   std::vector<int> first_child(std::size_t(n + 1), -1), next(std::size_t(n + 1), -1),
@@ -265,7 +259,7 @@ Contours Scanner::result() const {
   auto idx = [&](int node) { return node > 0 ? index[std::size_t(node)] : -1; };
   for (int v : order) {
     const Border& b = borders_[std::size_t(v - 1)];
-    out.contours.push_back(points_[std::size_t(v - 1)]);
+    out.contours.push_back(std::move(points_[std::size_t(v - 1)]));
     out.hierarchy.push_back({idx(next[std::size_t(v)]), idx(prev[std::size_t(v)]),
                              idx(first_child[std::size_t(v)]), idx(b.parent + 1)});
     out.is_hole.push_back(b.hole);
