@@ -1,14 +1,18 @@
 // Suzuki–Abe border following with OpenCV 4.6's conventions (find_contours.hpp).
 //
-// The working image is the mask with a frame of 0 around it, one signed byte per pixel:
-// 0 background, 1 foreground not yet on a followed border, and the number NBD of the border
-// that first passed the pixel, negative (bit 7 set) when a pass found the pixel's east
-// neighbour to be 0 (the paper's −NBD, which overwrites). As in OpenCV the number is kept in
-// 7 bits (2..127, then 3..127 again), and the parent step asks which border a pixel's number
-// names. OpenCV answers by following again the borders of that number whose box holds the
-// pixel, newest first: the newest border of that number that passed the pixel. A second image
-// keeps exactly that border's full index for every marked pixel, updated as borders pass, so
-// the answer costs one read. With fewer than 126 borders it is the paper's rule unchanged.
+// The paper's working image f holds 0, 1, or ±NBD, the number of the border that last marked
+// the pixel (negative when that border found the pixel's east neighbour to be 0). Here it is
+// split in two: a signed byte per pixel of the mask with a frame of 0 around it (0, 1, 2 =
+// marked, −126 = marked with a 0 to the east: what the scan looks at, as in OpenCV), and, for
+// the nested modes, the full index of the border that last marked each pixel (what the parent
+// step looks at).
+//
+// OpenCV keeps the number in the byte's 7 bits, so numbers repeat after 125 borders, and it
+// finds the border a pixel names by following again the borders of that number whose box holds
+// the pixel, newest first, accepting one that passes a pixel marked −NBD only on the visit that
+// saw the 0 to its east. That is the border that last marked the pixel, or, for a pixel marked
+// +NBD (where only a hole can start), another border of the same blob, which gives the same
+// parent. So the full index gives OpenCV's parents in one read, however many borders there are.
 #include "vc/imgproc/find_contours.hpp"
 
 #include <algorithm>
@@ -170,11 +174,6 @@ class Scanner {
   // Follows the border starting at padded pixel (x, y), marks it and records it (step 3).
   void follow(Index y, Index x, bool hole, Offset lnbd) {
     const int parent = parent_of(hole, lnbd % w_, lnbd);
-    const int nbd = nested() ? nbd_ : 2;
-    if (nested()) {
-      nbd_ = (nbd_ + 1) & 127;
-      if (nbd_ == 0) nbd_ = 3;
-    }
     Border b;
     b.hole = hole;
     b.parent = parent;
@@ -184,7 +183,7 @@ class Scanner {
     std::vector<raster::Point> pts;
     raster::Point pt{x, y};
     s8* img = img_.get();
-    const s8 mark = s8(nbd), mark_east = s8(nbd | 0x80);
+    constexpr s8 mark = 2, mark_east = s8(2 | 0x80);
     int first_s = 0, prev_s = -1;
     bool started = false;
     const bool simple = approx_ == ContourApprox::Simple;
@@ -194,11 +193,10 @@ class Scanner {
             prev_s = first_s ^ 4;  // OpenCV's start: a first step back along i1 → i0 is no turn
             started = true;
           }
-          if (east_zero)
-            img[i3] = mark_east;
-          else if (img[i3] == 1)
-            img[i3] = mark;
-          if (named && (u8(img[i3]) & 0x7f) == nbd) named[i3] = id;
+          if (east_zero || img[i3] == 1) {
+            img[i3] = east_zero ? mark_east : mark;
+            if (named) named[i3] = id;
+          }
           if (!simple || s != prev_s) pts.push_back({pt.x + offset_.x, pt.y + offset_.y});
           prev_s = s;
           pt.x += kCodeDx[s];
@@ -218,10 +216,9 @@ class Scanner {
   ContourApprox approx_;
   Index w_, h_;
   std::unique_ptr<s8[]> img_;
-  std::unique_ptr<int[]> named_;  // per marked pixel: the border its number names
+  std::unique_ptr<int[]> named_;  // per marked pixel: the border that last marked it
   Neighbours n_;
   raster::Point offset_;
-  int nbd_ = 2;
   std::vector<Border> borders_;
   std::vector<std::vector<raster::Point>> points_;
 };

@@ -132,6 +132,27 @@ TEST(FindContours, ParentAmongBordersOfTheSameNumber) {
   EXPECT_TRUE(c.is_hole[std::size_t(c.hierarchy[inner][3])]);
 }
 
+// In OpenCV's 7-bit numbering the ring's outer border and its hole both have number 3 (124
+// borders apart) and both pass its one-pixel right wall, which the outer border marked −3 (its
+// east is 0). The pixel right of the wall is an outer border whose LNBD is the wall pixel
+// (5, 1): it is named by the outer border that marked it, not by the newer hole that passed it,
+// so the pixel is the ring's sibling.
+TEST(FindContours, LnbdNamesTheBorderThatMarkedIt) {
+  Image<u8> img = Image<u8>::zeros(260, 5, 1);
+  img.at(0, 0) = 255;
+  for (Index y = 0; y < 4; ++y)
+    for (Index x = 2; x < 6; ++x) img.at(x, y) = y == 0 || y == 3 || x == 2 || x == 5 ? 255 : 0;
+  for (Index k = 0; k < 124; ++k) img.at(10 + 2 * k, 0) = 255;
+  img.at(7, 1) = 255;
+  expect_all_modes(img, "ring wall");
+  const Contours c = find_contours(img.view(), ContourMode::Tree);
+  for (std::size_t i = 0; i < c.contours.size(); ++i) {
+    if (c.contours[i][0] == raster::Point{7, 1}) {
+      EXPECT_EQ(c.hierarchy[i][3], -1);
+    }
+  }
+}
+
 TEST(FindContours, NestedHolesAndTheImageEdge) {
   for (Index wall : {1, 2, 3})
     for (Index size : {17, 24, 41})
