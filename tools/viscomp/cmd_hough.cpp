@@ -33,13 +33,6 @@ struct Options {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-// The picture the results are drawn on: the input as 8-bit RGB (or RGBA).
-Image<u8> canvas(const Image<u8>& in) {
-  if (in.channels() >= 3) return in.clone();
-  if (in.channels() == 1) return imgproc::grey_to_rgb(in.view());
-  return imgproc::grey_to_rgb(imgproc::extract_channel(in.view(), 0).cview());
-}
-
 // The edge points: Canny of the grey input with --canny LOW,HIGH, else the non-zero pixels.
 Image<u8> edge_map(const AnyImage& input, const std::string& canny) {
   if (canny.empty()) return regions::foreground_mask(input);
@@ -74,7 +67,7 @@ void run(const Options& o) {
     throw Error(ErrorCode::Unsupported, "hough", o.io.in, "needs an 8-bit image");
   const Image<u8>& in = input.get<u8>();
   const Image<u8> edges = edge_map(input, o.canny);
-  Image<u8> out = canvas(in);
+  Image<u8> out = regions::canvas(in);
   const raster::Colour colour{rgb[0], rgb[1], rgb[2], 255};
   const raster::Stroke stroke{o.thickness, raster::LineType::AntiAliased, 0};
   std::string csv;

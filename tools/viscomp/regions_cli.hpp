@@ -4,6 +4,8 @@
 
 #include "command.hpp"
 #include "vc/core/parallel.hpp"
+#include "vc/imgproc/channels.hpp"
+#include "vc/imgproc/colour.hpp"
 
 namespace vc::cli::regions {
 
@@ -26,6 +28,14 @@ inline Image<u8> foreground_mask(const AnyImage& image) {
     });
     return m;
   });
+}
+
+// The picture results are drawn on: an 8-bit input as RGB (or RGBA; grey and grey + alpha
+// become RGB).
+inline Image<u8> canvas(const Image<u8>& in) {
+  if (in.channels() >= 3) return in.clone();
+  if (in.channels() == 1) return imgproc::grey_to_rgb(in.view());
+  return imgproc::grey_to_rgb(imgproc::extract_channel(in.view(), 0).cview());
 }
 
 }  // namespace vc::cli::regions
