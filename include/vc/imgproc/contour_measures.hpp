@@ -11,6 +11,10 @@
 //   contour_moments   cv::moments of a point vector: the moments of the polygon's area by
 //                     Green's theorem (Steger's formulas), made positive whatever the
 //                     orientation; all zero when the area is below FLT_EPSILON.
+//   point_polygon_test cv::pointPolygonTest: where pt lies against the closed polygon, by the
+//                     parity of its crossings of a ray to +x: +1 inside, −1 outside, 0 on an
+//                     edge; with measure_dist, the distance to the nearest edge with that sign.
+//                     Vertices and pt are taken in float, as OpenCV does.
 #include <span>
 
 #include "vc/core/image.hpp"
@@ -23,5 +27,7 @@ double contour_area(std::span<const raster::Point> contour, bool oriented = fals
 double arc_length(std::span<const raster::Point> curve, bool closed);
 Rect bounding_rect(std::span<const raster::Point> points);
 Moments contour_moments(std::span<const raster::Point> contour);
+double point_polygon_test(std::span<const raster::Point> contour, raster::PointF pt,
+                          bool measure_dist);
 
 }  // namespace vc::imgproc

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 
 namespace vc::imgproc {
 
@@ -77,6 +78,86 @@ Moments contour_moments(std::span<const raster::Point> contour) {
   const double s = a00 > 0 ? 1 : -1;
   return complete_moments(s * a00 / 2, s * a10 / 6, s * a01 / 6, s * a20 / 12, s * a11 / 24,
                           s * a02 / 12, s * a30 / 20, s * a21 / 60, s * a12 / 60, s * a03 / 20);
+}
+
+// A crossing is counted for each edge that straddles the horizontal through pt (one end at or
+// below it, the other above, y down) and is not wholly to its left, when pt is to the edge's
+// right as it runs upwards; a zero cross product, or pt on a horizontal edge or a vertex, is on
+// the boundary. Integer points use exact 64-bit cross products (OpenCV's integer branch).
+double point_polygon_test(std::span<const raster::Point> contour, raster::PointF pt,
+                          bool measure_dist) {
+  if (contour.empty()) return measure_dist ? -DBL_MAX : -1;
+  const float px = float(pt.x), py = float(pt.y);
+  int crossings = 0;
+  if (!measure_dist) {
+    const Index ix = Index(std::lrint(px)), iy = Index(std::lrint(py));
+    if (double(ix) == double(px) && double(iy) == double(py)) {
+      raster::Point v = contour.back();
+      for (const raster::Point& next : contour) {
+        const raster::Point v0 = v;
+        v = next;
+        if ((v0.y <= iy && v.y <= iy) || (v0.y > iy && v.y > iy) || (v0.x < ix && v.x < ix)) {
+          if (iy == v.y && (ix == v.x || (iy == v0.y && ((v0.x <= ix && ix <= v.x) ||
+                                                         (v.x <= ix && ix <= v0.x)))))
+            return 0;
+          continue;
+        }
+        std::int64_t cross =
+            std::int64_t(iy - v0.y) * (v.x - v0.x) - std::int64_t(ix - v0.x) * (v.y - v0.y);
+        if (cross == 0) return 0;
+        if (v.y < v0.y) cross = -cross;
+        crossings += cross > 0;
+      }
+      return crossings % 2 == 0 ? -1 : 1;
+    }
+  }
+  float vx = float(contour.back().x), vy = float(contour.back().y);
+  double min_num = FLT_MAX, min_den = 1;
+  for (const raster::Point& next : contour) {
+    const float v0x = vx, v0y = vy;
+    vx = float(next.x);
+    vy = float(next.y);
+    const bool skip = (v0y <= py && vy <= py) || (v0y > py && vy > py) || (v0x < px && vx < px);
+    if (!measure_dist) {
+      if (skip) {
+        if (py == vy &&
+            (px == vx || (py == v0y && ((v0x <= px && px <= vx) || (vx <= px && px <= v0x)))))
+          return 0;
+        continue;
+      }
+      double cross = double(py - v0y) * (vx - v0x) - double(px - v0x) * (vy - v0y);
+      if (cross == 0) return 0;
+      if (vy < v0y) cross = -cross;
+      crossings += cross > 0;
+      continue;
+    }
+    // The squared distance to the edge as a fraction num / den: to an end when pt projects
+    // outside the edge, else the cross product squared over the edge's squared length.
+    const double dx = vx - v0x, dy = vy - v0y, dx1 = px - v0x, dy1 = py - v0y, dx2 = px - vx,
+                 dy2 = py - vy;
+    double num, den = 1;
+    if (dx1 * dx + dy1 * dy <= 0) {
+      num = dx1 * dx1 + dy1 * dy1;
+    } else if (dx2 * dx + dy2 * dy >= 0) {
+      num = dx2 * dx2 + dy2 * dy2;
+    } else {
+      num = dy1 * dx - dx1 * dy;
+      num *= num;
+      den = dx * dx + dy * dy;
+    }
+    if (num * min_den < min_num * den) {
+      min_num = num;
+      min_den = den;
+      if (min_num == 0) break;
+    }
+    if (skip) continue;
+    double cross = dy1 * dx - dx1 * dy;
+    if (dy < 0) cross = -cross;
+    crossings += cross > 0;
+  }
+  if (!measure_dist) return crossings % 2 == 0 ? -1 : 1;
+  const double d = std::sqrt(min_num / min_den);
+  return crossings % 2 == 0 ? -d : d;
 }
 
 }  // namespace vc::imgproc

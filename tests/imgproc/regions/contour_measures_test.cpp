@@ -77,6 +77,37 @@ TEST(ContourMeasures, ContoursOfRandomImages) {
   EXPECT_GT(n, 200);
 }
 
+// Every integer point of the box around the contour and one pixel beyond, and the half-integer
+// points of its first rows, with and without the distance.
+void expect_point_tests_as_opencv(const std::vector<raster::Point>& c, const std::string& ctx) {
+  const std::vector<cv::Point> v = to_cv(c);
+  const Rect r = bounding_rect(c);
+  for (Index y = r.y - 1; y <= r.y + r.height; ++y)
+    for (Index x = r.x - 1; x <= r.x + r.width; ++x)
+      for (double f : {0.0, 0.5}) {
+        if (f != 0 && y > r.y + 2) continue;
+        const raster::PointF p{double(x) + f, double(y) + f};
+        const cv::Point2f q(float(p.x), float(p.y));
+        EXPECT_EQ(point_polygon_test(c, p, false), cv::pointPolygonTest(v, q, false))
+            << ctx << " at " << p.x << "," << p.y;
+        EXPECT_EQ(point_polygon_test(c, p, true), cv::pointPolygonTest(v, q, true))
+            << ctx << " at " << p.x << "," << p.y;
+      }
+}
+
+TEST(ContourMeasures, PointPolygonTest) {
+  const Image<u8> img = regions::random_binary(41, 29, 0.6, 8);
+  for (ContourApprox a : {ContourApprox::None, ContourApprox::Simple}) {
+    const Contours cs = find_contours(img.view(), ContourMode::List, a);
+    for (std::size_t i = 0; i < cs.contours.size(); i += 3)
+      expect_point_tests_as_opencv(cs.contours[i], "contour " + std::to_string(i));
+  }
+  expect_point_tests_as_opencv({{0, 0}, {20, 0}, {20, 20}, {10, 5}, {0, 20}}, "concave");
+  expect_point_tests_as_opencv({{3, 3}}, "one point");
+  expect_point_tests_as_opencv({{0, 0}, {6, 3}}, "segment");
+  EXPECT_EQ(point_polygon_test({}, {0, 0}, false), -1);
+}
+
 TEST(ContourMeasures, Polygons) {
   using P = raster::Point;
   // OpenCV refuses an empty vector (its type is unknown); ours are zero.
