@@ -180,7 +180,8 @@ class Scanner {
     const Offset origin = y * w_ + x;
     const int id = int(borders_.size());
     int* named = named_.get();
-    std::vector<raster::Point> pts;
+    std::vector<raster::Point>& pts = scratch_;  // grown once, copied out at its final size
+    pts.clear();
     raster::Point pt{x, y};
     s8* img = img_.get();
     constexpr s8 mark = 2, mark_east = s8(2 | 0x80);
@@ -209,7 +210,7 @@ class Scanner {
       pts.push_back({pt.x + offset_.x, pt.y + offset_.y});
     }
     borders_.push_back(b);
-    points_.push_back(std::move(pts));
+    points_.emplace_back(pts.begin(), pts.end());
   }
 
   ContourMode mode_;
@@ -221,6 +222,7 @@ class Scanner {
   raster::Point offset_;
   std::vector<Border> borders_;
   std::vector<std::vector<raster::Point>> points_;
+  std::vector<raster::Point> scratch_;
 };
 
 // OpenCV's contour tree: each border is put first among its parent's children (the frame's for
