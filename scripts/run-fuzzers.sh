@@ -3,7 +3,7 @@
 # SECONDS (default 60), as many at once as there are cores: the image decoders (PNG, JPEG,
 # PNM, BMP, TIFF, GIF, WebP, EXR, ICO), EXIF blocks, the mesh readers (OBJ, PLY, STL, OFF,
 # MTL), the scene-file and camera-file readers (JSON), put_text, the structuring-element
-# text of viscomp morph and GLUT events files. Seeds: the valid files of
+# text of viscomp morph, GLUT events files and the study codecs' streams (viscomp compress). Seeds: the valid files of
 # scripts/make-bad-corpus.sh and small mesh, scene, camera and events files written below.
 # The corpus grows in build/fuzz/corpus/<format>; crashes land in build/fuzz/artifacts/.
 # Fails (exit 1) when any fuzzer finds a crash, leak, timeout or out-of-memory.
@@ -12,7 +12,7 @@ set -euo pipefail
 seconds="${1:-60}"
 cd "$(dirname "$0")/.."
 build=build/fuzz
-formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl off mtl scene camera text element events"
+formats="png jpeg pnm bmp tiff gif webp exr ico exif obj ply stl off mtl scene camera text element events study"
 cmake --preset fuzz > /dev/null
 cmake --build "$build" -j "$(nproc)" --target $(for f in $formats; do printf 'fuzz_%s ' "$f"; done)
 bash scripts/make-bad-corpus.sh "$build/seeds" 2> /dev/null
@@ -50,6 +50,12 @@ seed off all.off 'STCN4OFF 3 1 0\n0 0 0 1 0 0 1 255 0 0 255 0 0\n1 0 0 1 0 0 1 0
 seed off ndim.off 'nOFF\n3\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n'
 seed mtl m.mtl 'newmtl\nKa 0.1\nKd 1 0 0\nKs 1 1 1\nNs 50\nd -halo 0.5\nTr 0.2\nillum 2\nmap_Kd -o 0.5 0.5 -s 2 2 1 -clamp on wood grain.png\nmap_d -imfchan m a.png\nbump -bm 0.5 b.png\nnorm n.png\nNi 1.5\nPBR 1\nnewmtl b\nmap_Ka -mm 0 1 -texres 64 -blendu off x.png\n'
 seed events teapot.events "$(cat tests/glut/teapot.events)\nmouse left down 3 4\nmotion 5 6\npassive 7 8\nwheel UP 1 2\nreshape 64 48\nwindow 1\nspecial F12\nkey ESC\n"
+# Study streams: RLE bytes, a 4-byte Huffman stream (A and B one bit each), LZW "A" (9-bit
+# codes clear, 65, end) and an RLE-coded 2 × 1 grey image.
+seed study rle.vcz 'VCZ1\x00\x00\x01\xc3AB\xc1\xc7'
+seed study huffman.vcz "VCZ1\x01\x00\x04\x00\x00\x00\x00\x00\x00\x00$(printf '\\x00%.0s' $(seq 32))\x01\x10$(printf '\\x00%.0s' $(seq 94))\x60"
+seed study lzw.vcz 'VCZ1\x02\x00\x00\x83\x04\x04'
+seed study image.vcz 'VCZ1\x00\x01\x02\x00\x00\x00\x01\x00\x00\x00\x01\x00\x01\xc2\x09'
 seed text ascii.txt '\x03\x40\x01\x02\x04\x10Hello, world! 0123 \xc3\xa9\xe2\x82\xac'
 seed element cross.txt 'anchor 1 1\n// a cross\n.#.\n###\n.#.\n'
 seed element hitmiss.txt '0, 1, 0\n1 -1 1\n0 1 0\n'

@@ -20,6 +20,12 @@ foreach(format png jpeg pnm bmp tiff gif webp exr ico)
   target_link_libraries(fuzz_${format} PRIVATE vc::io)
 endforeach()
 
+# The study codecs' streams (viscomp compress --decode).
+add_executable(fuzz_study ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_study.cpp)
+target_compile_options(fuzz_study PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(fuzz_study PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_study PRIVATE vc::io)
+
 # EXIF blocks (libexif and our reading of its tags).
 add_executable(fuzz_exif ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_exif.cpp)
 target_compile_options(fuzz_exif PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
