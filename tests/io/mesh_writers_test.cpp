@@ -1,6 +1,7 @@
 // PLY, STL and OFF writers: what each writes reads back through our reader as the same mesh
 // (bit for bit where the format keeps floats), and write_mesh picks the format by extension.
 #include <gtest/gtest.h>
+#include <cstring>
 
 #include <unistd.h>
 #include <filesystem>
