@@ -162,6 +162,7 @@ Border border_named(const std::string& name, std::string_view op);
 
 // Binders, one per file.
 void bind_io(py::module_& m);
+void bind_io_compression(py::module_ m);
 void bind_channel_order(py::module_& m);  // in io.cpp
 void bind_imgproc_point(py::module_& m);
 void bind_imgproc_filter(py::module_& m);

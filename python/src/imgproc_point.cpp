@@ -341,6 +341,32 @@ void bind_imgproc_point(py::module_& m) {
 
 >>> out = viscomp.imgproc.composite(logo_rgba, photo, "over", at=(10, 10)))");
 
+  for (const bool pre : {true, false})
+    m.def(
+        pre ? "premultiply" : "unpremultiply",
+        [pre](py::object img) {
+          const char* op = pre ? "premultiply" : "unpremultiply";
+          InputImage in(img, op);
+          return dispatch<u8, u16, f32>(in, [&](auto v) -> py::object {
+            using T = elem_t<decltype(v)>;
+            Image<T> out(v.width(), v.height(), v.channels());
+            nogil([&] {
+              if (pre)
+                ip::premultiply<T>(v, out.view());
+              else
+                ip::unpremultiply<T>(v, out.view());
+              return 0;
+            });
+            return like_input(std::move(out), in);
+          });
+        },
+        "img"_a,
+        pre ? "Straight to premultiplied alpha (grey+alpha or RGBA): colour x alpha / M rounded "
+              "to nearest, as pixman (cv2.COLOR_RGBA2mRGBA rounds 128 of the 65536 u8 pairs "
+              "up).\n\n>>> p = viscomp.imgproc.premultiply(rgba)"
+            : "Premultiplied to straight alpha: colour x M / alpha rounded, 0 where alpha is 0, "
+              "as cv2.COLOR_mRGBA2RGBA.\n\n>>> s = viscomp.imgproc.unpremultiply(p)");
+
   m.def(
       "add_salt_pepper",
       [](py::object img, double probability, std::uint64_t seed) {

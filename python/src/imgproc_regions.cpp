@@ -7,6 +7,9 @@
 #include "arrays.hpp"
 #include "vc/core/border.hpp"
 #include "vc/imgproc/connected_components.hpp"
+#include "vc/imgproc/contour_measures.hpp"
+#include "vc/imgproc/find_contours.hpp"
+#include "vc/imgproc/hough_circles.hpp"
 #include "vc/imgproc/hough_lines.hpp"
 #include "vc/imgproc/hough_lines_p.hpp"
 #include "vc/imgproc/morphology.hpp"
@@ -16,6 +19,26 @@
 namespace vc::python {
 
 namespace {
+
+// An N×2 array of (x, y) vertices (any integer-valued dtype, or a list of pairs).
+std::vector<raster::Point> points_of(py::handle obj, std::string_view op) {
+  auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || (a.size() > 0 && (a.ndim() != 2 || a.shape(1) != 2)))
+    throw_invalid(op, "contour", "must be an N×2 array of (x, y) points");
+  std::vector<raster::Point> pts(std::size_t(a.size() / 2));
+  for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = {a.data()[2 * i], a.data()[2 * i + 1]};
+  return pts;
+}
+
+py::array points_array(const std::vector<raster::Point>& pts) {
+  py::array_t<std::int32_t> out({py::ssize_t(pts.size()), py::ssize_t(2)});
+  auto r = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    r(py::ssize_t(i), 0) = std::int32_t(pts[i].x);
+    r(py::ssize_t(i), 1) = std::int32_t(pts[i].y);
+  }
+  return out;
+}
 
 // A structuring element: a 2-D array (non-zero = in the element; -1 = "must be background"
 // for hitmiss) with its centre as the anchor, or an int k for a k × k rectangle.
@@ -217,6 +240,105 @@ void bind_imgproc_regions(py::module_& m) {
       R"(Probabilistic Hough transform for segments, as cv2.HoughLinesP (same random sequence): an N×4 int32 array of (x0, y0, x1, y1).
 
 >>> segs = viscomp.imgproc.hough_lines_p(edges, threshold=40, min_length=20, max_gap=3))");
+
+  m.def(
+      "hough_circles",
+      [](py::object img, const std::string& method, double dp, double min_dist, double param1,
+         double param2, int min_radius, int max_radius) {
+        InputImage in(img, "hough_circles");
+        ip::HoughCirclesOptions o;
+        if (method == "gradient")
+          o.method = ip::HoughCirclesMethod::Gradient;
+        else if (method == "gradient_alt" || method == "gradient-alt")
+          o.method = ip::HoughCirclesMethod::GradientAlt;
+        else
+          throw_invalid("hough_circles", "method", "must be \"gradient\" or \"gradient_alt\"");
+        o.dp = dp, o.min_dist = min_dist, o.param1 = param1, o.param2 = param2;
+        o.min_radius = min_radius, o.max_radius = max_radius;
+        return dispatch<u8>(in, [&](auto v) -> py::object {
+          auto circles = nogil([&] { return ip::hough_circles(v, o); });
+          py::array_t<float> out({py::ssize_t(circles.size()), py::ssize_t(4)});
+          auto r = out.mutable_unchecked<2>();
+          for (std::size_t i = 0; i < circles.size(); ++i) {
+            const auto j = py::ssize_t(i);
+            r(j, 0) = circles[i].x, r(j, 1) = circles[i].y, r(j, 2) = circles[i].r;
+            r(j, 3) = float(circles[i].votes);
+          }
+          return out;
+        });
+      },
+      "img"_a, "method"_a = "gradient", "dp"_a = 1.0, "min_dist"_a = 20.0, py::kw_only(),
+      "param1"_a = 100.0, "param2"_a = 100.0, "min_radius"_a = 0, "max_radius"_a = 0,
+      R"(Circles as cv2.HoughCircles (HOUGH_GRADIENT or HOUGH_GRADIENT_ALT, the same circles in the same order): an N×4 float32 array of (x, y, r, votes) on a grey uint8 image.
+
+>>> circles = viscomp.imgproc.hough_circles(grey, "gradient", 1.5, 20, param1=100, param2=30))");
+
+  m.def(
+      "find_contours",
+      [](py::object img, const std::string& mode, const std::string& method,
+         std::pair<Index, Index> offset) {
+        InputImage in(img, "find_contours");
+        ip::ContourMode cm = ip::ContourMode::List;
+        if (mode == "external")
+          cm = ip::ContourMode::External;
+        else if (mode == "list")
+          cm = ip::ContourMode::List;
+        else if (mode == "ccomp")
+          cm = ip::ContourMode::CComp;
+        else if (mode == "tree")
+          cm = ip::ContourMode::Tree;
+        else
+          throw_invalid("find_contours", "mode", "must be external, list, ccomp or tree");
+        ip::ContourApprox ca = ip::ContourApprox::None;
+        if (method == "simple")
+          ca = ip::ContourApprox::Simple;
+        else if (method != "none")
+          throw_invalid("find_contours", "method", "must be none or simple");
+        return dispatch<u8>(in, [&](auto v) -> py::object {
+          auto c = nogil([&] {
+            return ip::find_contours(v, cm, ca, {offset.first, offset.second});
+          });
+          py::list contours;
+          for (const auto& pts : c.contours) contours.append(points_array(pts));
+          py::array_t<std::int32_t> h({py::ssize_t(c.hierarchy.size()), py::ssize_t(4)});
+          auto r = h.mutable_unchecked<2>();
+          for (std::size_t i = 0; i < c.hierarchy.size(); ++i)
+            for (int k = 0; k < 4; ++k) r(py::ssize_t(i), k) = c.hierarchy[i][std::size_t(k)];
+          return py::make_tuple(contours, h);
+        });
+      },
+      "mask"_a, "mode"_a = "tree", "method"_a = "none", py::kw_only(),
+      "offset"_a = std::pair<Index, Index>{0, 0},
+      R"(Contours of a binary uint8 mask (non-zero is foreground), as cv2.findContours with the same points, order and hierarchy: (contours, hierarchy), contours a list of N×2 int32 arrays of (x, y) (cv2's are N×1×2), hierarchy a K×4 int32 array of [next, previous, first_child, parent] (cv2's is 1×K×4). mode "external", "list", "ccomp" or "tree"; method "none" or "simple".
+
+>>> contours, hierarchy = viscomp.imgproc.find_contours(mask, "tree", "simple"))");
+  m.def(
+      "contour_area",
+      [](py::object c, bool oriented) {
+        return ip::contour_area(points_of(c, "contour_area"), oriented);
+      },
+      "contour"_a, "oriented"_a = false,
+      "Area of a closed polygon (N×2 points), as cv2.contourArea; signed with oriented.");
+  m.def(
+      "arc_length",
+      [](py::object c, bool closed) { return ip::arc_length(points_of(c, "arc_length"), closed); },
+      "curve"_a, "closed"_a, "Length of a polyline (N×2 points), closed or not, as cv2.arcLength.");
+  m.def(
+      "bounding_rect",
+      [](py::object c) {
+        const Rect r = ip::bounding_rect(points_of(c, "bounding_rect"));
+        return py::make_tuple(r.x, r.y, r.width, r.height);
+      },
+      "points"_a, "The smallest rectangle (x, y, w, h) holding the points, as cv2.boundingRect.");
+  m.def(
+      "point_polygon_test",
+      [](py::object c, std::pair<double, double> pt, bool measure_dist) {
+        return ip::point_polygon_test(points_of(c, "point_polygon_test"), {pt.first, pt.second},
+                                      measure_dist);
+      },
+      "contour"_a, "pt"_a, "measure_dist"_a,
+      "Where pt = (x, y) lies against a closed polygon, as cv2.pointPolygonTest: +1 inside, -1 "
+      "outside, 0 on it; with measure_dist the signed distance to the nearest edge.");
 
   m.def(
       "match_template",

@@ -7,6 +7,8 @@
 #include "arrays.hpp"
 #include "vc/core/any_image.hpp"
 #include "vc/core/convert.hpp"
+#include "vc/io/compression/jpeg_study.hpp"
+#include "vc/io/compression/study_codecs.hpp"
 #include "vc/io/image_io.hpp"
 
 namespace vc::python {
@@ -230,6 +232,90 @@ void bind_channel_order(py::module_& m) {
 >>> rgb = viscomp.bgr_to_rgb(cv2.imread("a.png")))";
   m.def("bgr_to_rgb", &swap_red_blue, "img"_a, doc);
   m.def("rgb_to_bgr", &swap_red_blue, "img"_a, doc);
+}
+
+void bind_io_compression(py::module_ m) {
+  namespace cz = io::compression;
+  const auto method_of = [](const std::string& name) {
+    cz::Method mm{};
+    if (!cz::parse_method(name, mm))
+      throw_invalid("compression", "method", "must be \"rle\", \"huffman\" or \"lzw\"");
+    return mm;
+  };
+  const auto bytes_of = [](const std::vector<std::uint8_t>& v) {
+    return py::bytes(reinterpret_cast<const char*>(v.data()), v.size());
+  };
+  const auto view_of = [](const py::bytes& b) {
+    const std::string_view sv = b;
+    return std::vector<std::uint8_t>(sv.begin(), sv.end());
+  };
+  m.def(
+      "encode",
+      [=](const std::string& method, const py::bytes& data) {
+        const auto in = view_of(data);
+        return bytes_of(nogil([&] { return cz::encode(method_of(method), in); }));
+      },
+      "method"_a, "data"_a,
+      R"(A study codec's stream of data (bytes): "rle" (PCX), "huffman" (canonical) or "lzw" (GIF's).
+
+>>> coded = viscomp.io.compression.encode("lzw", pixels.tobytes()))");
+  m.def(
+      "decode",
+      [=](const std::string& method, const py::bytes& stream, std::size_t max_bytes) {
+        const auto in = view_of(stream);
+        return bytes_of(nogil([&] { return cz::decode(method_of(method), in, max_bytes); }));
+      },
+      "method"_a, "stream"_a, "max_bytes"_a = cz::kDefaultMaxBytes,
+      "The bytes a study codec's stream holds; FormatError for a bad stream, LimitError beyond "
+      "max_bytes.\n\n>>> data = viscomp.io.compression.decode(\"lzw\", coded)");
+  m.def(
+      "huffman_code_lengths",
+      [=](const py::bytes& data) { return cz::huffman_code_lengths(view_of(data)); }, "data"_a,
+      "The Huffman code length (bits, at most 15; 0 when absent) of each byte value 0..255.");
+  m.def(
+      "jpeg_study_encode",
+      [=](py::object img, int quality, bool subsample) {
+        InputImage in(img, "jpeg_study_encode");
+        cz::JpegStudyOptions o{.quality = quality, .subsample = subsample};
+        return dispatch<u8>(in, [&](auto v) -> py::object {
+          return bytes_of(nogil([&] { return cz::jpeg_study_encode(v, o); }));
+        });
+      },
+      "img"_a, "quality"_a = 75, "subsample"_a = true,
+      R"(The study JPEG encoder's baseline file (bytes) of a grey or RGB uint8 image: YCbCr, 4:2:0 (or 4:4:4), DCT, libjpeg's quantisation tables, Annex K Huffman tables.
+
+>>> open("study.jpg", "wb").write(viscomp.io.compression.jpeg_study_encode(img, 50)))");
+  m.def(
+      "quant_table",
+      [](bool chroma, int quality) {
+        const auto q = cz::quant_table(chroma, quality);
+        py::array_t<std::int32_t> out({8, 8});
+        std::copy(q.begin(), q.end(), out.mutable_data());
+        return out;
+      },
+      "chroma"_a, "quality"_a,
+      "The 8×8 quantisation table (Annex K scaled by libjpeg's quality rule).");
+  for (const int dir : {0, 1, 2})
+    m.def(
+        dir == 0   ? "dct8x8"
+        : dir == 1 ? "idct8x8"
+                   : "dct8x8_reference",
+        [dir](py::array_t<float, py::array::c_style | py::array::forcecast> block) {
+          if (block.ndim() != 2 || block.shape(0) != 8 || block.shape(1) != 8)
+            throw_invalid("dct8x8", "block", "must be an 8×8 array");
+          cz::Block b;
+          std::copy(block.data(), block.data() + 64, b.begin());
+          const cz::Block r = dir == 0   ? cz::dct8x8(b)
+                              : dir == 1 ? cz::idct8x8(b)
+                                         : cz::dct8x8_reference(b);
+          py::array_t<float> out({8, 8});
+          std::copy(r.begin(), r.end(), out.mutable_data());
+          return out;
+        },
+        "block"_a,
+        dir == 0   ? "The 8×8 DCT-II of T.81 (separable), float32."
+        : dir == 1 ? "The inverse 8×8 DCT, float32."
+                   : "The 8×8 DCT as the double sum T.81 writes, float32.");
 }
 
 }  // namespace vc::python

@@ -103,6 +103,8 @@ n = 0 means every hardware thread. Results never depend on the thread count.
   auto io =
       m.def_submodule("io", "Image files: read and write every format, from paths and bytes.");
   bind_io(io);
+  bind_io_compression(io.def_submodule(
+      "compression", "The compression chapter's study codecs and the JPEG pipeline, written out."));
   bind_channel_order(m);
   auto imgproc = m.def_submodule("imgproc", "Image processing, named as vc::imgproc in C++.");
   bind_imgproc_point(imgproc);

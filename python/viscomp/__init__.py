@@ -11,7 +11,8 @@ no gaps; results are new arrays that own viscomp's image buffers.
     edges = viscomp.imgproc.canny(viscomp.imgproc.gaussian_blur(grey, 1.5), 50, 150)
     viscomp.io.write_image("edges.png", edges)
 
-Submodules mirror the C++ namespaces: viscomp.io, viscomp.imgproc, viscomp.scene.
+Submodules mirror the C++ namespaces: viscomp.io (and viscomp.io.compression), viscomp.imgproc,
+viscomp.scene.
 """
 
 import sys as _sys
@@ -39,6 +40,7 @@ imgproc = _viscomp.imgproc
 scene = _viscomp.scene
 for _name in ("io", "imgproc", "scene"):
     _sys.modules[__name__ + "." + _name] = getattr(_viscomp, _name)
+_sys.modules[__name__ + ".io.compression"] = _viscomp.io.compression
 del _name
 
 
