@@ -191,12 +191,13 @@ Image<T> composite(ImageView<const T> a, ImageView<const T> b, CompositeOp op, r
   return out;
 }
 
-template <class T>
-void premultiply(ImageView<const T> src, ImageView<T> dst) {
-  detail::check_not_empty("premultiply", src);
-  check_arg(has_alpha(src.channels()), "premultiply", "src",
-            "needs an alpha channel (2 or 4 channels)");
-  detail::check_dst("premultiply", src, dst, src.channels());
+namespace {
+// dst = src with each colour c replaced by f(c, alpha), for grey+alpha and RGBA.
+template <class T, class F>
+void map_colours_by_alpha(const char* op, ImageView<const T> src, ImageView<T> dst, F f) {
+  detail::check_not_empty(op, src);
+  check_arg(has_alpha(src.channels()), op, "src", "needs an alpha channel (2 or 4 channels)");
+  detail::check_dst(op, src, dst, src.channels());
   const int ch = src.channels();
   parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
     for (Index y = y0; y < y1; ++y) {
@@ -204,44 +205,34 @@ void premultiply(ImageView<const T> src, ImageView<T> dst) {
       T* d = dst.row(y);
       for (Index x = 0; x < src.width(); ++x) {
         const T al = s[x * ch + ch - 1];
-        for (int c = 0; c < ch - 1; ++c) {
-          if constexpr (std::is_same_v<T, f32>)
-            d[x * ch + c] = s[x * ch + c] * al;
-          else
-            d[x * ch + c] = T(detail::mul_round<T>(s[x * ch + c], al));
-        }
+        for (int c = 0; c < ch - 1; ++c) d[x * ch + c] = f(s[x * ch + c], al);
         d[x * ch + ch - 1] = al;
       }
     }
   });
 }
+}  // namespace
+
+template <class T>
+void premultiply(ImageView<const T> src, ImageView<T> dst) {
+  map_colours_by_alpha<T>("premultiply", src, dst, [](T c, T al) {
+    if constexpr (std::is_same_v<T, f32>)
+      return c * al;
+    else
+      return T(detail::mul_round<T>(c, al));
+  });
+}
 
 template <class T>
 void unpremultiply(ImageView<const T> src, ImageView<T> dst) {
-  detail::check_not_empty("unpremultiply", src);
-  check_arg(has_alpha(src.channels()), "unpremultiply", "src",
-            "needs an alpha channel (2 or 4 channels)");
-  detail::check_dst("unpremultiply", src, dst, src.channels());
-  const int ch = src.channels();
-  constexpr double M = full_scale<T>();
-  parallel_rows(src.height(), src.width(), [&](Index y0, Index y1) {
-    for (Index y = y0; y < y1; ++y) {
-      const T* s = src.row(y);
-      T* d = dst.row(y);
-      for (Index x = 0; x < src.width(); ++x) {
-        const T al = s[x * ch + ch - 1];
-        for (int c = 0; c < ch - 1; ++c) {
-          if constexpr (std::is_same_v<T, f32>) {
-            d[x * ch + c] = al > 0 ? std::min(1.f, s[x * ch + c] / al) : 0.f;
-          } else {
-            // c·M / α rounded to nearest, in integers (exact), saturated.
-            const std::uint64_t num = std::uint64_t(s[x * ch + c]) * std::uint64_t(M);
-            const std::uint64_t q = al ? (2 * num + al) / (2 * std::uint64_t(al)) : 0;
-            d[x * ch + c] = T(std::min<std::uint64_t>(q, std::uint64_t(M)));
-          }
-        }
-        d[x * ch + ch - 1] = al;
-      }
+  map_colours_by_alpha<T>("unpremultiply", src, dst, [](T c, T al) {
+    if constexpr (std::is_same_v<T, f32>) {
+      return al > 0 ? std::min(1.f, c / al) : 0.f;
+    } else {
+      // c·M / α rounded to nearest, in integers (exact), saturated.
+      constexpr std::uint64_t M = std::uint64_t(full_scale<T>());
+      const std::uint64_t q = al ? (2 * std::uint64_t(c) * M + al) / (2 * std::uint64_t(al)) : 0;
+      return T(std::min(q, M));
     }
   });
 }

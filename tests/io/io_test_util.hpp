@@ -17,6 +17,18 @@
 
 namespace vc::io::test {
 
+// PSNR in dB of two u8 images of the same shape (infinity when equal).
+inline double psnr(ImageView<const u8> a, ImageView<const u8> b) {
+  double se = 0;
+  for (Index y = 0; y < a.height(); ++y)
+    for (Index i = 0; i < a.row_elements(); ++i) {
+      const double d = double(a.row(y)[i]) - double(b.row(y)[i]);
+      se += d * d;
+    }
+  const double mse = se / double(a.height() * a.row_elements());
+  return mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
 // A picture with gradients and a pseudo-random texture (fixed seed, so every run is equal).
 template <PixelType T>
 Image<T> make_pattern(Index w, Index h, int channels, std::uint32_t seed = 1) {

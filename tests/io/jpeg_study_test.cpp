@@ -12,24 +12,16 @@
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "io_test_util.hpp"
 #include "vc/core/error.hpp"
 #include "vc/io/image_io.hpp"
 
 namespace vc::io::compression {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using io::test::psnr;
 
-// 10 log10(255² / MSE).
-double psnr(ImageView<const u8> a, ImageView<const u8> b) {
-  double se = 0;
-  for (Index y = 0; y < a.height(); ++y)
-    for (Index i = 0; i < a.row_elements(); ++i) {
-      const double d = double(a.row(y)[i]) - double(b.row(y)[i]);
-      se += d * d;
-    }
-  return 10 * std::log10(255.0 * 255.0 * double(a.height() * a.row_elements()) / se);
-}
+using Bytes = std::vector<std::uint8_t>;
 
 TEST(JpegStudy, DctIsTheFormulaAndOpenCVs) {
   std::mt19937 rng(1);

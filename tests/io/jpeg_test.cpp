@@ -15,18 +15,6 @@
 namespace vc::io::test {
 namespace {
 
-// PSNR in dB of two u8 images of the same shape (infinity when equal).
-double psnr(ImageView<const u8> a, ImageView<const u8> b) {
-  double se = 0;
-  for (Index y = 0; y < a.height(); ++y)
-    for (Index i = 0; i < a.row_elements(); ++i) {
-      const double d = double(a.row(y)[i]) - double(b.row(y)[i]);
-      se += d * d;
-    }
-  const double mse = se / double(a.height() * a.row_elements());
-  return mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / mse);
-}
-
 // A smooth picture (JPEG's intended content); the noise of make_pattern would hide quality.
 Image<u8> smooth_picture(Index w, Index h, int channels) {
   Image<u8> img(w, h, channels);
