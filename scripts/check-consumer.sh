@@ -5,7 +5,7 @@
 #  2. compile and run a program with `pkg-config --cflags --libs viscomp`;
 #  3. move the installed tree elsewhere and build a C program against the C API with
 #     `cc prog.c $(pkg-config --cflags --libs viscomp-gl) -lm` (viscomp-gl.pc is relocatable),
-#     and a GLUT program (tests/glut/teapot.c) that runs headless.
+#     and GLUT programs (tests/glut/teapot.c, and planet.c with GLU) that run headless.
 #   scripts/check-consumer.sh [BUILD_DIR]     (default build/release, the `make` build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,4 +46,9 @@ cc -std=gnu17 tests/glut/teapot.c $(PKG_CONFIG_PATH="$moved_pc" pkg-config --cfl
 printf 'key x\n' > "$tmp/events"
 env -u DISPLAY VC_GLUT_EVENTS="$tmp/events" VC_GLUT_CAPTURE="$tmp/glut-%d.ppm" "$tmp/glut_app"
 [ -s "$tmp/glut-1.ppm" ] && [ ! -e "$tmp/glut-2.ppm" ] || { echo "consumer: the GLUT program did not draw its two frames" >&2; exit 1; }
+# A Red-Book-style GLUT + GLU program, unchanged, with the one command.
+cc -std=gnu17 tests/glut/planet.c $(PKG_CONFIG_PATH="$moved_pc" pkg-config --cflags --libs viscomp-gl) -lm \
+  -o "$tmp/planet_app"
+env -u DISPLAY VC_GLUT_FRAMES=1 VC_GLUT_CAPTURE="$tmp/planet-%d.ppm" "$tmp/planet_app"
+[ -s "$tmp/planet-0.ppm" ] || { echo "consumer: the GLU program did not draw its frame" >&2; exit 1; }
 echo "consumer: ok"

@@ -66,6 +66,9 @@ endforeach()
 if(TARGET viscomp_gl)
   add_executable(capi_compare_records capi/compare_records.cpp)
   pkg_check_modules(OSMESA_ONLY IMPORTED_TARGET osmesa)
+  # Mesa's libGLU for the GLU programs, linked after libOSMesa so that its GL calls resolve to
+  # OSMesa's entry points (libGLU itself links GLVND's libOpenGL, which comes later).
+  pkg_check_modules(GLU_ONLY IMPORTED_TARGET glu)
   file(GLOB capi_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/*.c)
   list(REMOVE_ITEM capi_programs ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers_check.c)
   foreach(src ${capi_programs})
@@ -78,7 +81,7 @@ if(TARGET viscomp_gl)
       target_include_directories(capi_${n}_${side} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
     endforeach()
     target_link_libraries(capi_${n}_vc PRIVATE vc::GL m)
-    target_link_libraries(capi_${n}_mesa PRIVATE PkgConfig::OSMESA_ONLY m)
+    target_link_libraries(capi_${n}_mesa PRIVATE PkgConfig::OSMESA_ONLY PkgConfig::GLU_ONLY m)
     add_test(NAME capi.${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/run_pair.sh
       $<TARGET_FILE:capi_${n}_vc> $<TARGET_FILE:capi_${n}_mesa> $<TARGET_FILE:capi_compare_records>)
     set_tests_properties(capi.${n} PROPERTIES TIMEOUT 120)
@@ -93,6 +96,21 @@ if(TARGET viscomp_gl)
     target_link_libraries(capi_${n} PRIVATE vc::GL)
     add_test(NAME capi.${n} COMMAND capi_${n})
   endforeach()
+  # GLU's quadrics make the GL calls Mesa's libGLU makes (tests/capi/calls): a recorder that
+  # defines the GL entry points, linked with our quadric source and with libGLU.
+  if(GLU_ONLY_FOUND)
+    add_executable(capi_quadric_calls_vc capi/calls/quadric_calls.c
+      ${PROJECT_SOURCE_DIR}/src/capi/glu_quadric.cpp)
+    target_include_directories(capi_quadric_calls_vc PRIVATE ${PROJECT_SOURCE_DIR}/include/viscomp-gl)
+    add_executable(capi_quadric_calls_mesa capi/calls/quadric_calls.c)
+    target_link_libraries(capi_quadric_calls_mesa PRIVATE PkgConfig::GLU_ONLY)
+    foreach(t capi_quadric_calls_vc capi_quadric_calls_mesa)
+      set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+      target_compile_options(${t} PRIVATE -Wall -Wextra $<$<BOOL:${VC_WERROR}>:-Werror>)
+    endforeach()
+    add_test(NAME capi.glu_quadric_calls COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/calls/calls.sh
+      $<TARGET_FILE:capi_quadric_calls_vc> $<TARGET_FILE:capi_quadric_calls_mesa>)
+  endif()
   add_test(NAME capi.headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capi/headers.sh
     ${PROJECT_SOURCE_DIR}/include/viscomp-gl)
   find_program(VC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -126,4 +144,25 @@ if(TARGET viscomp_gl)
     $<TARGET_FILE:glut_teapot_vc> $<TARGET_FILE:glut_teapot_freeglut> $<TARGET_FILE:glut_frames>
     ${CMAKE_CURRENT_SOURCE_DIR}/glut/teapot.events)
   set_tests_properties(glut.teapot PROPERTIES TIMEOUT 180)
+  # A Red-Book-style program with gluPerspective, gluLookAt and GLU quadrics, as gnu17 (its
+  # untyped GLU callback), against viscomp and against freeglut + Mesa's GL and libGLU. Debian's
+  # libGLU header declares _GLUfuncptr as void (*)(void), so the untyped callback is a warning
+  # there (not with viscomp's GL/glu.h, which keeps SGI's void (*)()).
+  if(GLU_ONLY_FOUND)
+    add_executable(glut_planet_vc glut/planet.c)
+    target_link_libraries(glut_planet_vc PRIVATE vc::GL)
+    add_executable(glut_planet_freeglut glut/planet.c glut/freeglut_driver.c)
+    target_link_libraries(glut_planet_freeglut PRIVATE PkgConfig::FREEGLUT PkgConfig::SYSTEM_GL
+      PkgConfig::GLU_ONLY)
+    target_link_options(glut_planet_freeglut PRIVATE ${wrapped})
+    target_compile_options(glut_planet_freeglut PRIVATE -Wno-incompatible-pointer-types)
+    foreach(t glut_planet_vc glut_planet_freeglut)
+      set_target_properties(${t} PROPERTIES C_STANDARD 17 C_EXTENSIONS ON)
+      target_compile_options(${t} PRIVATE -Wall -Wextra $<$<BOOL:${VC_WERROR}>:-Werror>)
+    endforeach()
+    add_test(NAME glut.planet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glut/planet.sh
+      $<TARGET_FILE:glut_planet_vc> $<TARGET_FILE:glut_planet_freeglut>
+      $<TARGET_FILE:glut_frames> ${CMAKE_CURRENT_SOURCE_DIR}/glut/planet.events)
+    set_tests_properties(glut.planet PROPERTIES TIMEOUT 120)
+  endif()
 endif()

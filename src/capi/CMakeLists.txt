@@ -1,8 +1,10 @@
-# The C API: GL/gl.h and GL/osmesa.h (include/viscomp-gl/GL) implemented over vc::gl as one
-# shared library with a C ABI, libviscomp-gl.so. Its name cannot clash with the system's
-# libGL/libOSMesa (nor its SONAME, libviscomp-gl.so.0), so both can be installed side by side
-# and a program chooses by what it links; only the GL and OSMesa names are exported, the C++
-# inside (vc::gl, vc::pipeline, oneTBB users) stays hidden.
+# The C API: GL/gl.h, GL/glu.h, GL/glut.h and GL/osmesa.h (include/viscomp-gl/GL) implemented
+# over vc::gl and vc::glu as one shared library with a C ABI, libviscomp-gl.so (why GLU is in
+# it rather than in a libviscomp-glu beside it: docs/gl-c-api.md, "GLU"). Its name cannot
+# clash with the system's libGL/libOSMesa/libGLU (nor its SONAME, libviscomp-gl.so.0), so both
+# can be installed side by side and a program chooses by what it links; only the GL, GLU, GLUT
+# and OSMesa names are exported, the C++ inside (vc::gl, vc::glu, vc::pipeline, oneTBB users)
+# stays hidden.
 file(GLOB capi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(viscomp_gl SHARED ${capi_srcs})
 add_library(vc::GL ALIAS viscomp_gl)
@@ -16,7 +18,7 @@ target_include_directories(viscomp_gl
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(viscomp_gl PRIVATE ${VC_WARNINGS} $<$<BOOL:${VC_WERROR}>:-Werror>)
 target_compile_definitions(viscomp_gl PRIVATE VC_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(viscomp_gl PRIVATE vc::gl vc::app)
+target_link_libraries(viscomp_gl PRIVATE vc::gl vc::glu vc::app)
 # -Bsymbolic-functions: the library's calls of its own gl* functions (glTranslated ->
 # glTranslatef) stay inside it even when another libGL is loaded first.
 target_link_options(viscomp_gl PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined

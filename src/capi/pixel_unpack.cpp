@@ -218,4 +218,61 @@ std::vector<std::uint8_t> unpack_rgba8(const PixelStore& store, const void* pixe
   return out;
 }
 
+// Writes value v (a normalised colour or depth in [0, 1], or a stencil value) as `type`.
+void pack_component(unsigned char* dst, GLenum type, double v, bool normalised) {
+  auto unorm = [&](double max) {
+    return normalised ? std::nearbyint(std::clamp(v, 0.0, 1.0) * max) : v;
+  };
+  auto snorm = [&](double max) {
+    return normalised ? std::nearbyint((std::clamp(v, 0.0, 1.0) * (2.0 * max + 1.0) - 1.0) / 2.0)
+                      : v;
+  };
+  switch (type) {
+    case GL_UNSIGNED_BYTE: {
+      const GLubyte x = GLubyte(unorm(255.0));
+      std::memcpy(dst, &x, 1);
+      break;
+    }
+    case GL_BYTE: {
+      const GLbyte x = GLbyte(snorm(127.0));
+      std::memcpy(dst, &x, 1);
+      break;
+    }
+    case GL_UNSIGNED_SHORT: {
+      const GLushort x = GLushort(unorm(65535.0));
+      std::memcpy(dst, &x, 2);
+      break;
+    }
+    case GL_SHORT: {
+      const GLshort x = GLshort(snorm(32767.0));
+      std::memcpy(dst, &x, 2);
+      break;
+    }
+    case GL_UNSIGNED_INT: {
+      const GLuint x = GLuint(unorm(4294967295.0));
+      std::memcpy(dst, &x, 4);
+      break;
+    }
+    case GL_INT: {
+      const GLint x = GLint(snorm(2147483647.0));
+      std::memcpy(dst, &x, 4);
+      break;
+    }
+    default: {  // GL_FLOAT
+      const GLfloat x = GLfloat(v);
+      std::memcpy(dst, &x, 4);
+      break;
+    }
+  }
+}
+
+PackLayout pack_layout(const PixelStore& ps, void* pixels, GLsizei width, std::size_t group) {
+  const std::size_t row_pixels = std::size_t(ps.row_length > 0 ? ps.row_length : width);
+  const std::size_t a = std::size_t(ps.alignment);
+  const std::size_t row_bytes = (row_pixels * group + a - 1) / a * a;
+  return {static_cast<unsigned char*>(pixels) + std::size_t(ps.skip_rows) * row_bytes +
+              std::size_t(ps.skip_pixels) * group,
+          row_bytes};
+}
+
 }  // namespace vc::capi

@@ -29,4 +29,18 @@ int colour_components(GLenum format, int (&idx)[4]);
 std::vector<std::uint8_t> unpack_rgba8(const PixelStore& store, const void* pixels, GLsizei width,
                                        GLsizei height, GLenum format, GLenum type);
 
+// Writes value v (a normalised colour or depth in [0, 1], or a stencil value) as one component
+// of `type` (a non-packed type): unsigned as v (2^n - 1) rounded, signed as GL's
+// ((v (2^n - 1) - 1) / 2), floats as they are (glReadPixels, gluScaleImage).
+void pack_component(unsigned char* dst, GLenum type, double v, bool normalised);
+
+// Where an image written with glPixelStore's pack modes lies in client memory: its first
+// group (after the skipped rows and pixels) and the bytes from one row to the next (the row
+// length or width, in groups of `group` bytes, rounded up to the alignment).
+struct PackLayout {
+  unsigned char* base;
+  std::size_t row_bytes;
+};
+PackLayout pack_layout(const PixelStore& ps, void* pixels, GLsizei width, std::size_t group);
+
 }  // namespace vc::capi

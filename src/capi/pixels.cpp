@@ -33,54 +33,6 @@ int format_components(GLenum format, int (&idx)[4]) {
   }
 }
 
-// Writes value v (a normalised colour or depth in [0, 1], or a stencil value) as `type`.
-void put(unsigned char* dst, GLenum type, double v, bool normalised) {
-  auto unorm = [&](double max) {
-    return normalised ? std::nearbyint(std::clamp(v, 0.0, 1.0) * max) : v;
-  };
-  auto snorm = [&](double max) {
-    return normalised ? std::nearbyint((std::clamp(v, 0.0, 1.0) * (2.0 * max + 1.0) - 1.0) / 2.0)
-                      : v;
-  };
-  switch (type) {
-    case GL_UNSIGNED_BYTE: {
-      const GLubyte x = GLubyte(unorm(255.0));
-      std::memcpy(dst, &x, 1);
-      break;
-    }
-    case GL_BYTE: {
-      const GLbyte x = GLbyte(snorm(127.0));
-      std::memcpy(dst, &x, 1);
-      break;
-    }
-    case GL_UNSIGNED_SHORT: {
-      const GLushort x = GLushort(unorm(65535.0));
-      std::memcpy(dst, &x, 2);
-      break;
-    }
-    case GL_SHORT: {
-      const GLshort x = GLshort(snorm(32767.0));
-      std::memcpy(dst, &x, 2);
-      break;
-    }
-    case GL_UNSIGNED_INT: {
-      const GLuint x = GLuint(unorm(4294967295.0));
-      std::memcpy(dst, &x, 4);
-      break;
-    }
-    case GL_INT: {
-      const GLint x = GLint(snorm(2147483647.0));
-      std::memcpy(dst, &x, 4);
-      break;
-    }
-    default: {  // GL_FLOAT
-      const GLfloat x = GLfloat(v);
-      std::memcpy(dst, &x, 4);
-      break;
-    }
-  }
-}
-
 void pixel_store(GLenum pname, double value) {
   gl_call_outside_begin([&](Context& c) {
     PixelStore* ps = nullptr;
@@ -148,13 +100,10 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
       return c.set_error(GL_INVALID_OPERATION);
     if (width == 0 || height == 0) return;
     if (!pixels) return c.set_error(GL_INVALID_VALUE);
-    const PixelStore& ps = c.client.pack;
     const std::size_t group = std::size_t(n) * std::size_t(bytes);
-    const std::size_t row_pixels = std::size_t(ps.row_length > 0 ? ps.row_length : width);
-    const std::size_t a = std::size_t(ps.alignment);
-    const std::size_t row_bytes = (row_pixels * group + a - 1) / a * a;
-    auto* base = static_cast<unsigned char*>(pixels) + std::size_t(ps.skip_rows) * row_bytes +
-                 std::size_t(ps.skip_pixels) * group;
+    const vc::capi::PackLayout layout = vc::capi::pack_layout(c.client.pack, pixels, width, group);
+    unsigned char* const base = layout.base;
+    const std::size_t row_bytes = layout.row_bytes;
     const vc::Index w = fb.width(), h = fb.height();
     const bool rgba8 = fb.colour_format(0) == vc::pipeline::ColourFormat::RGBA8;
     for (GLsizei j = 0; j < height; ++j) {
@@ -167,11 +116,11 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         const vc::Index p = fy * w + fx;
         unsigned char* dst = row + std::size_t(i) * group;
         if (format == GL_DEPTH_COMPONENT) {
-          put(dst, type, fb.depth()[p], true);
+          vc::capi::pack_component(dst, type, fb.depth()[p], true);
           continue;
         }
         if (format == GL_STENCIL_INDEX) {
-          put(dst, type, fb.stencil()[p], false);
+          vc::capi::pack_component(dst, type, fb.stencil()[p], false);
           continue;
         }
         double rgba[4];
@@ -182,7 +131,7 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
           if (type == GL_UNSIGNED_BYTE && rgba8)
             dst[k] = fb.colour8(0)[p * 4 + idx[k]];
           else
-            put(dst + k * bytes, type, rgba[idx[k]], true);
+            vc::capi::pack_component(dst + k * bytes, type, rgba[idx[k]], true);
         }
       }
     }

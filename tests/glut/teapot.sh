@@ -11,15 +11,7 @@
 # Parts 2 and 3 need Xvfb and xdotool (deps/debian.txt); without them they are skipped.
 set -euo pipefail
 ours=$1 freeglut=$2 frames=$3 events=$4
-# Under the sanitizers: leaks of the system libraries a window uses are not ours (lsan.supp).
-export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(cd "$(dirname "$0")" && pwd)/lsan.supp"
-tmp=$(mktemp -d)
-xvfb_pid=
-cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
+source "$(dirname "$0")/common.sh"
 
 unset DISPLAY
 VC_GLUT_EVENTS=$events VC_GLUT_CAPTURE=$tmp/ours-%d.ppm "$ours"
@@ -46,12 +38,7 @@ if ! command -v Xvfb >/dev/null || ! command -v xdotool >/dev/null || ! command 
   echo "teapot: Xvfb, xdotool or xwd missing: the display parts are skipped"
   exit 0
 fi
-# Xvfb picks a free display and writes its number to the fd given.
-exec 3<> "$tmp/display"
-Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
-export DISPLAY=:$(head -1 "$tmp/display")
+start_xvfb
 
 # 2. freeglut + Mesa on the display, the same events.
 # Under the sanitizers, LeakSanitizer reports Mesa's own allocations (its DRI driver, unloaded

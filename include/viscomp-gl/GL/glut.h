@@ -9,12 +9,13 @@
  * otherwise (or with VC_GLUT_HEADLESS=1): a virtual clock, scripted input from
  * VC_GLUT_EVENTS, every presented frame written to VC_GLUT_CAPTURE (docs/glut.md).
  *
- * GLU is not part of viscomp's C API yet: this header includes <GL/gl.h> only.
+ * As GLUT's and freeglut's, it includes <GL/gl.h> and <GL/glu.h>.
  */
 #ifndef VISCOMP_GLUT_H
 #define VISCOMP_GLUT_H
 
 #include <GL/gl.h>
+#include <GL/glu.h>
 
 #ifdef __cplusplus
 extern "C" {
