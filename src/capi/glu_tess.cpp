@@ -21,6 +21,7 @@
 #include <cmath>
 #include <new>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "vc/glu/tessellator.hpp"
@@ -30,6 +31,11 @@ namespace {
 using vc::math::Vec3d;
 
 enum class TessState { Dormant, InPolygon, InContour };
+
+// The largest coordinate taken; beyond it GLU_TESS_COORD_TOO_LARGE, and the coordinate clamped.
+// GLU's GLU_TESS_MAX_COORD is 1e150; here 1e100, so that the plane's normal (a sum of products
+// of three coordinates) and the projections stay finite.
+constexpr double kMaxCoord = 1e100;
 
 struct InputVertex {
   Vec3d position;
@@ -343,15 +349,44 @@ void render(GLUtesselator& t) {
   m.around.resize(tess.vertices.size());
   for (const Vec3d& p : tess.vertices)
     m.u.push_back(vc::math::dot(p, ax)), m.v.push_back(vc::math::dot(p, ay));
-  for (std::size_t i = 0; i + 2 < tess.triangles.size(); i += 3)
-    m.add(tess.triangles[i], tess.triangles[i + 1], tess.triangles[i + 2]);
+  // Cut points within rounding of each other or of their edge's end (from event heights a few
+  // ulps apart) are one point: triangles use the first, and those left with a repeated vertex
+  // go.
+  std::vector<std::uint32_t> alias(tess.vertices.size());
+  for (std::uint32_t i = 0; i < alias.size(); ++i) alias[i] = i;
+  auto is_cut = [](const vc::glu::CombinedVertex& cv) {
+    return cv.weights[2] == 0.0 && cv.weights[3] == 0.0;
+  };
+  {
+    // (edge's ends, t, vertex) of every cut, sorted along each edge.
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, double, std::uint32_t>> cuts;
+    for (const vc::glu::CombinedVertex& cv : tess.combined)
+      if (is_cut(cv)) cuts.emplace_back(cv.sources[0], cv.sources[1], cv.weights[1], cv.vertex);
+    std::sort(cuts.begin(), cuts.end());
+    constexpr double kSame = 1e-9;
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      const auto& [lo, hi, t, v] = cuts[i];
+      if (t <= kSame)
+        alias[v] = lo;
+      else if (t >= 1 - kSame)
+        alias[v] = hi;
+      else if (i > 0 && std::get<0>(cuts[i - 1]) == lo && std::get<1>(cuts[i - 1]) == hi &&
+               t - std::get<2>(cuts[i - 1]) <= kSame)
+        alias[v] = alias[std::get<3>(cuts[i - 1])];
+    }
+  }
+  for (std::size_t i = 0; i + 2 < tess.triangles.size(); i += 3) {
+    const std::uint32_t a = alias[tess.triangles[i]], b = alias[tess.triangles[i + 1]],
+                        c = alias[tess.triangles[i + 2]];
+    if (a != b && b != c && a != c) m.add(a, b, c);
+  }
 
   // The made vertices: cut points (two sources) removed where possible, the rest combined.
   data.resize(tess.vertices.size(), nullptr);
   std::vector<bool> needed(tess.vertices.size(), false);
   for (const vc::glu::CombinedVertex& cv : tess.combined) {
-    const bool cut = cv.weights[2] == 0.0 && cv.weights[3] == 0.0;
-    if (cut && remove_vertex(m, cv.vertex)) continue;
+    if (alias[cv.vertex] != cv.vertex) continue;
+    if (is_cut(cv) && remove_vertex(m, cv.vertex)) continue;
     needed[cv.vertex] = true;
   }
   bool missing_combine = false;
@@ -627,8 +662,8 @@ void GLAPIENTRY gluTessVertex(GLUtesselator* t, GLdouble* location, GLvoid* data
   for (int k = 0; k < 3; ++k) {
     p[k] = location[k];
     if (std::isnan(p[k])) p[k] = 0.0, too_large = true;
-    if (p[k] < -GLU_TESS_MAX_COORD) p[k] = -GLU_TESS_MAX_COORD, too_large = true;
-    if (p[k] > GLU_TESS_MAX_COORD) p[k] = GLU_TESS_MAX_COORD, too_large = true;
+    if (p[k] < -kMaxCoord) p[k] = -kMaxCoord, too_large = true;
+    if (p[k] > kMaxCoord) p[k] = kMaxCoord, too_large = true;
   }
   if (too_large) t->call_error(GLU_TESS_COORD_TOO_LARGE);
   try {

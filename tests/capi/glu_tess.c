@@ -5,11 +5,14 @@
  * GLU_TESS_EDGE_FLAG drawn as lines: with that callback GLU gives GL_TRIANGLES only),
  * the Red Book's self-intersecting star with a combine callback through GLU 1.0's
  * gluBeginPolygon / gluNextContour / gluEndPolygon, the _DATA callbacks, a concave polygon with
- * no combine callback (it needs none: no error), and the errors GLU reports with its recovery
+ * no combine callback and a concave star at odd angles (they need none: no error), and the
+ * errors GLU reports with its recovery
  * (missing begin/end calls, bad properties), which must be Mesa's exactly.
  */
 #include <GL/gl.h>
 #include <GL/glu.h>
+
+#include <math.h>
 
 #include "record.h"
 
@@ -185,6 +188,20 @@ int main(int argc, char** argv) {
   contour(t, outer, 8);
   contour(t, hole, 4);
   gluTessEndPolygon(t);
+  /* A concave star of 7 points at odd angles, no combine callback either: needs none. */
+  cell(9);
+  {
+    static GLdouble pts[14][3];
+    for (i = 0; i < 14; ++i) {
+      const double a = 3.14159265358979 * i / 7 + 0.3, r = i % 2 ? 0.45 : 0.95;
+      pts[i][0] = r * cos(a);
+      pts[i][1] = r * sin(a);
+      pts[i][2] = 0.0;
+    }
+    gluTessBeginPolygon(t, cyan);
+    contour(t, pts, 14);
+    gluTessEndPolygon(t);
+  }
   rec_int("errors_while_drawing", error_count);
   rec_error("draw_error");
   /* Filled regions at the 0.5 % / 2 levels of the other GL tests; the two boundary cells are
