@@ -15,11 +15,7 @@
 #define __glu_h__
 #define __GLU_H__
 
-#include <GL/gl.h>
-
-#ifndef GLAPIENTRYP
-#define GLAPIENTRYP GLAPIENTRY *
-#endif
+#include <GL/gl.h> /* GLAPI, GLAPIENTRY, GLAPIENTRYP and the GL types */
 
 #ifdef __cplusplus
 extern "C" {
