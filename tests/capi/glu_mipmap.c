@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
           gluScaleImage(GL_RGB, -1, 4, GL_UNSIGNED_BYTE, src, 2, 2, GL_UNSIGNED_BYTE, out));
   rec_error("final_error");
   OSMesaDestroyContext(ctx);
+  free(rec_buffer_mem);
   rec_close();
   return 0;
 }

@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
   rec_error("final_error");
   gluDeleteQuadric(q);
   OSMesaDestroyContext(ctx);
+  free(rec_buffer_mem);
   rec_close();
   return 0;
 }

@@ -238,6 +238,7 @@ int main(int argc, char** argv) {
   rec_error("final_error");
   gluDeleteTess(t);
   OSMesaDestroyContext(ctx);
+  free(rec_buffer_mem);
   rec_close();
   return 0;
 }

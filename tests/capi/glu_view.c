@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   rec_int("ext_empty", gluCheckExtension((const GLubyte*)"GL_A", (const GLubyte*)""));
   rec_error("final_error");
   OSMesaDestroyContext(ctx);
+  free(rec_buffer_mem);
   rec_close();
   return 0;
 }
