@@ -7,7 +7,7 @@ WERROR ?= OFF
 BENCH ?= ON
 VISCOMP := $(BUILD)/tools/viscomp/viscomp
 
-.PHONY: all deps configure build demo test asan fuzz bench consumer clean format
+.PHONY: all deps configure build demo python test asan fuzz bench consumer clean format
 
 all: build
 
@@ -19,6 +19,10 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# The Python package alone, importable from $(BUILD)/python (docs/python.md).
+python: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target python
 
 # The gallery needs only the library, the CLI and the examples: the tests and benchmarks are
 # built by `make test` and `make bench`.
