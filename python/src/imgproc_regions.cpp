@@ -247,12 +247,10 @@ void bind_imgproc_regions(py::module_& m) {
          double param2, int min_radius, int max_radius) {
         InputImage in(img, "hough_circles");
         ip::HoughCirclesOptions o;
-        if (method == "gradient")
-          o.method = ip::HoughCirclesMethod::Gradient;
-        else if (method == "gradient_alt" || method == "gradient-alt")
-          o.method = ip::HoughCirclesMethod::GradientAlt;
-        else
-          throw_invalid("hough_circles", "method", "must be \"gradient\" or \"gradient_alt\"");
+        o.method =
+            choose<ip::HoughCirclesMethod>(method, "hough_circles", "method",
+                                           {{"gradient", ip::HoughCirclesMethod::Gradient},
+                                            {"gradient_alt", ip::HoughCirclesMethod::GradientAlt}});
         o.dp = dp, o.min_dist = min_dist, o.param1 = param1, o.param2 = param2;
         o.min_radius = min_radius, o.max_radius = max_radius;
         return dispatch<u8>(in, [&](auto v) -> py::object {
@@ -278,22 +276,10 @@ void bind_imgproc_regions(py::module_& m) {
       [](py::object img, const std::string& mode, const std::string& method,
          std::pair<Index, Index> offset) {
         InputImage in(img, "find_contours");
-        ip::ContourMode cm = ip::ContourMode::List;
-        if (mode == "external")
-          cm = ip::ContourMode::External;
-        else if (mode == "list")
-          cm = ip::ContourMode::List;
-        else if (mode == "ccomp")
-          cm = ip::ContourMode::CComp;
-        else if (mode == "tree")
-          cm = ip::ContourMode::Tree;
-        else
-          throw_invalid("find_contours", "mode", "must be external, list, ccomp or tree");
-        ip::ContourApprox ca = ip::ContourApprox::None;
-        if (method == "simple")
-          ca = ip::ContourApprox::Simple;
-        else if (method != "none")
-          throw_invalid("find_contours", "method", "must be none or simple");
+        const auto cm = parse_name<ip::ContourMode>(ip::parse_contour_mode, mode, "find_contours",
+                                                    "mode", "external, list, ccomp, tree");
+        const auto ca = parse_name<ip::ContourApprox>(ip::parse_contour_approx, method,
+                                                      "find_contours", "method", "none, simple");
         return dispatch<u8>(in, [&](auto v) -> py::object {
           auto c = nogil([&] {
             return ip::find_contours(v, cm, ca, {offset.first, offset.second});

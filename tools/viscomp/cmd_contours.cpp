@@ -22,13 +22,6 @@ struct Options {
   CommonOptions common;
 };
 
-imgproc::ContourMode parse_mode(const std::string& m) {
-  if (m == "external") return imgproc::ContourMode::External;
-  if (m == "list") return imgproc::ContourMode::List;
-  if (m == "ccomp") return imgproc::ContourMode::CComp;
-  return imgproc::ContourMode::Tree;
-}
-
 std::string to_json(const imgproc::Contours& c, bool chain) {
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t i = 0; i < c.contours.size(); ++i) {
@@ -51,9 +44,8 @@ void run(const Options& o) {
   const AnyImage input = read_input(o.in);
   const Image<u8> mask = regions::foreground_mask(input);
   const imgproc::Contours c = run_timed("contours", o.common, [&] {
-    return imgproc::find_contours(
-        mask.view(), parse_mode(o.mode),
-        o.method == "simple" ? imgproc::ContourApprox::Simple : imgproc::ContourApprox::None);
+    return imgproc::find_contours(mask.view(), *imgproc::parse_contour_mode(o.mode),
+                                  *imgproc::parse_contour_approx(o.method));
   });
   // Outer borders green, holes red, over the input (or the mask, for inputs deeper than 8 bits).
   Image<u8> out = regions::canvas(input.holds<u8>() ? input.get<u8>() : mask);

@@ -14,6 +14,8 @@
 //   - borders are listed depth first, the children of a border (and the top level) in the
 //     reverse order of their discovery, as OpenCV's contour tree lists them.
 #include <array>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "vc/core/image.hpp"
@@ -43,6 +45,10 @@ struct Contours {
 };
 
 // The contours of the non-zero pixels of mask (u8, one channel), every point moved by offset.
+// "external", "list", "ccomp", "tree"; "none", "simple".
+std::optional<ContourMode> parse_contour_mode(std::string_view name);
+std::optional<ContourApprox> parse_contour_approx(std::string_view name);
+
 Contours find_contours(ImageView<const u8> mask, ContourMode mode,
                        ContourApprox approx = ContourApprox::None, raster::Point offset = {});
 

@@ -268,6 +268,20 @@ Contours Scanner::result() {
 
 }  // namespace
 
+std::optional<ContourMode> parse_contour_mode(std::string_view name) {
+  if (name == "external") return ContourMode::External;
+  if (name == "list") return ContourMode::List;
+  if (name == "ccomp") return ContourMode::CComp;
+  if (name == "tree") return ContourMode::Tree;
+  return std::nullopt;
+}
+
+std::optional<ContourApprox> parse_contour_approx(std::string_view name) {
+  if (name == "none") return ContourApprox::None;
+  if (name == "simple") return ContourApprox::Simple;
+  return std::nullopt;
+}
+
 Contours find_contours(ImageView<const u8> mask, ContourMode mode, ContourApprox approx,
                        raster::Point offset) {
   const char* op = "find_contours";
